@@ -1,0 +1,5 @@
+foreach(s math_demo vcp_mirror)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${s}/CMakeLists.txt)
+    add_subdirectory(${s})
+  endif()
+endforeach()

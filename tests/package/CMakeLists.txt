@@ -1,0 +1,10 @@
+# A consumer project built against a fresh install: find_package(d3dx_compat CONFIG REQUIRED).
+add_test(NAME package.install_and_consume
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DCONSUMER_SRC=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/work
+    -DGENERATOR=${CMAKE_GENERATOR}
+    -DCONFIG=$<CONFIG>
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
+set_tests_properties(package.install_and_consume PROPERTIES LABELS package TIMEOUT 600)

@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.25)
+project(d3dx_compat_consumer LANGUAGES CXX)
+find_package(d3dx_compat CONFIG REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE d3dx_compat::d3dx_compat)
