@@ -1,0 +1,16 @@
+# D3DX texture-file tests. The image module needs no GL (label device); the
+# d3dx8tex.h functions need a device (label gl).
+if(NOT TARGET d3dx_compat_image)
+  include(${PROJECT_SOURCE_DIR}/d3dx_compat/src/d3dx/tex.cmake)
+endif()
+
+d3dx_compat_add_gtest(d3dx_image_test LABELS device
+  SOURCES image_convert_test.cpp image_codec_test.cpp
+  LIBS d3dx_compat_image)
+
+if(TARGET d3dx_compat_gl AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/texture_file_gl_test.cpp
+   AND EXISTS ${PROJECT_SOURCE_DIR}/d3dx_compat/src/d3dx/texture_file.cpp)
+  d3dx_compat_add_gtest(d3dx_texture_file_gl_test LABELS gl
+    SOURCES texture_file_gl_test.cpp
+    LIBS d3dx_compat::d3dx_compat d3dx_compat_image)
+endif()
