@@ -1,0 +1,339 @@
+// Tests of the article's steps 2-10 (sample/vcp_mirror/mirror_camera.h), no GL.
+// Each test names a mutation of the implementation it catches.
+#include <gtest/gtest.h>
+
+#include "mirror_camera.h"
+#include "stability.h"
+
+#include <cmath>
+
+namespace {
+
+using vcp::Vec3d;
+
+bool finite_matrix(const D3DXMATRIX &m)
+{
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j)
+            if (!std::isfinite(m.m[i][j])) return false;
+    return true;
+}
+
+// Project a setup-space point through the mirror camera: NDC x, y, z.
+D3DXVECTOR3 ndc(const vcp::MirrorCamera &c, const D3DXVECTOR3 &p)
+{
+    D3DXMATRIX vp;
+    D3DXMatrixMultiply(&vp, &c.view, &c.projection);
+    D3DXVECTOR3 out;
+    D3DXVec3TransformCoord(&out, &p, &vp);
+    return out;
+}
+
+// The article's room: an upright wall mirror facing -z, bottom edge first
+// (right-to-left for the viewer, i.e. left-to-right for the virtual camera).
+std::vector<Vec3d> wall_mirror() { return {{1, 0.5, 5}, {-1, 0.5, 5}, {-1, 2.5, 5}, {1, 2.5, 5}}; }
+
+vcp::MirrorSetupInput input(std::vector<Vec3d> mirror, Vec3d eye, vcp::Rotation r = vcp::Rotation::basis,
+                            vcp::Precision p = vcp::Precision::float32)
+{
+    vcp::MirrorSetupInput in;
+    in.mirror = std::move(mirror);
+    in.eye = eye;
+    in.far_plane = 100;
+    in.rotation = r;
+    in.precision = p;
+    return in;
+}
+
+// The corners of a correct setup land exactly on the NDC edges of the fitted
+// frustum: every vertex inside [-1,1]^2, the extremes on -1 and +1, depth 0
+// (the near plane lies on the mirror).
+void expect_fitted(const vcp::MirrorCamera &c, float tol = 2e-5f)
+{
+    ASSERT_EQ(c.status, vcp::MirrorStatus::ok) << c.message;
+    float lo_x = 1e9f, hi_x = -1e9f, lo_y = 1e9f, hi_y = -1e9f;
+    for (const D3DXVECTOR3 &p : c.mirror) {
+        D3DXVECTOR3 q = ndc(c, p);
+        lo_x = std::min(lo_x, q.x);
+        hi_x = std::max(hi_x, q.x);
+        lo_y = std::min(lo_y, q.y);
+        hi_y = std::max(hi_y, q.y);
+        EXPECT_NEAR(q.z, 0.0f, 1e-4f) << "vertex not on the near plane";
+    }
+    EXPECT_NEAR(lo_x, -1.0f, tol);
+    EXPECT_NEAR(hi_x, 1.0f, tol);
+    EXPECT_NEAR(lo_y, -1.0f, tol);
+    EXPECT_NEAR(hi_y, 1.0f, tol);
+}
+
+// Step 2. Mutation caught: the article's text, diagonal {1,-1,1} for the y-z plane.
+TEST(MirrorSteps, Step2ReflectionOfYZPlaneFlipsX)
+{
+    D3DXMATRIX r = vcp::step2_reflection_matrix(D3DXPLANE(1, 0, 0, 0));
+    EXPECT_EQ(r._11, -1.0f);
+    EXPECT_EQ(r._22, 1.0f);
+    EXPECT_EQ(r._33, 1.0f);
+    EXPECT_EQ(r._44, 1.0f);
+    EXPECT_NEAR(D3DXMatrixDeterminant(&r), -1.0f, 1e-6f);
+}
+
+// Steps 2-3. Mutation caught: VCP = eye (step 3 skipped) or a sign error in the plane's d.
+TEST(MirrorSteps, Step3VcpIsTheCameraMirroredThroughThePlane)
+{
+    std::vector<D3DXVECTOR3> m;
+    for (const Vec3d &v : wall_mirror()) m.push_back(vcp::to_d3dx(v));
+    D3DXPLANE plane = vcp::mirror_plane(m);
+    EXPECT_NEAR(plane.c, -1.0f, 1e-6f) << "normal out of the reflecting side";
+    EXPECT_NEAR(plane.d, 5.0f, 1e-6f);
+    D3DXVECTOR3 v = vcp::step3_virtual_camera_position(vcp::step2_reflection_matrix(plane), D3DXVECTOR3(0.5f, 1.7f, 1));
+    EXPECT_NEAR(v.x, 0.5f, 1e-6f);
+    EXPECT_NEAR(v.y, 1.7f, 1e-6f);
+    EXPECT_NEAR(v.z, 9.0f, 1e-5f);
+}
+
+// Step 4. Mutation caught: dropping the in-plane epsilon, or testing d > 0 for "behind".
+TEST(MirrorSteps, Step4DistanceSignAndPlaneEpsilon)
+{
+    D3DXVECTOR3 n(0, 0, -1), v(1, 0.5f, 5);
+    EXPECT_EQ(vcp::step4_camera_distance(D3DXVECTOR3(0, 1, 1), v, n, 2.8f).side, vcp::CameraSide::front);
+    EXPECT_NEAR(vcp::step4_camera_distance(D3DXVECTOR3(0, 1, 1), v, n, 2.8f).distance, 4.0f, 1e-6f);
+    EXPECT_EQ(vcp::step4_camera_distance(D3DXVECTOR3(0, 1, 6), v, n, 2.8f).side, vcp::CameraSide::behind);
+    EXPECT_EQ(vcp::step4_camera_distance(D3DXVECTOR3(0, 1, 5), v, n, 2.8f).side, vcp::CameraSide::in_plane);
+}
+
+TEST(MirrorCamera, BehindAndInPlaneSkipStepsWithoutNaN)
+{
+    // Mutation caught: running steps 5-11 for a camera behind the mirror (NaN-free but wrong status).
+    for (double z : {6.0, 5.0, 5.0 + 1e-9}) {
+        vcp::MirrorCamera c = vcp::compute_mirror_camera(input(wall_mirror(), {0, 1, z}));
+        EXPECT_NE(c.status, vcp::MirrorStatus::ok) << "z=" << z;
+        EXPECT_TRUE(finite_matrix(c.view) && finite_matrix(c.projection));
+        EXPECT_FALSE(c.message.empty());
+    }
+    EXPECT_EQ(vcp::compute_mirror_camera(input(wall_mirror(), {0, 1, 6})).status, vcp::MirrorStatus::camera_behind);
+    EXPECT_EQ(vcp::compute_mirror_camera(input(wall_mirror(), {0, 1, 5})).status, vcp::MirrorStatus::camera_in_plane);
+}
+
+// Steps 5-10 for both rotations in the article's own room.
+// Mutations caught: shifting the projection centre (Figure 10: e.g. swapping
+// l/r or b/t in step 9, or min/max taken before the step-7 translation), the
+// wrong composition order in step 5 (RotationX * RotationY), and a basis that
+// is not step 10's orientation.
+TEST(MirrorCamera, CornersLandOnTheFrustumEdgesInTheArticleRoom)
+{
+    for (vcp::Rotation r : {vcp::Rotation::article, vcp::Rotation::basis})
+        for (Vec3d eye : {Vec3d{0, 1.7, 0}, Vec3d{-2, 2.8, 1.5}, Vec3d{3, 0.2, 4}}) {
+            SCOPED_TRACE(vcp::to_string(r));
+            vcp::MirrorCamera c = vcp::compute_mirror_camera(input(wall_mirror(), eye, r));
+            expect_fitted(c);
+        }
+}
+
+// A tilted, rolled, generic mirror and non-rectangular polygons (basis).
+TEST(MirrorCamera, CornersLandOnTheFrustumEdgesForAnyPolygon)
+{
+    vcp::ScenarioParams p;
+    expect_fitted(vcp::compute_mirror_camera(vcp::make_scenario(p, vcp::Rotation::basis, vcp::Precision::float32)));
+    // Rolled rectangle: rotate the wall mirror 30 deg about its normal.
+    std::vector<Vec3d> rolled;
+    const double a = 0.5235987755982988;
+    for (const Vec3d &v : wall_mirror()) {
+        double x = v.x, y = v.y - 1.5;
+        rolled.push_back({x * std::cos(a) - y * std::sin(a), 1.5 + x * std::sin(a) + y * std::cos(a), 5});
+    }
+    expect_fitted(vcp::compute_mirror_camera(input(rolled, {0.3, 1.2, 0.5})));
+    // Triangle and a concave pentagon, clockwise from the front.
+    expect_fitted(vcp::compute_mirror_camera(input({{1, 0.5, 5}, {-1, 0.5, 5}, {0, 2.5, 5}}, {0.3, 1.2, 0.5})));
+    expect_fitted(vcp::compute_mirror_camera(
+        input({{1, 0.5, 5}, {-1, 0.5, 5}, {-1, 2.5, 5}, {0, 1.5, 5}, {1, 2.5, 5}}, {-0.7, 2.0, 1.0})));
+}
+
+// The reflection of a world point P seen through the mirror at M coincides with
+// the virtual camera's image of P: projective texture lookup at M == image of P.
+// Mutations caught: step 10 looking from the real camera instead of the VCP,
+// a VCP reflected through the wrong plane (d sign), a near plane not at the mirror
+// is NOT caught here (xy only) but by expect_fitted's depth check.
+TEST(MirrorCamera, ReflectedPointMatchesTheTextureLookupAtTheMirror)
+{
+    for (vcp::Rotation r : {vcp::Rotation::article, vcp::Rotation::basis}) {
+        Vec3d eye{0.4, 1.6, 1.0};
+        vcp::MirrorCamera c = vcp::compute_mirror_camera(input(wall_mirror(), eye, r));
+        ASSERT_EQ(c.status, vcp::MirrorStatus::ok);
+        const D3DXVECTOR3 objects[] = {{0.2f, 1.0f, 3.0f}, {-1.5f, 0.3f, 2.0f}, {2.0f, 2.0f, 0.0f}};
+        for (const D3DXVECTOR3 &p : objects) {
+            // Where the eye sees P in the mirror: the line eye -> reflect(P) meets z = 5.
+            D3DXVECTOR3 pr(p.x, p.y, 10.0f - p.z), e((float)eye.x, (float)eye.y, (float)eye.z);
+            float t = (5.0f - e.z) / (pr.z - e.z);
+            D3DXVECTOR3 m = e + t * (pr - e);
+            D3DXVECTOR2 tp = vcp::project_to_texture(c, p, 512, 512);
+            D3DXVECTOR2 tm = vcp::project_to_texture(c, m, 512, 512);
+            EXPECT_NEAR(tp.x, tm.x, 1e-5f);
+            EXPECT_NEAR(tp.y, tm.y, 1e-5f);
+        }
+    }
+}
+
+// Step 10 uses WORLD up: the virtual camera's x axis is horizontal even for a
+// tilted mirror. Mutation caught: the camera's (or the mirror's own) up in step 10.
+TEST(MirrorCamera, Step10UsesWorldUp)
+{
+    vcp::ScenarioParams p;
+    vcp::MirrorCamera c = vcp::compute_mirror_camera(vcp::make_scenario(p, vcp::Rotation::basis, vcp::Precision::float32));
+    ASSERT_EQ(c.status, vcp::MirrorStatus::ok);
+    EXPECT_NEAR(c.view._21, 0.0f, 1e-6f) << "view x axis has a world-y component";
+    EXPECT_FALSE(c.up.fallback);
+}
+
+// Horizontal mirrors: world up parallel to the view direction. Mutation caught:
+// removing the fallback (LookAt gives a zero x axis and a singular view).
+TEST(MirrorCamera, FloorMirrorUsesTheMirrorsOwnAxis)
+{
+    std::vector<Vec3d> floor = vcp::make_rect_mirror({0, 0, 0}, {0, 1, 0}, 2, 3);
+    for (Vec3d eye : {Vec3d{0, 2, 0}, Vec3d{0.5, 1.5, -2}})
+        for (vcp::Precision pr : {vcp::Precision::float32, vcp::Precision::float64, vcp::Precision::camera_relative}) {
+            vcp::MirrorCamera c = vcp::compute_mirror_camera(input(floor, eye, vcp::Rotation::basis, pr));
+            expect_fitted(c);
+            EXPECT_NE(D3DXMatrixDeterminant(&c.view), 0.0f);
+        }
+    EXPECT_TRUE(vcp::compute_mirror_camera(input(floor, {0, 2, 0})).up.fallback);
+}
+
+// The article's rotation: acos gives |angle|; its z-sign check (negate the y
+// angle when the rotated normal has z < 0) recovers the sign only when the
+// y angle b (virtual camera yaw, b = 180 deg + mirror yaw) has |b| in (45, 135)
+// deg. For a mirror yawed by a in (0, 45) or (135, 180) deg from facing -z the
+// fitted frustum is wrong: pinned, so a change in the article port shows up.
+// Basis is right everywhere. Mutation caught: dropping the z-sign check fails
+// the yaw 90 and 120 cases.
+TEST(MirrorCamera, ArticleRotationSignLossIsWhereExpected)
+{
+    auto yawed = [](double deg) {
+        double a = deg * 3.14159265358979 / 180;
+        vcp::ScenarioParams p;
+        p.normal = Vec3d{std::sin(a), 0, -std::cos(a)}; // yaw about y from -z
+        p.angle_deg = 10;
+        return p;
+    };
+    for (double deg : {-90.0, -30.0, 90.0, 120.0}) {
+        SCOPED_TRACE(deg);
+        vcp::MirrorCamera c = vcp::compute_mirror_camera(
+            vcp::make_scenario(yawed(deg), vcp::Rotation::article, vcp::Precision::float32));
+        expect_fitted(c, 1e-4f);
+        EXPECT_EQ(c.rotation_step.y_angle_negated, deg > 0);
+    }
+    for (double deg : {30.0, 170.0}) {
+        SCOPED_TRACE(deg);
+        EXPECT_GT(vcp::measure_setup(vcp::make_scenario(yawed(deg), vcp::Rotation::article, vcp::Precision::float32))
+                      .corner_px,
+                  10.0);
+        EXPECT_LT(vcp::measure_setup(vcp::make_scenario(yawed(deg), vcp::Rotation::basis, vcp::Precision::float32))
+                      .corner_px,
+                  0.05);
+    }
+}
+
+TEST(MirrorCamera, DegenerateAndNonPlanarPolygons)
+{
+    using S = vcp::MirrorStatus;
+    Vec3d eye{0, 1, 0};
+    EXPECT_EQ(vcp::compute_mirror_camera(input({{0, 0, 5}, {1, 0, 5}}, eye)).status, S::degenerate_polygon);
+    EXPECT_EQ(vcp::compute_mirror_camera(input({{0, 0, 5}, {1, 0, 5}, {2, 0, 5}}, eye)).status, S::degenerate_polygon);
+    EXPECT_EQ(vcp::compute_mirror_camera(input({{0, 0, 5}, {0, 0, 5}, {0, 0, 5}}, eye)).status, S::degenerate_polygon);
+    EXPECT_EQ(vcp::compute_mirror_camera(input({{0, 0, 5}, {NAN, 0, 5}, {0, 1, 5}}, eye)).status, S::degenerate_polygon);
+    std::vector<Vec3d> bent = wall_mirror();
+    bent[2].z += 0.01;
+    vcp::MirrorCamera c = vcp::compute_mirror_camera(input(bent, eye));
+    EXPECT_EQ(c.status, S::non_planar_polygon);
+    EXPECT_NE(c.message.find("not planar"), std::string::npos);
+    // Within tolerance (1e-4 sizes) it is planar.
+    bent[2].z = 5 + 1e-5;
+    EXPECT_EQ(vcp::compute_mirror_camera(input(bent, eye)).status, S::ok);
+    vcp::MirrorSetupInput far = input(wall_mirror(), {0, 1, 0});
+    far.far_plane = 5; // == near
+    EXPECT_EQ(vcp::compute_mirror_camera(far).status, S::far_not_beyond_near);
+}
+
+// The three precisions agree near the origin; camera-relative works in
+// coordinates relative to the eye. Mutation caught: forgetting to add the
+// origin back to vcp_world, or not subtracting it from the mirror.
+TEST(MirrorCamera, PrecisionsAgreeNearTheOrigin)
+{
+    vcp::ScenarioParams p;
+    for (vcp::Precision pr : {vcp::Precision::float32, vcp::Precision::float64, vcp::Precision::camera_relative}) {
+        vcp::MirrorSetupInput in = vcp::make_scenario(p, vcp::Rotation::basis, pr);
+        vcp::MirrorCamera c = vcp::compute_mirror_camera(in);
+        expect_fitted(c);
+        vcp::ExactMirror e = vcp::exact_mirror(in);
+        EXPECT_NEAR(c.vcp_world.x, (double)e.vcp[0], 1e-5);
+        EXPECT_NEAR(c.vcp_world.y, (double)e.vcp[1], 1e-5);
+        EXPECT_NEAR(c.vcp_world.z, (double)e.vcp[2], 1e-5);
+        if (pr == vcp::Precision::camera_relative) EXPECT_EQ(c.origin.x, in.eye.x);
+        else EXPECT_EQ(c.origin.x, 0.0);
+    }
+}
+
+// Projective texturing: the mirror's corners map to the corners of [0,1]^2 with
+// v = 0 at the top; the matrix form equals the per-vertex D3DXVec3Project form;
+// the camera-space form equals the world form. Mutations caught: v not flipped
+// (v = 0 at the bottom), a missing or doubled half-texel bias.
+TEST(MirrorTexture, TransformMapsTheMirrorOntoTheTexture)
+{
+    vcp::MirrorCamera c = vcp::compute_mirror_camera(input(wall_mirror(), {0.2, 1.4, 1}));
+    ASSERT_EQ(c.status, vcp::MirrorStatus::ok);
+    D3DXMATRIX t0 = vcp::texture_transform(c, 0, 0), t = vcp::texture_transform(c, 256, 128);
+    for (const D3DXVECTOR3 &p : c.mirror) {
+        D3DXVECTOR4 h;
+        D3DXVec3Transform(&h, &p, &t0);
+        float u = h.x / h.w, v = h.y / h.w;
+        EXPECT_NEAR(std::min(std::fabs(u), std::fabs(u - 1)), 0.0f, 1e-5f);
+        EXPECT_NEAR(std::min(std::fabs(v), std::fabs(v - 1)), 0.0f, 1e-5f);
+        // Top of the mirror (y = 2.5) at v = 0.
+        EXPECT_NEAR(v, p.y > 2 ? 0.0f : 1.0f, 1e-5f);
+        D3DXVec3Transform(&h, &p, &t);
+        D3DXVECTOR2 q = vcp::project_to_texture(c, p, 256, 128);
+        EXPECT_NEAR(h.x / h.w, q.x, 1e-5f);
+        EXPECT_NEAR(h.y / h.w, q.y, 1e-5f);
+        EXPECT_NEAR(h.x / h.w - u, 0.5f / 256, 1e-5f);
+        EXPECT_NEAR(h.y / h.w - v, 0.5f / 128, 1e-5f);
+    }
+    D3DXMATRIX real_view;
+    D3DXVECTOR3 eye(0.2f, 1.4f, 1), at(0, 1.5f, 5), up(0, 1, 0);
+    D3DXMatrixLookAtLH(&real_view, &eye, &at, &up);
+    D3DXMATRIX tc = vcp::camera_space_texture_transform(c, real_view, 256, 128);
+    for (const D3DXVECTOR3 &p : c.mirror) {
+        D3DXVECTOR3 cs;
+        D3DXVec3TransformCoord(&cs, &p, &real_view);
+        D3DXVECTOR4 a, b;
+        D3DXVec3Transform(&a, &cs, &tc);
+        D3DXVec3Transform(&b, &p, &t);
+        EXPECT_NEAR(a.x / a.w, b.x / b.w, 1e-4f);
+        EXPECT_NEAR(a.y / a.w, b.y / b.w, 1e-4f);
+    }
+}
+
+// Footprint on the real screen: visible, partly visible, off screen, sub-pixel.
+TEST(MirrorFootprint, VisibilityAreaAndAutoSize)
+{
+    std::vector<D3DXVECTOR3> m;
+    for (const Vec3d &v : wall_mirror()) m.push_back(vcp::to_d3dx(v));
+    D3DXMATRIX view, proj;
+    D3DXMatrixPerspectiveFovLH(&proj, D3DX_PI / 3, 4.0f / 3, 0.1f, 1e6f);
+    auto look = [&](D3DXVECTOR3 eye, D3DXVECTOR3 at) {
+        D3DXVECTOR3 up(0, 1, 0);
+        D3DXMatrixLookAtLH(&view, &eye, &at, &up);
+        return vcp::mirror_footprint(m, view, proj, 800, 600);
+    };
+    vcp::MirrorFootprint full = look({0, 1.5f, 0}, {0, 1.5f, 5});
+    EXPECT_EQ(full.visibility, vcp::Visibility::on_screen);
+    EXPECT_GT(full.pixel_area, 1000);
+    EXPECT_GE(full.suggested_texture_size, UINT(full.max_x - full.min_x));
+    EXPECT_EQ(look({0, 1.5f, 0}, {0, 1.5f, -5}).visibility, vcp::Visibility::off_screen); // behind the camera
+    EXPECT_EQ(look({0, 1.5f, 3}, {1, 1.5f, 5}).visibility, vcp::Visibility::partial);
+    vcp::MirrorFootprint tiny = look({0, 1.5f, -1e5f}, {0, 1.5f, 5});
+    EXPECT_NE(tiny.visibility, vcp::Visibility::off_screen);
+    EXPECT_LT(tiny.pixel_area, 1.0);
+    EXPECT_EQ(tiny.suggested_texture_size, 1u);
+    EXPECT_TRUE(std::isfinite(tiny.pixel_area));
+}
+
+} // namespace
