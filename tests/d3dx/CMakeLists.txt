@@ -14,3 +14,13 @@ if(TARGET d3dx_compat_gl AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/texture_file_gl_
     SOURCES texture_file_gl_test.cpp
     LIBS d3dx_compat::d3dx_compat d3dx_compat_image)
 endif()
+
+# The D3DX functions against an in-memory fake device: no GL needed.
+# d3d8_stubs.h is generated from d3d8.h by gen_d3d8_stubs.py (committed).
+if(EXISTS ${PROJECT_SOURCE_DIR}/d3dx_compat/include/d3dx_compat/d3d8.h)
+  d3dx_compat_add_gtest(d3dx_texture_file_fake_test LABELS device
+    SOURCES texture_file_fake_test.cpp ${PROJECT_SOURCE_DIR}/d3dx_compat/src/d3dx/texture_file.cpp
+    LIBS d3dx_compat_image)
+  target_include_directories(d3dx_texture_file_fake_test PRIVATE
+    ${PROJECT_SOURCE_DIR}/d3dx_compat/include/d3dx_compat ${CMAKE_CURRENT_SOURCE_DIR})
+endif()
