@@ -131,6 +131,14 @@ void fit_to_caps(IDirect3DDevice8 *device, UINT *w, UINT *h, UINT mip_request)
     if (caps.MaxTextureHeight) *h = std::min<UINT>(*h, caps.MaxTextureHeight);
 }
 
+// D3D8: render targets and (non-dynamic) default-pool resources cannot be
+// locked; those go straight to the staging path instead of provoking a failed
+// LockRect. Anything else is locked, with the staging path as the fallback.
+bool may_lock(const D3DSURFACE_DESC &desc)
+{
+    return !(desc.Usage & D3DUSAGE_RENDERTARGET) && (desc.Pool != D3DPOOL_DEFAULT || (desc.Usage & D3DUSAGE_DYNAMIC));
+}
+
 // Writes `image` into `surface` in `layout`: by locking it, or, where the
 // surface cannot be locked (render targets, default pool), through a lockable
 // image surface and CopyRects, as D3D8 code does.
@@ -138,7 +146,7 @@ HRESULT upload_surface(const char *fn, IDirect3DDevice8 *device, IDirect3DSurfac
                        PixelLayout layout, const ImageRgba8 &image)
 {
     D3DLOCKED_RECT lr;
-    if (SUCCEEDED(surface->LockRect(&lr, nullptr, 0))) {
+    if (may_lock(desc) && SUCCEEDED(surface->LockRect(&lr, nullptr, 0))) {
         store_rgba8(image, layout, lr.pBits, static_cast<size_t>(lr.Pitch));
         return surface->UnlockRect();
     }
@@ -161,7 +169,7 @@ HRESULT read_surface(const char *fn, IDirect3DSurface8 *surface, const D3DSURFAC
 {
     const UINT w = static_cast<UINT>(rect.right - rect.left), h = static_cast<UINT>(rect.bottom - rect.top);
     D3DLOCKED_RECT lr;
-    if (SUCCEEDED(surface->LockRect(&lr, &rect, D3DLOCK_READONLY))) {
+    if (may_lock(desc) && SUCCEEDED(surface->LockRect(&lr, &rect, D3DLOCK_READONLY))) {
         load_rgba8(lr.pBits, static_cast<size_t>(lr.Pitch), layout, w, h, out);
         return surface->UnlockRect();
     }
