@@ -1,0 +1,113 @@
+// scene.h - the plain scene description vcp_mirror draws: meshes, materials,
+// the mirror polygon, lights. The default scene is the article's room, built in
+// code; load_obj_scene() reads any Wavefront OBJ + MTL (tinyobjloader).
+//
+// CONVENTIONS: D3D left-handed world, y up; triangle lists wound CLOCKWISE as
+// seen from the front (D3D's default D3DCULL_CCW keeps them); texture
+// coordinates D3D style, v = 0 at the top row. Vertex layout matches
+// D3DFVF_XYZ | D3DFVF_NORMAL | D3DFVF_TEX1. The mirror polygon follows
+// mirror_camera.h (clockwise from the reflecting side, first edge = the
+// virtual camera's left-to-right).
+// DOES NOT: load images (Material::texture names a Scene::textures entry or a
+// file path for the renderer), animate, or read OBJ lights/cameras (there are none).
+#ifndef VCP_MIRROR_SCENE_H
+#define VCP_MIRROR_SCENE_H
+
+#include <d3dx8math.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace vcp {
+
+struct Color3 {
+    float r = 0, g = 0, b = 0;
+};
+
+struct Vertex { // D3DFVF_XYZ | D3DFVF_NORMAL | D3DFVF_TEX1
+    D3DXVECTOR3 position;
+    D3DXVECTOR3 normal;
+    D3DXVECTOR2 uv; // D3D: v = 0 at the top row
+};
+
+struct Material {
+    Color3 ambient{1, 1, 1};  // MTL Ka
+    Color3 diffuse{1, 1, 1};  // MTL Kd
+    Color3 emissive{0, 0, 0}; // MTL Ke
+    std::string texture;      // MTL map_Kd: a Scene::textures name, or a file path ("" = none)
+    bool texture_wraps = true; // D3DTADDRESS_WRAP (the floor tiles repeat)
+};
+
+struct Mesh {
+    std::string name;
+    Material material;
+    std::vector<Vertex> vertices;
+    std::vector<uint32_t> indices; // triangle list, clockwise front faces
+};
+
+struct Texture { // RGBA8, row 0 = top (v = 0)
+    std::string name;
+    uint32_t width = 0, height = 0;
+    std::vector<uint8_t> rgba;
+};
+
+enum class LightType { point, directional };
+struct Light { // maps onto D3DLIGHT8
+    LightType type = LightType::point;
+    D3DXVECTOR3 position{0, 0, 0};
+    D3DXVECTOR3 direction{0, -1, 0};
+    Color3 diffuse{1, 1, 1};
+    Color3 ambient{0, 0, 0};
+    float range = 100;
+    float attenuation0 = 1, attenuation1 = 0, attenuation2 = 0;
+};
+
+struct Scene {
+    std::vector<Mesh> meshes;          // everything but the mirror
+    std::vector<D3DXVECTOR3> mirror;   // the mirror polygon (>= 3 vertices, planar)
+    std::vector<Light> lights;
+    std::vector<Texture> textures;     // procedural textures, looked up by Material::texture
+    Color3 ambient{0.2f, 0.2f, 0.2f};  // D3DRS_AMBIENT
+    // A camera that shows the mirror (the defaults of --eye/--at/--fov).
+    D3DXVECTOR3 eye{0, 1.7f, -3}, at{0, 1.2f, 5};
+    float fov_y_deg = 60;
+};
+
+// The floor tile: a checker of 64x64-texel cells, each with an "F" and a red
+// corner wedge at its top-left, so a mirrored, flipped or rotated reflection of
+// the floor is obvious. v = 0 (row 0) is the top.
+Texture make_floor_tile_texture(uint32_t size = 256);
+
+// The article's room: 10 x 3 x 10 m, floor (tiled, v = 0 toward +z), walls,
+// ceiling, the back wall z = 5 broken by a 3 x 2.5 m hole with the mirror in it
+// (standing on the floor, facing -z), a door on the left wall, a red box, a
+// green column, a blue pyramid and a small emissive yellow marker in front of
+// the mirror, a point light under the ceiling.
+Scene default_scene();
+
+// The mirror as a drawable mesh (fan-triangulated; uv from the polygon's bounding
+// rectangle in its own plane; the renderer replaces uv by projective texturing).
+Mesh mirror_mesh(const Scene &scene);
+
+// OBJ/MTL import. The mirror is the object or group named "mirror" (one planar
+// polygon with >= 3 vertices; a triangulated mirror is accepted when its
+// outline is convex); all other faces are scene geometry. Positions are used
+// as they are, as D3D left-handed world coordinates (no axis flip). Face order
+// is kept: OBJ's counter-clockwise front in a right-handed view is D3D's
+// clockwise front in a left-handed one ((v1-v0)x(v2-v0) toward the viewer in
+// both). OBJ's vt has v = 0 at the bottom, so v becomes 1 - v. Ka, Kd, Ke,
+// map_Kd are honoured (map_Kd resolved against the OBJ's directory). The
+// mirror polygon's start is rotated so that its first edge runs along the
+// virtual camera's left-to-right (world up x normal) as closely as possible. No light
+// in OBJ: one point light is placed above the scene.
+struct SceneLoad {
+    bool ok = false;
+    std::string error; // names the file and the problem when !ok
+    Scene scene;       // empty when !ok (never a partial scene)
+};
+SceneLoad load_obj_scene(const std::string &path);
+
+} // namespace vcp
+
+#endif // VCP_MIRROR_SCENE_H
