@@ -392,6 +392,25 @@ TEST_F(D3dxTexFileFake, ColorKeyChoosesAlphaFormat)
     tex->Release();
 }
 
+// Messages name the function and the cause (CONVENTIONS point 7).
+TEST_F(D3dxTexFileFake, MessagesNameFunctionAndCause)
+{
+    FakeSurface *s = new FakeSurface(dev_, nullptr, 2, 2, D3DFMT_X8R8G8B8, 0, D3DPOOL_SYSTEMMEM, true);
+    ::testing::internal::CaptureStderr();
+    EXPECT_EQ(D3DXSaveSurfaceToFileA((dir_ + "/a.tga").c_str(), D3DXIFF_TGA, s, nullptr, nullptr),
+              D3DERR_INVALIDCALL);
+    IDirect3DTexture8 *tex = nullptr;
+    EXPECT_EQ(D3DXCreateTextureFromFileA(dev_, nullptr, &tex), D3DERR_INVALIDCALL);
+    EXPECT_EQ(D3DXCreateTextureFromFileExA(dev_, "x.png", 0, 0, 0, 0, D3DFMT_D16, D3DPOOL_MANAGED, 0x10, D3DX_DEFAULT,
+                                           0, nullptr, nullptr, &tex),
+              D3DERR_INVALIDCALL);
+    EXPECT_EQ(::testing::internal::GetCapturedStderr(),
+              "d3dx_compat: D3DXSaveSurfaceToFileA: D3DXIFF_TGA is not supported; use D3DXIFF_PNG or D3DXIFF_BMP\n"
+              "d3dx_compat: D3DXCreateTextureFromFileExA: pSrcFile is NULL\n"
+              "d3dx_compat: D3DXCreateTextureFromFileExA: invalid Filter 0x10\n");
+    s->Release();
+}
+
 TEST_F(D3dxTexFileFake, SaveValidatesArguments)
 {
     FakeSurface *depth = new FakeSurface(dev_, nullptr, 2, 2, D3DFMT_D16, 0, D3DPOOL_DEFAULT, true);

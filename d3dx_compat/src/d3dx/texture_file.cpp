@@ -55,6 +55,11 @@ std::string format_name(uint32_t f)
     case D3DFMT_R5G6B5: return "D3DFMT_R5G6B5";
     case D3DFMT_A1R5G5B5: return "D3DFMT_A1R5G5B5";
     case D3DFMT_R8G8B8: return "D3DFMT_R8G8B8";
+    case D3DFMT_X1R5G5B5: return "D3DFMT_X1R5G5B5";
+    case D3DFMT_A4R4G4B4: return "D3DFMT_A4R4G4B4";
+    case D3DFMT_D16: return "D3DFMT_D16";
+    case D3DFMT_D24S8: return "D3DFMT_D24S8";
+    case D3DFMT_D24X8: return "D3DFMT_D24X8";
     default: return "format " + std::to_string(f);
     }
 }
@@ -191,7 +196,7 @@ HRESULT save_surface(const char *fn, LPCSTR file, D3DXIMAGE_FILEFORMAT dest_form
                      const RECT *src_rect)
 {
     if (!file) return fail(fn, D3DERR_INVALIDCALL, "pDestFile is NULL");
-    if (!surface) return fail(fn, D3DERR_INVALIDCALL, "the source surface is NULL");
+    if (!surface) return fail(fn, D3DERR_INVALIDCALL, "pSrcSurface is NULL");
     if (dest_format != D3DXIFF_PNG && dest_format != D3DXIFF_BMP)
         return fail(fn, D3DERR_INVALIDCALL,
                     std::string(file_format_name(dest_format)) + " is not supported; use D3DXIFF_PNG or D3DXIFF_BMP");
@@ -250,7 +255,8 @@ using namespace d3dx_compat;
 HRESULT WINAPI D3DXGetImageInfoFromFileA(LPCSTR pSrcFile, D3DXIMAGE_INFO *pSrcInfo)
 {
     const char *fn = "D3DXGetImageInfoFromFileA";
-    if (!pSrcFile || !pSrcInfo) return fail(fn, D3DERR_INVALIDCALL, "pSrcFile or pSrcInfo is NULL");
+    if (!pSrcFile) return fail(fn, D3DERR_INVALIDCALL, "pSrcFile is NULL");
+    if (!pSrcInfo) return fail(fn, D3DERR_INVALIDCALL, "pSrcInfo is NULL");
     try {
         std::vector<uint8_t> bytes;
         ImageStatus st = read_file_bytes(pSrcFile, &bytes);
@@ -275,8 +281,9 @@ HRESULT WINAPI D3DXCreateTextureFromFileExA(LPDIRECT3DDEVICE8 pDevice, LPCSTR pS
 {
     (void)pPalette;  // no palettized formats: nothing to return
     const char *fn = "D3DXCreateTextureFromFileExA";
-    if (!pDevice || !pSrcFile || !ppTexture)
-        return fail(fn, D3DERR_INVALIDCALL, "pDevice, pSrcFile or ppTexture is NULL");
+    if (!pDevice) return fail(fn, D3DERR_INVALIDCALL, "pDevice is NULL");
+    if (!pSrcFile) return fail(fn, D3DERR_INVALIDCALL, "pSrcFile is NULL");
+    if (!ppTexture) return fail(fn, D3DERR_INVALIDCALL, "ppTexture is NULL");
     ResampleFilter filter, mip_filter;
     // D3DX8: D3DX_DEFAULT is TRIANGLE | DITHER for Filter and BOX | DITHER for MipFilter.
     if (!parse_filter(Filter, D3DX_FILTER_TRIANGLE | D3DX_FILTER_DITHER, &filter))
