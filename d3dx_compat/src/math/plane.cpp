@@ -1,6 +1,9 @@
 // D3DX8 plane functions. Inputs are read into locals first, so pOut may alias
 // any input, except the native PlaneFromPointNormal quirk reproduced below.
 #include "d3dx8math.h"
+#include "math_internal.h"
+
+using namespace d3dx_compat::math_detail;
 
 extern "C" {
 
@@ -25,15 +28,19 @@ D3DXPLANE *WINAPI D3DXPlaneFromPointNormal(D3DXPLANE *pOut, CONST D3DXVECTOR3 *p
 D3DXPLANE *WINAPI D3DXPlaneFromPoints(D3DXPLANE *pOut, CONST D3DXVECTOR3 *pV1, CONST D3DXVECTOR3 *pV2,
                                       CONST D3DXVECTOR3 *pV3)
 {
-    const D3DXVECTOR3 v1 = *pV1;
-    D3DXVECTOR3 e1, e2, n;
-    e1.x = pV2->x - v1.x; e1.y = pV2->y - v1.y; e1.z = pV2->z - v1.z;
-    e2.x = pV3->x - v1.x; e2.y = pV3->y - v1.y; e2.z = pV3->z - v1.z;
-    D3DXVec3Cross(&n, &e1, &e2);
-    D3DXVec3Normalize(&n, &n);  // collinear points: zero normal, zero plane
-    D3DXPLANE r;
-    D3DXPlaneFromPointNormal(&r, &v1, &n);
-    *pOut = r;
+    // n = normalize((v2 - v1) x (v3 - v1)), then PlaneFromPointNormal(v1, n); all
+    // inputs are read before pOut is written, so pOut may overlap any of them.
+    const float x1 = pV1->x, y1 = pV1->y, z1 = pV1->z;
+    const float e1x = pV2->x - x1, e1y = pV2->y - y1, e1z = pV2->z - z1;
+    const float e2x = pV3->x - x1, e2y = pV3->y - y1, e2z = pV3->z - z1;
+    float nx, ny, nz;
+    cross3(e1x, e1y, e1z, e2x, e2y, e2z, nx, ny, nz);
+    normalize3(nx, ny, nz);  // collinear points: zero normal, zero plane
+    const float d = -(x1 * nx + y1 * ny + z1 * nz);
+    pOut->a = nx;
+    pOut->b = ny;
+    pOut->c = nz;
+    pOut->d = d;
     return pOut;
 }
 

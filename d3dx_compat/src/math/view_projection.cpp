@@ -1,8 +1,11 @@
 // D3DX8 view and projection matrices. No argument validation, as native:
 // zn > zf is legal (reversed depth), zn == zf or l == r produce inf/NaN.
 #include "d3dx8math.h"
+#include "math_internal.h"
 
 namespace {
+
+using namespace d3dx_compat::math_detail;
 
 // All-zero matrix; the projections then set their non-zero elements, so every
 // structural zero is an exact +0.0f.
@@ -13,18 +16,44 @@ D3DXMATRIX *zero(D3DXMATRIX *m)
     return m;
 }
 
-FLOAT dot3(const D3DXVECTOR3 &a, const D3DXVECTOR3 &b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-
-// z = normalize(at - eye); x = up x z; y = z x x; then x and y normalized (native order).
-void look_at_basis(CONST D3DXVECTOR3 *pEye, CONST D3DXVECTOR3 *pAt, CONST D3DXVECTOR3 *pUp, D3DXVECTOR3 *x,
-                   D3DXVECTOR3 *y, D3DXVECTOR3 *z)
+// z = normalize(at - eye); x = up x z; y = z x x; then x and y normalized (native
+// order). rh negates columns 0 and 2 and the matching row-3 terms.
+void look_at(D3DXMATRIX *pOut, CONST D3DXVECTOR3 *pEye, CONST D3DXVECTOR3 *pAt, CONST D3DXVECTOR3 *pUp, bool rh)
 {
-    D3DXVec3Subtract(z, pAt, pEye);
-    D3DXVec3Normalize(z, z);
-    D3DXVec3Cross(x, pUp, z);
-    D3DXVec3Cross(y, z, x);
-    D3DXVec3Normalize(x, x);
-    D3DXVec3Normalize(y, y);
+    const float ex = pEye->x, ey = pEye->y, ez = pEye->z;
+    float zx = pAt->x - ex, zy = pAt->y - ey, zz = pAt->z - ez;
+    normalize3(zx, zy, zz);
+    float xx, xy, xz, yx, yy, yz;
+    cross3(pUp->x, pUp->y, pUp->z, zx, zy, zz, xx, xy, xz);
+    cross3(zx, zy, zz, xx, xy, xz, yx, yy, yz);
+    // normalize(x) and normalize(y) are independent: divide all six components in
+    // one pass over 8 lanes, which the compiler turns into two packed divisions.
+    // Each lane is the same IEEE division as normalize3, so results are unchanged.
+    const float lx = sqrtf(xx * xx + xy * xy + xz * xz);
+    const float ly = sqrtf(yx * yx + yy * yy + yz * yz);
+    const float num[8] = {xx, xy, xz, yx, yy, yz, 0.0f, 0.0f};
+    const float den[8] = {lx, lx, lx, ly, ly, ly, 1.0f, 1.0f};
+    float q[8];
+    for (int k = 0; k < 8; ++k) q[k] = num[k] / den[k];
+    if (lx == 0.0f) q[0] = q[1] = q[2] = 0.0f;  // D3DX8: normalize(0) = 0
+    if (ly == 0.0f) q[3] = q[4] = q[5] = 0.0f;
+    xx = q[0]; xy = q[1]; xz = q[2];
+    yx = q[3]; yy = q[4]; yz = q[5];
+    const float xe = xx * ex + xy * ey + xz * ez;
+    const float ye = yx * ex + yy * ey + yz * ez;
+    const float ze = zx * ex + zy * ey + zz * ez;
+    FLOAT(&m)[4][4] = pOut->m;
+    if (rh) {
+        m[0][0] = -xx; m[0][1] = yx; m[0][2] = -zx; m[0][3] = 0.0f;
+        m[1][0] = -xy; m[1][1] = yy; m[1][2] = -zy; m[1][3] = 0.0f;
+        m[2][0] = -xz; m[2][1] = yz; m[2][2] = -zz; m[2][3] = 0.0f;
+        m[3][0] = xe;  m[3][1] = -ye; m[3][2] = ze;  m[3][3] = 1.0f;
+    } else {
+        m[0][0] = xx;  m[0][1] = yx; m[0][2] = zx;  m[0][3] = 0.0f;
+        m[1][0] = xy;  m[1][1] = yy; m[1][2] = zy;  m[1][3] = 0.0f;
+        m[2][0] = xz;  m[2][1] = yz; m[2][2] = zz;  m[2][3] = 0.0f;
+        m[3][0] = -xe; m[3][1] = -ye; m[3][2] = -ze; m[3][3] = 1.0f;
+    }
 }
 
 }  // namespace
@@ -34,35 +63,14 @@ extern "C" {
 D3DXMATRIX *WINAPI D3DXMatrixLookAtLH(D3DXMATRIX *pOut, CONST D3DXVECTOR3 *pEye, CONST D3DXVECTOR3 *pAt,
                                       CONST D3DXVECTOR3 *pUp)
 {
-    D3DXVECTOR3 x, y, z;
-    const D3DXVECTOR3 eye = *pEye;
-    look_at_basis(pEye, pAt, pUp, &x, &y, &z);
-    zero(pOut);
-    pOut->m[0][0] = x.x; pOut->m[1][0] = x.y; pOut->m[2][0] = x.z;
-    pOut->m[0][1] = y.x; pOut->m[1][1] = y.y; pOut->m[2][1] = y.z;
-    pOut->m[0][2] = z.x; pOut->m[1][2] = z.y; pOut->m[2][2] = z.z;
-    pOut->m[3][0] = -dot3(x, eye);
-    pOut->m[3][1] = -dot3(y, eye);
-    pOut->m[3][2] = -dot3(z, eye);
-    pOut->m[3][3] = 1.0f;
+    look_at(pOut, pEye, pAt, pUp, false);
     return pOut;
 }
 
 D3DXMATRIX *WINAPI D3DXMatrixLookAtRH(D3DXMATRIX *pOut, CONST D3DXVECTOR3 *pEye, CONST D3DXVECTOR3 *pAt,
                                       CONST D3DXVECTOR3 *pUp)
 {
-    D3DXVECTOR3 x, y, z;
-    const D3DXVECTOR3 eye = *pEye;
-    look_at_basis(pEye, pAt, pUp, &x, &y, &z);
-    zero(pOut);
-    // Same basis as LH with columns 0 and 2 negated.
-    pOut->m[0][0] = -x.x; pOut->m[1][0] = -x.y; pOut->m[2][0] = -x.z;
-    pOut->m[0][1] = y.x;  pOut->m[1][1] = y.y;  pOut->m[2][1] = y.z;
-    pOut->m[0][2] = -z.x; pOut->m[1][2] = -z.y; pOut->m[2][2] = -z.z;
-    pOut->m[3][0] = dot3(x, eye);
-    pOut->m[3][1] = -dot3(y, eye);
-    pOut->m[3][2] = dot3(z, eye);
-    pOut->m[3][3] = 1.0f;
+    look_at(pOut, pEye, pAt, pUp, true);
     return pOut;
 }
 

@@ -1,0 +1,26 @@
+# bench/: math accuracy tool (a ctest check) and Google Benchmark comparisons with GLM.
+find_package(glm CONFIG QUIET)
+
+add_executable(math_accuracy math_accuracy.cpp)
+target_link_libraries(math_accuracy PRIVATE d3dx_compat::math)
+d3dx_compat_project_options(math_accuracy)
+if(TARGET glm::glm)
+  target_link_libraries(math_accuracy PRIVATE glm::glm)
+  target_compile_definitions(math_accuracy PRIVATE D3DX_COMPAT_HAVE_GLM=1)
+endif()
+
+if(D3DX_COMPAT_BUILD_TESTS)
+  add_test(NAME math.accuracy_within_budget
+           COMMAND math_accuracy --check --inputs 20000 --out ${CMAKE_CURRENT_BINARY_DIR}/math-accuracy-check.md)
+  set_tests_properties(math.accuracy_within_budget PROPERTIES LABELS math)
+endif()
+
+# Google Benchmark (Debian: libbenchmark-dev) and GLM (libglm-dev, ships glmConfig.cmake).
+find_package(benchmark REQUIRED)
+if(TARGET glm::glm)
+  add_executable(math_bench math_bench.cpp)
+  target_link_libraries(math_bench PRIVATE d3dx_compat::math glm::glm benchmark::benchmark)
+  d3dx_compat_project_options(math_bench)
+else()
+  message(WARNING "d3dx_compat: GLM not found (libglm-dev); math_bench, which compares against it, is skipped")
+endif()
