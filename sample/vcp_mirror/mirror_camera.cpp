@@ -336,9 +336,9 @@ template <class T> M4<T> s10_view(V3<T> vcp, V3<T> eye, V3<T> up) { return look_
 
 template <class T>
 MirrorStatus run_steps(const std::vector<V3<T>> &mirror, V3<T> eye, V3<T> world_up, T far_plane, Rotation rotation,
-                       Plane<T> *plane_out, Steps<T> *s, std::string *message)
+                       const Plane<T> *given_plane, Plane<T> *plane_out, Steps<T> *s, std::string *message)
 {
-    Plane<T> plane = plane_of(mirror);
+    Plane<T> plane = given_plane ? *given_plane : plane_of(mirror);
     *plane_out = plane;
     if (!plane.valid) {
         *message = "compute_mirror_camera(): the mirror polygon has zero area in this precision";
@@ -645,16 +645,31 @@ MirrorCamera compute_mirror_camera(const MirrorSetupInput &input)
         Plane<double> plane;
         Steps<double> s{};
         status = run_steps<double>(m, v3<double>(rel(input.eye)), v3<double>(input.world_up), input.far_plane,
-                                   input.rotation, &plane, &s, &out.message);
+                                   input.rotation, nullptr, &plane, &s, &out.message);
         fill(&out, status, plane, s);
         out.near_plane = float(s.distance);
     } else {
         std::vector<V3<float>> m;
         for (const D3DXVECTOR3 &p : out.mirror) m.push_back(fv(p));
+        // camera-relative: the plane comes from the unrounded relative vertices
+        // (double), as an application keeps it with the mirror; rounding the far
+        // mirror's vertices first would tilt its normal by ulp/size and move the
+        // VCP by 2d times that.
+        Plane<float> given{};
+        if (input.precision == Precision::camera_relative) {
+            std::vector<V3<double>> md;
+            for (const Vec3d &p : input.mirror) md.push_back(v3<double>(rel(p)));
+            Plane<double> pd = plane_of(md);
+            given = Plane<float>{pd.valid,
+                                 {float(pd.normal.x), float(pd.normal.y), float(pd.normal.z)},
+                                 {float(pd.plane.a), float(pd.plane.b), float(pd.plane.c), float(pd.plane.d)},
+                                 float(pd.size)};
+        }
         Plane<float> plane;
         Steps<float> s{};
         status = run_steps<float>(m, v3<float>(rel(input.eye)), v3<float>(input.world_up), float(input.far_plane),
-                                  input.rotation, &plane, &s, &out.message);
+                                  input.rotation, input.precision == Precision::camera_relative ? &given : nullptr,
+                                  &plane, &s, &out.message);
         fill(&out, status, plane, s);
         out.near_plane = s.distance;
     }

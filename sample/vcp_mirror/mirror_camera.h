@@ -51,7 +51,8 @@ enum class Rotation {
 enum class Precision {
     float32,         // D3DX float calls, as the article
     float64,         // the same steps in double, results rounded to float at the end
-    camera_relative, // the camera position subtracted (in double) from everything, then the float32 steps
+    camera_relative, // the camera position subtracted (in double) from everything and the mirror
+                     // plane taken in double, then the float32 steps
 };
 
 enum class MirrorStatus {

@@ -102,7 +102,7 @@ MirrorSetupInput make_scenario(const ScenarioParams &p, Rotation rotation, Preci
     return in;
 }
 
-ExactMirror exact_mirror(const MirrorSetupInput &input)
+ExactMirror exact_mirror(const MirrorSetupInput &input, int fallback)
 {
     ExactMirror e;
     const std::vector<Vec3d> &m = input.mirror;
@@ -126,7 +126,7 @@ ExactMirror exact_mirror(const MirrorSetupInput &input)
     if (!(e.distance > 0)) return e;
     X3 vcp = eye - (2 * e.distance) * n;
     X3 up = unitl(x3(input.world_up));
-    if (lenl(crossl(up, n)) < L(kUpParallelSine)) {
+    if (fallback == 1 || (fallback < 0 && lenl(crossl(up, n)) < L(kUpParallelSine))) {
         X3 edge = v[1] - v[0];
         up = unitl(crossl(n, unitl(edge)));
     }
@@ -163,7 +163,7 @@ SetupError measure_setup(const MirrorSetupInput &input, UINT width, UINT height)
                  std::isfinite(cam.distance.distance) && std::isfinite(cam.vcp_world.x) &&
                  std::isfinite(cam.vcp_world.y) && std::isfinite(cam.vcp_world.z);
     for (const D3DXVECTOR3 &p : cam.camera_space_mirror) err.finite = err.finite && finite_v(p);
-    ExactMirror e = exact_mirror(input);
+    ExactMirror e = exact_mirror(input, cam.status == MirrorStatus::ok ? int(cam.up.fallback) : -1);
     if (cam.status != MirrorStatus::ok || !e.valid) {
         const double inf = std::numeric_limits<double>::infinity();
         err.vcp_error = err.corner_px = err.reflection_px = (cam.status == MirrorStatus::ok) != e.valid ? inf : 0;
@@ -265,10 +265,12 @@ double z_fight_rate(DepthFormat format, double near_plane, double far_plane, dou
         default: return double(d);
         }
     };
+    // Surfaces between near and far only.
+    depth_range = std::min(depth_range, far_plane - near_plane - separation);
+    if (!(depth_range > 0) || samples <= 0) return 0;
     int fights = 0;
     for (int i = 0; i < samples; ++i) {
         double z = near_plane + depth_range * (i + 0.5) / samples;
-        if (z + separation > far_plane) continue;
         double a = window_depth(z), b = window_depth(z + separation);
         bool nearer_wins = reversed ? a > b : a < b;
         if (!nearer_wins) ++fights;

@@ -26,7 +26,7 @@ std::vector<Vec3d> make_rect_mirror(const Vec3d &center, const Vec3d &normal, do
 struct ScenarioParams {
     double size = 1;             // side of the square mirror
     double distance = 3;         // camera distance to the mirror centre, in mirror sizes
-    double angle_deg = 30;       // camera direction from the mirror normal
+    double angle_deg = 27.3;     // camera direction from the mirror normal (not a round angle: no lucky exact floats)
     double offset = 0;           // whole scene translated by (offset, offset, offset)
     double far_over_near = 1e3;  // far = near * this
     Vec3d normal{-0.33682408883346515, 0.17364817766693033, -0.9254165783983234}; // yaw -20 deg, pitch 10 deg off -z
@@ -45,7 +45,10 @@ struct ExactMirror {
     long double min_x, max_x, min_y, max_y;
     long double size;
 };
-ExactMirror exact_mirror(const MirrorSetupInput &input);
+// fallback: -1 decides by the rule above; 0 / 1 forces world up / the mirror's up
+// (measure_setup follows the setup's own decision: near the threshold either
+// choice is a valid frame, and the metrics compare like with like).
+ExactMirror exact_mirror(const MirrorSetupInput &input, int fallback = -1);
 
 struct SetupError {
     MirrorStatus status = MirrorStatus::ok;

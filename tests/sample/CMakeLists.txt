@@ -7,3 +7,13 @@ d3dx_compat_add_gtest(vcp_mirror_core_test
   LABELS sample
   SOURCES test_mirror_camera.cpp test_scene.cpp test_stability.cpp
   LIBS vcp_mirror_core)
+
+# The study itself: bounds hold (--check), bad arguments -> usage + exit 2,
+# --out writes atomically (no temp file left behind).
+add_test(NAME stability_study_check COMMAND stability_study --check)
+add_test(NAME stability_study_bad_args
+         COMMAND sh -c "\"$1\" --bogus; test $? -eq 2" sh $<TARGET_FILE:stability_study>)
+add_test(NAME stability_study_writes
+         COMMAND sh -c "d=$(mktemp -d) && \"$1\" --out \"$d/s.md\" && grep -q '^# Numerical stability' \"$d/s.md\" && test ! -e \"$d/s.md.tmp\"; r=$?; rm -rf \"$d\"; exit $r"
+                 sh $<TARGET_FILE:stability_study>)
+set_tests_properties(stability_study_check stability_study_bad_args stability_study_writes PROPERTIES LABELS sample)
