@@ -1,0 +1,237 @@
+// Implements IDirect3DDevice8: an offscreen device over one headless GL 4.5
+// core context. The back buffer and auto depth-stencil live in FBO
+// attachments; Present counts frames (and copies to a front buffer for
+// GetFrontBuffer).
+//
+// Layout for the fixed-function work (issue 4): D3D state is stored verbatim
+// in DeviceState and marked in dirty_; GL is touched at draw time by
+// prepare_draw() (framebuffer + viewport today; add render states,
+// transforms, texture stages there). Methods outside the subset are in
+// device8_unsupported.cpp and go through report_unsupported().
+#pragma once
+
+#include <GL/glcorearb.h>
+
+#include <cstdint>
+#include <map>
+#include <memory>
+
+#include "backend/gl_backend.h"
+#include "device/com_object.h"
+
+namespace d3dx_compat {
+
+class Direct3D8;
+class Surface8;
+class Texture8;
+
+// Bits of GL state that D3D-level code changed behind the draw path's back, or
+// D3D state waiting to be sent to GL.
+enum DirtyBits : uint32_t {
+    dirty_framebuffer = 1u << 0,
+    dirty_viewport = 1u << 1,
+    dirty_scissor_and_masks = 1u << 2, // Clear enabled scissor and forced write masks
+    dirty_all = 0xffffffffu,
+};
+
+class Device8 final : public ComObject<IDirect3DDevice8> {
+public:
+    static HRESULT create(Direct3D8 *d3d, UINT adapter, D3DDEVTYPE type, HWND focus, DWORD flags,
+                          D3DPRESENT_PARAMETERS *pp, IDirect3DDevice8 **out);
+
+    // --- IDirect3DDevice8, SDK order ---
+    HRESULT STDMETHODCALLTYPE TestCooperativeLevel() override;
+    UINT STDMETHODCALLTYPE GetAvailableTextureMem() override;
+    HRESULT STDMETHODCALLTYPE ResourceManagerDiscardBytes(DWORD Bytes) override;
+    HRESULT STDMETHODCALLTYPE GetDirect3D(IDirect3D8 **ppD3D8) override;
+    HRESULT STDMETHODCALLTYPE GetDeviceCaps(D3DCAPS8 *pCaps) override;
+    HRESULT STDMETHODCALLTYPE GetDisplayMode(D3DDISPLAYMODE *pMode) override;
+    HRESULT STDMETHODCALLTYPE GetCreationParameters(D3DDEVICE_CREATION_PARAMETERS *pParameters) override;
+    HRESULT STDMETHODCALLTYPE SetCursorProperties(UINT XHotSpot, UINT YHotSpot,
+                                                  IDirect3DSurface8 *pCursorBitmap) override;
+    void STDMETHODCALLTYPE SetCursorPosition(int X, int Y, DWORD Flags) override;
+    BOOL STDMETHODCALLTYPE ShowCursor(BOOL bShow) override;
+    HRESULT STDMETHODCALLTYPE CreateAdditionalSwapChain(D3DPRESENT_PARAMETERS *pPresentationParameters,
+                                                        IDirect3DSwapChain8 **pSwapChain) override;
+    HRESULT STDMETHODCALLTYPE Reset(D3DPRESENT_PARAMETERS *pPresentationParameters) override;
+    HRESULT STDMETHODCALLTYPE Present(CONST RECT *pSourceRect, CONST RECT *pDestRect, HWND hDestWindowOverride,
+                                      CONST RGNDATA *pDirtyRegion) override;
+    HRESULT STDMETHODCALLTYPE GetBackBuffer(UINT BackBuffer, D3DBACKBUFFER_TYPE Type,
+                                            IDirect3DSurface8 **ppBackBuffer) override;
+    HRESULT STDMETHODCALLTYPE GetRasterStatus(D3DRASTER_STATUS *pRasterStatus) override;
+    void STDMETHODCALLTYPE SetGammaRamp(DWORD Flags, CONST D3DGAMMARAMP *pRamp) override;
+    void STDMETHODCALLTYPE GetGammaRamp(D3DGAMMARAMP *pRamp) override;
+    HRESULT STDMETHODCALLTYPE CreateTexture(UINT Width, UINT Height, UINT Levels, DWORD Usage, D3DFORMAT Format,
+                                            D3DPOOL Pool, IDirect3DTexture8 **ppTexture) override;
+    HRESULT STDMETHODCALLTYPE CreateVolumeTexture(UINT Width, UINT Height, UINT Depth, UINT Levels, DWORD Usage,
+                                                  D3DFORMAT Format, D3DPOOL Pool,
+                                                  IDirect3DVolumeTexture8 **ppVolumeTexture) override;
+    HRESULT STDMETHODCALLTYPE CreateCubeTexture(UINT EdgeLength, UINT Levels, DWORD Usage, D3DFORMAT Format,
+                                                D3DPOOL Pool, IDirect3DCubeTexture8 **ppCubeTexture) override;
+    HRESULT STDMETHODCALLTYPE CreateVertexBuffer(UINT Length, DWORD Usage, DWORD FVF, D3DPOOL Pool,
+                                                 IDirect3DVertexBuffer8 **ppVertexBuffer) override;
+    HRESULT STDMETHODCALLTYPE CreateIndexBuffer(UINT Length, DWORD Usage, D3DFORMAT Format, D3DPOOL Pool,
+                                                IDirect3DIndexBuffer8 **ppIndexBuffer) override;
+    HRESULT STDMETHODCALLTYPE CreateRenderTarget(UINT Width, UINT Height, D3DFORMAT Format,
+                                                 D3DMULTISAMPLE_TYPE MultiSample, BOOL Lockable,
+                                                 IDirect3DSurface8 **ppSurface) override;
+    HRESULT STDMETHODCALLTYPE CreateDepthStencilSurface(UINT Width, UINT Height, D3DFORMAT Format,
+                                                        D3DMULTISAMPLE_TYPE MultiSample,
+                                                        IDirect3DSurface8 **ppSurface) override;
+    HRESULT STDMETHODCALLTYPE CreateImageSurface(UINT Width, UINT Height, D3DFORMAT Format,
+                                                 IDirect3DSurface8 **ppSurface) override;
+    HRESULT STDMETHODCALLTYPE CopyRects(IDirect3DSurface8 *pSourceSurface, CONST RECT *pSourceRectsArray, UINT cRects,
+                                        IDirect3DSurface8 *pDestinationSurface,
+                                        CONST POINT *pDestPointsArray) override;
+    HRESULT STDMETHODCALLTYPE UpdateTexture(IDirect3DBaseTexture8 *pSourceTexture,
+                                            IDirect3DBaseTexture8 *pDestinationTexture) override;
+    HRESULT STDMETHODCALLTYPE GetFrontBuffer(IDirect3DSurface8 *pDestSurface) override;
+    HRESULT STDMETHODCALLTYPE SetRenderTarget(IDirect3DSurface8 *pRenderTarget,
+                                              IDirect3DSurface8 *pNewZStencil) override;
+    HRESULT STDMETHODCALLTYPE GetRenderTarget(IDirect3DSurface8 **ppRenderTarget) override;
+    HRESULT STDMETHODCALLTYPE GetDepthStencilSurface(IDirect3DSurface8 **ppZStencilSurface) override;
+    HRESULT STDMETHODCALLTYPE BeginScene() override;
+    HRESULT STDMETHODCALLTYPE EndScene() override;
+    HRESULT STDMETHODCALLTYPE Clear(DWORD Count, CONST D3DRECT *pRects, DWORD Flags, D3DCOLOR Color, float Z,
+                                    DWORD Stencil) override;
+    HRESULT STDMETHODCALLTYPE SetTransform(D3DTRANSFORMSTATETYPE State, CONST D3DMATRIX *pMatrix) override;
+    HRESULT STDMETHODCALLTYPE GetTransform(D3DTRANSFORMSTATETYPE State, D3DMATRIX *pMatrix) override;
+    HRESULT STDMETHODCALLTYPE MultiplyTransform(D3DTRANSFORMSTATETYPE State, CONST D3DMATRIX *pMatrix) override;
+    HRESULT STDMETHODCALLTYPE SetViewport(CONST D3DVIEWPORT8 *pViewport) override;
+    HRESULT STDMETHODCALLTYPE GetViewport(D3DVIEWPORT8 *pViewport) override;
+    HRESULT STDMETHODCALLTYPE SetMaterial(CONST D3DMATERIAL8 *pMaterial) override;
+    HRESULT STDMETHODCALLTYPE GetMaterial(D3DMATERIAL8 *pMaterial) override;
+    HRESULT STDMETHODCALLTYPE SetLight(DWORD Index, CONST D3DLIGHT8 *pLight) override;
+    HRESULT STDMETHODCALLTYPE GetLight(DWORD Index, D3DLIGHT8 *pLight) override;
+    HRESULT STDMETHODCALLTYPE LightEnable(DWORD Index, BOOL Enable) override;
+    HRESULT STDMETHODCALLTYPE GetLightEnable(DWORD Index, BOOL *pEnable) override;
+    HRESULT STDMETHODCALLTYPE SetClipPlane(DWORD Index, CONST float *pPlane) override;
+    HRESULT STDMETHODCALLTYPE GetClipPlane(DWORD Index, float *pPlane) override;
+    HRESULT STDMETHODCALLTYPE SetRenderState(D3DRENDERSTATETYPE State, DWORD Value) override;
+    HRESULT STDMETHODCALLTYPE GetRenderState(D3DRENDERSTATETYPE State, DWORD *pValue) override;
+    HRESULT STDMETHODCALLTYPE BeginStateBlock() override;
+    HRESULT STDMETHODCALLTYPE EndStateBlock(DWORD *pToken) override;
+    HRESULT STDMETHODCALLTYPE ApplyStateBlock(DWORD Token) override;
+    HRESULT STDMETHODCALLTYPE CaptureStateBlock(DWORD Token) override;
+    HRESULT STDMETHODCALLTYPE DeleteStateBlock(DWORD Token) override;
+    HRESULT STDMETHODCALLTYPE CreateStateBlock(D3DSTATEBLOCKTYPE Type, DWORD *pToken) override;
+    HRESULT STDMETHODCALLTYPE SetClipStatus(CONST D3DCLIPSTATUS8 *pClipStatus) override;
+    HRESULT STDMETHODCALLTYPE GetClipStatus(D3DCLIPSTATUS8 *pClipStatus) override;
+    HRESULT STDMETHODCALLTYPE GetTexture(DWORD Stage, IDirect3DBaseTexture8 **ppTexture) override;
+    HRESULT STDMETHODCALLTYPE SetTexture(DWORD Stage, IDirect3DBaseTexture8 *pTexture) override;
+    HRESULT STDMETHODCALLTYPE GetTextureStageState(DWORD Stage, D3DTEXTURESTAGESTATETYPE Type,
+                                                   DWORD *pValue) override;
+    HRESULT STDMETHODCALLTYPE SetTextureStageState(DWORD Stage, D3DTEXTURESTAGESTATETYPE Type, DWORD Value) override;
+    HRESULT STDMETHODCALLTYPE ValidateDevice(DWORD *pNumPasses) override;
+    HRESULT STDMETHODCALLTYPE GetInfo(DWORD DevInfoID, void *pDevInfoStruct, DWORD DevInfoStructSize) override;
+    HRESULT STDMETHODCALLTYPE SetPaletteEntries(UINT PaletteNumber, CONST PALETTEENTRY *pEntries) override;
+    HRESULT STDMETHODCALLTYPE GetPaletteEntries(UINT PaletteNumber, PALETTEENTRY *pEntries) override;
+    HRESULT STDMETHODCALLTYPE SetCurrentTexturePalette(UINT PaletteNumber) override;
+    HRESULT STDMETHODCALLTYPE GetCurrentTexturePalette(UINT *PaletteNumber) override;
+    HRESULT STDMETHODCALLTYPE DrawPrimitive(D3DPRIMITIVETYPE PrimitiveType, UINT StartVertex,
+                                            UINT PrimitiveCount) override;
+    HRESULT STDMETHODCALLTYPE DrawIndexedPrimitive(D3DPRIMITIVETYPE PrimitiveType, UINT minIndex, UINT NumVertices,
+                                                   UINT startIndex, UINT primCount) override;
+    HRESULT STDMETHODCALLTYPE DrawPrimitiveUP(D3DPRIMITIVETYPE PrimitiveType, UINT PrimitiveCount,
+                                              CONST void *pVertexStreamZeroData, UINT VertexStreamZeroStride) override;
+    HRESULT STDMETHODCALLTYPE DrawIndexedPrimitiveUP(D3DPRIMITIVETYPE PrimitiveType, UINT MinVertexIndex,
+                                                     UINT NumVertexIndices, UINT PrimitiveCount,
+                                                     CONST void *pIndexData, D3DFORMAT IndexDataFormat,
+                                                     CONST void *pVertexStreamZeroData,
+                                                     UINT VertexStreamZeroStride) override;
+    HRESULT STDMETHODCALLTYPE ProcessVertices(UINT SrcStartIndex, UINT DestIndex, UINT VertexCount,
+                                              IDirect3DVertexBuffer8 *pDestBuffer, DWORD Flags) override;
+    HRESULT STDMETHODCALLTYPE CreateVertexShader(CONST DWORD *pDeclaration, CONST DWORD *pFunction, DWORD *pHandle,
+                                                 DWORD Usage) override;
+    HRESULT STDMETHODCALLTYPE SetVertexShader(DWORD Handle) override;
+    HRESULT STDMETHODCALLTYPE GetVertexShader(DWORD *pHandle) override;
+    HRESULT STDMETHODCALLTYPE DeleteVertexShader(DWORD Handle) override;
+    HRESULT STDMETHODCALLTYPE SetVertexShaderConstant(DWORD Register, CONST void *pConstantData,
+                                                      DWORD ConstantCount) override;
+    HRESULT STDMETHODCALLTYPE GetVertexShaderConstant(DWORD Register, void *pConstantData,
+                                                      DWORD ConstantCount) override;
+    HRESULT STDMETHODCALLTYPE GetVertexShaderDeclaration(DWORD Handle, void *pData, DWORD *pSizeOfData) override;
+    HRESULT STDMETHODCALLTYPE GetVertexShaderFunction(DWORD Handle, void *pData, DWORD *pSizeOfData) override;
+    HRESULT STDMETHODCALLTYPE SetStreamSource(UINT StreamNumber, IDirect3DVertexBuffer8 *pStreamData,
+                                              UINT Stride) override;
+    HRESULT STDMETHODCALLTYPE GetStreamSource(UINT StreamNumber, IDirect3DVertexBuffer8 **ppStreamData,
+                                              UINT *pStride) override;
+    HRESULT STDMETHODCALLTYPE SetIndices(IDirect3DIndexBuffer8 *pIndexData, UINT BaseVertexIndex) override;
+    HRESULT STDMETHODCALLTYPE GetIndices(IDirect3DIndexBuffer8 **ppIndexData, UINT *pBaseVertexIndex) override;
+    HRESULT STDMETHODCALLTYPE CreatePixelShader(CONST DWORD *pFunction, DWORD *pHandle) override;
+    HRESULT STDMETHODCALLTYPE SetPixelShader(DWORD Handle) override;
+    HRESULT STDMETHODCALLTYPE GetPixelShader(DWORD *pHandle) override;
+    HRESULT STDMETHODCALLTYPE DeletePixelShader(DWORD Handle) override;
+    HRESULT STDMETHODCALLTYPE SetPixelShaderConstant(DWORD Register, CONST void *pConstantData,
+                                                     DWORD ConstantCount) override;
+    HRESULT STDMETHODCALLTYPE GetPixelShaderConstant(DWORD Register, void *pConstantData,
+                                                     DWORD ConstantCount) override;
+    HRESULT STDMETHODCALLTYPE GetPixelShaderFunction(DWORD Handle, void *pData, DWORD *pSizeOfData) override;
+    HRESULT STDMETHODCALLTYPE DrawRectPatch(UINT Handle, CONST float *pNumSegs,
+                                            CONST D3DRECTPATCH_INFO *pRectPatchInfo) override;
+    HRESULT STDMETHODCALLTYPE DrawTriPatch(UINT Handle, CONST float *pNumSegs,
+                                           CONST D3DTRIPATCH_INFO *pTriPatchInfo) override;
+    HRESULT STDMETHODCALLTYPE DeletePatch(UINT Handle) override;
+
+    // --- internal API ---
+    GlBackend &backend() { return *backend_; }
+    const GlFunctions &gl() const { return backend_->gl(); }
+    bool make_current() { return backend_->make_current(); }
+
+    // Binds the current FBO with the current render target / depth-stencil
+    // attached and sends the viewport: everything a Clear or Draw* needs.
+    // Issue 4 adds its render-state / transform / stage flush after this.
+    void prepare_draw();
+    void mark_dirty(uint32_t bits) { dirty_ |= bits; }
+
+    Surface8 *render_target() const { return state_.render_target; }
+    Surface8 *depth_stencil() const { return state_.depth_stencil; }
+    const D3DVIEWPORT8 &viewport() const { return state_.viewport; }
+    bool in_scene() const { return in_scene_; }
+    UINT present_count() const { return present_count_; }
+
+    // ID3DXRenderToSurface renders through its own FBO: it selects it here and
+    // puts the previous one back at EndScene (attachments follow the D3D state).
+    GLuint framebuffer_object() const { return current_fbo_; }
+    void set_framebuffer_object(GLuint fbo);
+    // Forget the attachment cache of an FBO that is being deleted.
+    void forget_framebuffer_object(GLuint fbo);
+
+protected:
+    bool implements(REFIID riid) const override { return riid == IID_IDirect3DDevice8; }
+
+private:
+    Device8() = default;
+    ~Device8() override;
+    HRESULT initialise(Direct3D8 *d3d, UINT adapter, D3DDEVTYPE type, HWND focus, DWORD flags,
+                       const D3DPRESENT_PARAMETERS &pp, std::unique_ptr<GlBackend> backend);
+    void bind_surfaces(Surface8 *render_target, Surface8 *depth_stencil);
+    void full_viewport();
+
+    struct DeviceState {
+        Surface8 *render_target = nullptr; // internal (binding) references
+        Surface8 *depth_stencil = nullptr;
+        D3DVIEWPORT8 viewport = {};
+    };
+    struct Attachments {
+        uint64_t color = 0, depth = 0; // Surface8 serials
+    };
+
+    std::unique_ptr<GlBackend> backend_;
+    Direct3D8 *d3d_ = nullptr;
+    D3DDEVICE_CREATION_PARAMETERS creation_ = {};
+    D3DPRESENT_PARAMETERS present_parameters_ = {};
+    Surface8 *back_buffer_ = nullptr; // implicit, owned
+    Surface8 *auto_depth_stencil_ = nullptr;
+    GLuint front_buffer_ = 0; // GL texture written by Present
+    DeviceState state_;
+    uint32_t dirty_ = dirty_all;
+    bool in_scene_ = false;
+    UINT present_count_ = 0;
+    GLuint default_fbo_ = 0;
+    GLuint current_fbo_ = 0;
+    GLuint bound_fbo_ = 0;
+    std::map<GLuint, Attachments> attachments_;
+};
+
+} // namespace d3dx_compat
