@@ -134,6 +134,9 @@ TEST(MirrorCamera, CornersLandOnTheFrustumEdgesForAnyPolygon)
 {
     vcp::ScenarioParams p;
     expect_fitted(vcp::compute_mirror_camera(vcp::make_scenario(p, vcp::Rotation::basis, vcp::Precision::float32)));
+    // The article's rotation on a tilted (pitched 10 deg) mirror: needs RotationY * RotationX.
+    expect_fitted(vcp::compute_mirror_camera(vcp::make_scenario(p, vcp::Rotation::article, vcp::Precision::float32)),
+                  1e-4f);
     // Rolled rectangle: rotate the wall mirror 30 deg about its normal.
     std::vector<Vec3d> rolled;
     const double a = 0.5235987755982988;
@@ -174,7 +177,9 @@ TEST(MirrorCamera, ReflectedPointMatchesTheTextureLookupAtTheMirror)
 }
 
 // Step 10 uses WORLD up: the virtual camera's x axis is horizontal even for a
-// tilted mirror. Mutation caught: the camera's (or the mirror's own) up in step 10.
+// tilted mirror. Mutation caught: an up that rolls with the camera in step 10
+// (the mirror's own up keeps x horizontal here and is caught by the rolled
+// rectangle of CornersLandOnTheFrustumEdgesForAnyPolygon).
 TEST(MirrorCamera, Step10UsesWorldUp)
 {
     vcp::ScenarioParams p;
