@@ -72,6 +72,7 @@
   X(PFNGLPROVOKINGVERTEXPROC, ProvokingVertex)                     \
   X(PFNGLCLIPCONTROLPROC, ClipControl)                             \
   X(PFNGLFRONTFACEPROC, FrontFace)                                 \
+  X(PFNGLCULLFACEPROC, CullFace)                                   \
   X(PFNGLDISPATCHCOMPUTEPROC, DispatchCompute)                     \
   X(PFNGLMEMORYBARRIERPROC, MemoryBarrier)
 

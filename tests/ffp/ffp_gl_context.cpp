@@ -4,15 +4,24 @@
 #include <GL/osmesa.h>
 
 #include <string>
-#include <vector>
 
 namespace ffp_test {
 
 void* osmesa_proc(const char* name) { return reinterpret_cast<void*>(OSMesaGetProcAddress(name)); }
 
+namespace {
+// One context for the whole process, deliberately never destroyed: tearing
+// it down from an exit handler crashes inside Mesa after compute dispatches
+// (llvmpipe's state is already half gone), and the process ends anyway.
+struct ContextHolder {
+  OSMesaContext ctx = nullptr;
+  unsigned char buffer[4 * 4 * 4] = {};  // the 4x4 default framebuffer (we draw into FBOs)
+};
+}  // namespace
+
 bool osmesa_make_context(std::string* why) {
-  static OSMesaContext ctx = nullptr;
-  static std::vector<unsigned char> buffer(4 * 4 * 4);
+  static ContextHolder holder;
+  OSMesaContext& ctx = holder.ctx;
   static std::string failure;
   static bool tried = false;
   if (!tried) {
@@ -23,7 +32,7 @@ bool osmesa_make_context(std::string* why) {
     ctx = OSMesaCreateContextAttribs(attribs, nullptr);
     if (!ctx)
       failure = "OSMesaCreateContextAttribs(core 4.5) returned NULL";
-    else if (!OSMesaMakeCurrent(ctx, buffer.data(), GL_UNSIGNED_BYTE, 4, 4))
+    else if (!OSMesaMakeCurrent(ctx, holder.buffer, GL_UNSIGNED_BYTE, 4, 4))
       failure = "OSMesaMakeCurrent failed";
   }
   if (why) *why = failure;
@@ -31,3 +40,10 @@ bool osmesa_make_context(std::string* why) {
 }
 
 }  // namespace ffp_test
+
+// The context above, and 480 bytes libOSMesa leaks per process even after
+// OSMesaDestroyContext (measured: create, make current, release, destroy).
+// Suppress only allocations made inside libOSMesa, for this executable only;
+// a no-op without LeakSanitizer.
+extern "C" const char* __lsan_default_suppressions();
+extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\n"; }

@@ -418,7 +418,7 @@ TEST_F(FfpRender, NoNormalAndEightLights) {
 TEST_F(FfpRender, NormalMatrixAndNormalizeNormals) {
   lit_setup(rs, kFvfXyz | kFvfNormal);
   D3DXMATRIX s;
-  D3DXMatrixScaling(&s, 2.0f, 0.5f, 1.0f);
+  D3DXMatrixScaling(&s, 2.0f, 0.5f, 1.5f);  // det 1.5: the 1/det matters
   rs.world = to_d3d(s);
   rs.key.light_type[0] = kLightDirectional;
   rs.lights[0].Type = kLightDirectional;
@@ -778,4 +778,42 @@ TEST_F(FfpRender, LinearVertexFog) {
   check_points(vs, 1, "fog");
   EXPECT_EQ(pixel(6, 8), 0x80103060u);  // z < start: no fog
   EXPECT_EQ(pixel(54, 48) & 0x00FFFFFFu, 0x008040C0u);  // z > end: fog colour
+}
+
+// The winding rule the device must use: D3D's front faces are clockwise on
+// screen. y_flip = +1 keeps the picture upright in GL window space, so D3D's
+// CW is GL's CW (glFrontFace(GL_CW)); y_flip = -1 mirrors it vertically, so
+// D3D's CW arrives as GL's CCW (glFrontFace(GL_CCW)). With glCullFace(GL_BACK)
+// D3DCULL_CCW (the default) then culls what D3D culls. A det -1 world needs
+// nothing extra: the geometry itself flips, as in D3D.
+// Mutation caught: the front-face rule inverted for either y convention.
+TEST_F(FfpRender, FrontFaceRuleForBothYConventions) {
+  rs.key.fvf = kFvfXyzRhw | kFvfDiffuse;
+  auto tri = [](bool clockwise) {
+    std::vector<RefVertex> t(3);
+    const float cw[3][2] = {{8, 8}, {56, 8}, {8, 56}};  // top-left, top-right, bottom-left: CW on screen
+    for (int i = 0; i < 3; ++i) {
+      const int j = clockwise ? i : (3 - i) % 3;
+      std::memset(&t[i], 0, sizeof t[i]);
+      t[i].position[0] = cw[j][0];
+      t[i].position[1] = cw[j][1];
+      t[i].position[2] = 0.5f;
+      t[i].position[3] = 1.0f;
+      t[i].diffuse = 0xFF30C060u;
+    }
+    return t;
+  };
+  gl.Enable(GL_CULL_FACE);
+  gl.CullFace(GL_BACK);
+  for (float flip : {-1.0f, 1.0f}) {
+    y_flip = flip;
+    gl.FrontFace(flip < 0 ? GL_CCW : GL_CW);
+    for (int cw = 0; cw < 2; ++cw) {
+      target->clear(kBackground);
+      draw(GL_TRIANGLES, tri(cw != 0));
+      EXPECT_EQ(pixel(16, 16) != kBackground, cw != 0) << "y_flip " << flip << (cw ? " CW" : " CCW");
+    }
+  }
+  gl.Disable(GL_CULL_FACE);
+  gl.FrontFace(GL_CCW);
 }
