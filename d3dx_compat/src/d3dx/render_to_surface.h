@@ -1,0 +1,63 @@
+// Implements ID3DXRenderToSurface (D3DX8) over one GL framebuffer object per
+// object. Behaviour follows docs/../shared reference "ID3DXRenderToSurface":
+// BeginScene checks in native order, saves render target / depth-stencil /
+// viewport, binds the surface (or a temporary render target copied into a
+// non-render-target surface at EndScene) with its own depth buffer or none,
+// and EndScene restores everything, GL bindings included.
+#pragma once
+
+#include <GL/glcorearb.h>
+
+#include "d3dx8core.h"
+#include "device/com_object.h"
+
+namespace d3dx_compat {
+
+class Device8;
+class Surface8;
+
+class RenderToSurface final : public ComObject<ID3DXRenderToSurface> {
+public:
+    static HRESULT create(IDirect3DDevice8 *device, const D3DXRTS_DESC &desc, ID3DXRenderToSurface **out);
+
+    HRESULT STDMETHODCALLTYPE GetDevice(IDirect3DDevice8 **ppDevice) override;
+    HRESULT STDMETHODCALLTYPE GetDesc(D3DXRTS_DESC *pDesc) override;
+    HRESULT STDMETHODCALLTYPE BeginScene(IDirect3DSurface8 *pSurface, CONST D3DVIEWPORT8 *pViewport) override;
+    HRESULT STDMETHODCALLTYPE EndScene() override;
+    HRESULT STDMETHODCALLTYPE OnLostDevice() override;
+    HRESULT STDMETHODCALLTYPE OnResetDevice() override;
+
+    // headless.h extension: regenerate the mip chain at EndScene (off by default).
+    void set_auto_gen_mips(bool enable) { auto_gen_mips_ = enable; }
+    GLuint framebuffer_object() const { return fbo_; }
+
+protected:
+    bool implements(REFIID riid) const override { return riid == IID_ID3DXRenderToSurface; }
+
+private:
+    RenderToSurface(Device8 *device, const D3DXRTS_DESC &desc);
+    ~RenderToSurface() override;
+
+    // The named steps of a scene (Wine's render.c does the same).
+    void capture_device_state();
+    void restore_device_state();
+    void release_scene_objects();
+    void release_framebuffer();
+
+    Device8 *device_;
+    D3DXRTS_DESC desc_;
+    GLuint fbo_ = 0;
+    bool in_scene_ = false;
+    bool auto_gen_mips_ = false;
+
+    // Open scene only:
+    Surface8 *surface_ = nullptr;        // AddRef'd destination
+    IDirect3DSurface8 *temp_target_ = nullptr; // when the destination is not a render target
+    IDirect3DSurface8 *depth_stencil_ = nullptr;
+    IDirect3DSurface8 *saved_render_target_ = nullptr;
+    IDirect3DSurface8 *saved_depth_stencil_ = nullptr;
+    D3DVIEWPORT8 saved_viewport_ = {};
+    GLuint saved_fbo_ = 0;
+};
+
+} // namespace d3dx_compat
