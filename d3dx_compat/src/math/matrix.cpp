@@ -4,48 +4,68 @@
 
 namespace {
 
-// Cofactor matrix of a (cof[i][j] = (-1)^(i+j) * minor(i, j)) and the
-// determinant expanded along row 0, in the order D3DXMatrixInverse and
-// D3DXMatrixDeterminant share (so the determinant they report is identical).
-struct Cofactors {
-    FLOAT c[4][4];
+// Four float lanes. With GCC/Clang vector extensions each lane operation is one
+// IEEE single-precision operation, exactly as the scalar code would do it (and
+// -ffp-contract=off keeps multiply and add separate), so results are bit-identical
+// to the scalar formula; it only lets the compiler use packed SSE instructions.
+#if defined(__GNUC__)
+typedef float lanes4 __attribute__((vector_size(16)));
+#define D3DX_COMPAT_LANES(a, b, c, d) lanes4{a, b, c, d}
+#else
+struct lanes4 {
+    float v[4];
+    float operator[](int i) const { return v[i]; }
+};
+inline lanes4 operator*(lanes4 a, lanes4 b) { return {{a.v[0] * b.v[0], a.v[1] * b.v[1], a.v[2] * b.v[2], a.v[3] * b.v[3]}}; }
+inline lanes4 operator-(lanes4 a, lanes4 b) { return {{a.v[0] - b.v[0], a.v[1] - b.v[1], a.v[2] - b.v[2], a.v[3] - b.v[3]}}; }
+inline lanes4 operator+(lanes4 a, lanes4 b) { return {{a.v[0] + b.v[0], a.v[1] + b.v[1], a.v[2] + b.v[2], a.v[3] + b.v[3]}}; }
+#define D3DX_COMPAT_LANES(a, b, c, d) lanes4{{a, b, c, d}}
+#endif
+
+// The adjugate (transposed cofactor matrix) of a, row by row, and the
+// determinant expanded along row 0. Cofactor C[i][j] = (-1)^(i+j) minor(i,j) is
+// evaluated as sign * ((p*x - q*y) + r*z) from the 2x2 minors of rows 2,3 (s_kl,
+// for cofactors of rows 0,1) and rows 0,1 (t_kl, for rows 2,3). Lane k of
+// adjugate row i is C[k][i]. D3DXMatrixInverse and D3DXMatrixDeterminant share
+// this, so the determinant they report is identical.
+struct Adjugate {
+    lanes4 row[4];
     FLOAT det;
 };
 
-void compute_cofactors(const D3DMATRIX &m, Cofactors *out)
+void compute_adjugate(const D3DMATRIX &m, Adjugate *out)
 {
     const FLOAT(&a)[4][4] = m.m;
-    // 2x2 minors of rows 2,3 (s) and rows 0,1 (t); index = the two columns.
-    const FLOAT s01 = a[2][0] * a[3][1] - a[2][1] * a[3][0];
-    const FLOAT s02 = a[2][0] * a[3][2] - a[2][2] * a[3][0];
-    const FLOAT s03 = a[2][0] * a[3][3] - a[2][3] * a[3][0];
-    const FLOAT s12 = a[2][1] * a[3][2] - a[2][2] * a[3][1];
-    const FLOAT s13 = a[2][1] * a[3][3] - a[2][3] * a[3][1];
-    const FLOAT s23 = a[2][2] * a[3][3] - a[2][3] * a[3][2];
-    const FLOAT t01 = a[0][0] * a[1][1] - a[0][1] * a[1][0];
-    const FLOAT t02 = a[0][0] * a[1][2] - a[0][2] * a[1][0];
-    const FLOAT t03 = a[0][0] * a[1][3] - a[0][3] * a[1][0];
-    const FLOAT t12 = a[0][1] * a[1][2] - a[0][2] * a[1][1];
-    const FLOAT t13 = a[0][1] * a[1][3] - a[0][3] * a[1][1];
-    const FLOAT t23 = a[0][2] * a[1][3] - a[0][3] * a[1][2];
-    FLOAT(&c)[4][4] = out->c;
-    c[0][0] = (a[1][1] * s23 - a[1][2] * s13 + a[1][3] * s12);
-    c[0][1] = -(a[1][0] * s23 - a[1][2] * s03 + a[1][3] * s02);
-    c[0][2] = (a[1][0] * s13 - a[1][1] * s03 + a[1][3] * s01);
-    c[0][3] = -(a[1][0] * s12 - a[1][1] * s02 + a[1][2] * s01);
-    c[1][0] = -(a[0][1] * s23 - a[0][2] * s13 + a[0][3] * s12);
-    c[1][1] = (a[0][0] * s23 - a[0][2] * s03 + a[0][3] * s02);
-    c[1][2] = -(a[0][0] * s13 - a[0][1] * s03 + a[0][3] * s01);
-    c[1][3] = (a[0][0] * s12 - a[0][1] * s02 + a[0][2] * s01);
-    c[2][0] = (a[3][1] * t23 - a[3][2] * t13 + a[3][3] * t12);
-    c[2][1] = -(a[3][0] * t23 - a[3][2] * t03 + a[3][3] * t02);
-    c[2][2] = (a[3][0] * t13 - a[3][1] * t03 + a[3][3] * t01);
-    c[2][3] = -(a[3][0] * t12 - a[3][1] * t02 + a[3][2] * t01);
-    c[3][0] = -(a[2][1] * t23 - a[2][2] * t13 + a[2][3] * t12);
-    c[3][1] = (a[2][0] * t23 - a[2][2] * t03 + a[2][3] * t02);
-    c[3][2] = -(a[2][0] * t13 - a[2][1] * t03 + a[2][3] * t01);
-    c[3][3] = (a[2][0] * t12 - a[2][1] * t02 + a[2][2] * t01);
-    out->det = a[0][0] * c[0][0] + a[0][1] * c[0][1] + a[0][2] * c[0][2] + a[0][3] * c[0][3];
+    // G_x = (a1x, a0x, a3x, a2x): the row each lane's cofactor expands along.
+    const lanes4 g0 = D3DX_COMPAT_LANES(a[1][0], a[0][0], a[3][0], a[2][0]);
+    const lanes4 g1 = D3DX_COMPAT_LANES(a[1][1], a[0][1], a[3][1], a[2][1]);
+    const lanes4 g2 = D3DX_COMPAT_LANES(a[1][2], a[0][2], a[3][2], a[2][2]);
+    const lanes4 g3 = D3DX_COMPAT_LANES(a[1][3], a[0][3], a[3][3], a[2][3]);
+    // M_kl = (s_kl, s_kl, t_kl, t_kl), s_kl = a2k a3l - a2l a3k, t_kl = a0k a1l - a0l a1k.
+    const lanes4 u0 = D3DX_COMPAT_LANES(a[2][0], a[2][0], a[0][0], a[0][0]);
+    const lanes4 u1 = D3DX_COMPAT_LANES(a[2][1], a[2][1], a[0][1], a[0][1]);
+    const lanes4 u2 = D3DX_COMPAT_LANES(a[2][2], a[2][2], a[0][2], a[0][2]);
+    const lanes4 v1 = D3DX_COMPAT_LANES(a[3][1], a[3][1], a[1][1], a[1][1]);
+    const lanes4 v2 = D3DX_COMPAT_LANES(a[3][2], a[3][2], a[1][2], a[1][2]);
+    const lanes4 v3 = D3DX_COMPAT_LANES(a[3][3], a[3][3], a[1][3], a[1][3]);
+    const lanes4 u3 = D3DX_COMPAT_LANES(a[2][3], a[2][3], a[0][3], a[0][3]);
+    const lanes4 v0 = D3DX_COMPAT_LANES(a[3][0], a[3][0], a[1][0], a[1][0]);
+    const lanes4 m01 = u0 * v1 - u1 * v0;
+    const lanes4 m02 = u0 * v2 - u2 * v0;
+    const lanes4 m03 = u0 * v3 - u3 * v0;
+    const lanes4 m12 = u1 * v2 - u2 * v1;
+    const lanes4 m13 = u1 * v3 - u3 * v1;
+    const lanes4 m23 = u2 * v3 - u3 * v2;
+    const lanes4 plus_minus = D3DX_COMPAT_LANES(1.0f, -1.0f, 1.0f, -1.0f);
+    const lanes4 minus_plus = D3DX_COMPAT_LANES(-1.0f, 1.0f, -1.0f, 1.0f);
+    // Multiplying by +-1 is an exact sign flip: same value as negating the sum.
+    out->row[0] = (g1 * m23 - g2 * m13 + g3 * m12) * plus_minus;
+    out->row[1] = (g0 * m23 - g2 * m03 + g3 * m02) * minus_plus;
+    out->row[2] = (g0 * m13 - g1 * m03 + g3 * m01) * plus_minus;
+    out->row[3] = (g0 * m12 - g1 * m02 + g2 * m01) * minus_plus;
+    // det = a00 C00 + a01 C01 + a02 C02 + a03 C03; C0j is lane 0 of adjugate row j.
+    out->det = a[0][0] * out->row[0][0] + a[0][1] * out->row[1][0] + a[0][2] * out->row[2][0] +
+               a[0][3] * out->row[3][0];
 }
 
 void set_identity(D3DMATRIX *m)
@@ -60,9 +80,9 @@ extern "C" {
 
 FLOAT WINAPI D3DXMatrixDeterminant(CONST D3DXMATRIX *pM)
 {
-    Cofactors cf;
-    compute_cofactors(*pM, &cf);
-    return cf.det;
+    Adjugate adj;
+    compute_adjugate(*pM, &adj);
+    return adj.det;
 }
 
 D3DXMATRIX *WINAPI D3DXMatrixTranspose(D3DXMATRIX *pOut, CONST D3DXMATRIX *pM)
@@ -76,13 +96,24 @@ D3DXMATRIX *WINAPI D3DXMatrixTranspose(D3DXMATRIX *pOut, CONST D3DXMATRIX *pM)
 
 D3DXMATRIX *WINAPI D3DXMatrixMultiply(D3DXMATRIX *pOut, CONST D3DXMATRIX *pM1, CONST D3DXMATRIX *pM2)
 {
+    // out[i][j] = a[i][0] b[0][j] + a[i][1] b[1][j] + a[i][2] b[2][j] + a[i][3] b[3][j], summed left to
+    // right; lane j of row i is that sum, so each row is four packed products and three packed adds.
     const FLOAT(&a)[4][4] = pM1->m;
     const FLOAT(&b)[4][4] = pM2->m;
-    D3DMATRIX r;
-    for (int i = 0; i < 4; ++i)
-        for (int j = 0; j < 4; ++j)
-            r.m[i][j] = a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j] + a[i][3] * b[3][j];
-    *static_cast<D3DMATRIX *>(pOut) = r;
+    const lanes4 b0 = D3DX_COMPAT_LANES(b[0][0], b[0][1], b[0][2], b[0][3]);
+    const lanes4 b1 = D3DX_COMPAT_LANES(b[1][0], b[1][1], b[1][2], b[1][3]);
+    const lanes4 b2 = D3DX_COMPAT_LANES(b[2][0], b[2][1], b[2][2], b[2][3]);
+    const lanes4 b3 = D3DX_COMPAT_LANES(b[3][0], b[3][1], b[3][2], b[3][3]);
+    lanes4 r[4];
+    for (int i = 0; i < 4; ++i) {
+        const lanes4 ai0 = D3DX_COMPAT_LANES(a[i][0], a[i][0], a[i][0], a[i][0]);
+        const lanes4 ai1 = D3DX_COMPAT_LANES(a[i][1], a[i][1], a[i][1], a[i][1]);
+        const lanes4 ai2 = D3DX_COMPAT_LANES(a[i][2], a[i][2], a[i][2], a[i][2]);
+        const lanes4 ai3 = D3DX_COMPAT_LANES(a[i][3], a[i][3], a[i][3], a[i][3]);
+        r[i] = ai0 * b0 + ai1 * b1 + ai2 * b2 + ai3 * b3;
+    }
+    for (int i = 0; i < 4; ++i)  // all inputs are read: pOut may alias pM1 or pM2
+        for (int j = 0; j < 4; ++j) pOut->m[i][j] = r[i][j];
     return pOut;
 }
 
@@ -95,15 +126,19 @@ D3DXMATRIX *WINAPI D3DXMatrixMultiplyTranspose(D3DXMATRIX *pOut, CONST D3DXMATRI
 
 D3DXMATRIX *WINAPI D3DXMatrixInverse(D3DXMATRIX *pOut, FLOAT *pDeterminant, CONST D3DXMATRIX *pM)
 {
-    Cofactors cf;
-    compute_cofactors(*pM, &cf);
-    if (cf.det == 0.0f) return NULL;  // D3DX8: singular, nothing written
-    if (pDeterminant) *pDeterminant = cf.det;
-    const FLOAT inv = 1.0f / cf.det;  // D3DX8: cofactors times the reciprocal
-    D3DMATRIX r;
-    for (int i = 0; i < 4; ++i)
-        for (int j = 0; j < 4; ++j) r.m[i][j] = cf.c[j][i] * inv;
-    *static_cast<D3DMATRIX *>(pOut) = r;
+    Adjugate adj;
+    compute_adjugate(*pM, &adj);
+    if (adj.det == 0.0f) return NULL;  // D3DX8: singular, nothing written
+    if (pDeterminant) *pDeterminant = adj.det;
+    const FLOAT inv = 1.0f / adj.det;  // D3DX8: adjugate times the reciprocal
+    const lanes4 k = D3DX_COMPAT_LANES(inv, inv, inv, inv);
+    for (int i = 0; i < 4; ++i) {
+        const lanes4 r = adj.row[i] * k;
+        pOut->m[i][0] = r[0];
+        pOut->m[i][1] = r[1];
+        pOut->m[i][2] = r[2];
+        pOut->m[i][3] = r[3];
+    }
     return pOut;
 }
 

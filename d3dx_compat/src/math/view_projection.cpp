@@ -3,6 +3,10 @@
 #include "d3dx8math.h"
 #include "math_internal.h"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace {
 
 using namespace d3dx_compat::math_detail;
@@ -22,23 +26,37 @@ void look_at(D3DXMATRIX *pOut, CONST D3DXVECTOR3 *pEye, CONST D3DXVECTOR3 *pAt, 
 {
     const float ex = pEye->x, ey = pEye->y, ez = pEye->z;
     float zx = pAt->x - ex, zy = pAt->y - ey, zz = pAt->z - ez;
-    normalize3(zx, zy, zz);
     float xx, xy, xz, yx, yy, yz;
+#if defined(__SSE2__)
+    // Same IEEE operations as the portable branch below, grouped so the divider
+    // (shared by sqrt and div, the bottleneck here) runs 5 packed instead of 8
+    // scalar/broadcast operations: one division for z, one square root for both
+    // |x| and |y|, two divisions for x and y. Lane results are bit-identical.
+    const float lz = sqrtf(zx * zx + zy * zy + zz * zz);
+    if (lz == 0.0f) {
+        zx = zy = zz = 0.0f;  // D3DX8: normalize(0) = 0
+    } else {
+        float q[4];
+        _mm_storeu_ps(q, _mm_div_ps(_mm_setr_ps(zx, zy, zz, 0.0f), _mm_setr_ps(lz, lz, lz, 1.0f)));
+        zx = q[0]; zy = q[1]; zz = q[2];
+    }
     cross3(pUp->x, pUp->y, pUp->z, zx, zy, zz, xx, xy, xz);
     cross3(zx, zy, zz, xx, xy, xz, yx, yy, yz);
-    // normalize(x) and normalize(y) are independent: divide all six components in
-    // one pass over 8 lanes, which the compiler turns into two packed divisions.
-    // Each lane is the same IEEE division as normalize3, so results are unchanged.
-    const float lx = sqrtf(xx * xx + xy * xy + xz * xz);
-    const float ly = sqrtf(yx * yx + yy * yy + yz * yz);
-    const float num[8] = {xx, xy, xz, yx, yy, yz, 0.0f, 0.0f};
-    const float den[8] = {lx, lx, lx, ly, ly, ly, 1.0f, 1.0f};
-    float q[8];
-    for (int k = 0; k < 8; ++k) q[k] = num[k] / den[k];
-    if (lx == 0.0f) q[0] = q[1] = q[2] = 0.0f;  // D3DX8: normalize(0) = 0
-    if (ly == 0.0f) q[3] = q[4] = q[5] = 0.0f;
-    xx = q[0]; xy = q[1]; xz = q[2];
-    yx = q[3]; yy = q[4]; yz = q[5];
+    float l[4];
+    _mm_storeu_ps(l, _mm_sqrt_ps(_mm_setr_ps(xx * xx + xy * xy + xz * xz, yx * yx + yy * yy + yz * yz, 0.0f, 0.0f)));
+    float q0[4], q1[4];
+    _mm_storeu_ps(q0, _mm_div_ps(_mm_setr_ps(xx, xy, xz, yx), _mm_setr_ps(l[0], l[0], l[0], l[1])));
+    _mm_storeu_ps(q1, _mm_div_ps(_mm_setr_ps(yy, yz, 0.0f, 0.0f), _mm_setr_ps(l[1], l[1], 1.0f, 1.0f)));
+    xx = q0[0]; xy = q0[1]; xz = q0[2]; yx = q0[3]; yy = q1[0]; yz = q1[1];
+    if (l[0] == 0.0f) xx = xy = xz = 0.0f;
+    if (l[1] == 0.0f) yx = yy = yz = 0.0f;
+#else
+    normalize3(zx, zy, zz);
+    cross3(pUp->x, pUp->y, pUp->z, zx, zy, zz, xx, xy, xz);
+    cross3(zx, zy, zz, xx, xy, xz, yx, yy, yz);
+    normalize3(xx, xy, xz);
+    normalize3(yx, yy, yz);
+#endif
     const float xe = xx * ex + xy * ey + xz * ez;
     const float ye = yx * ex + yy * ey + yz * ez;
     const float ze = zx * ex + zy * ey + zz * ez;
