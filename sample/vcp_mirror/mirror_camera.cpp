@@ -688,6 +688,16 @@ MirrorCamera compute_mirror_camera(const MirrorSetupInput &input)
     return out;
 }
 
+D3DXMATRIX to_setup_space(const D3DXMATRIX &world, const Vec3d &origin)
+{
+    D3DXMATRIX out = world;
+    // Row vectors: the translation is row 3 (scaled by _44 for projective worlds).
+    out._41 = float(double(world._41) - origin.x * double(world._44));
+    out._42 = float(double(world._42) - origin.y * double(world._44));
+    out._43 = float(double(world._43) - origin.z * double(world._44));
+    return out;
+}
+
 // ---- projective texturing ----
 D3DXMATRIX texture_transform(const MirrorCamera &camera, UINT tex_width, UINT tex_height)
 {

@@ -202,6 +202,12 @@ struct MirrorCamera {
 };
 MirrorCamera compute_mirror_camera(const MirrorSetupInput &input);
 
+// For Precision::camera_relative: an object's world matrix in setup coordinates
+// (translation row minus origin, subtracted in double before rounding). The
+// identity for origin (0,0,0). Use it for every object in both passes, and
+// build the real camera's view from eye - origin.
+D3DXMATRIX to_setup_space(const D3DXMATRIX &world, const Vec3d &origin);
+
 // ---- projective texturing of the mirror (step 11) ----
 
 // Setup-space position -> D3D texture space through the virtual camera:

@@ -274,6 +274,19 @@ TEST(MirrorCamera, PrecisionsAgreeNearTheOrigin)
         EXPECT_NEAR(c.vcp_world.z, (double)e.vcp[2], 1e-5);
         if (pr == vcp::Precision::camera_relative) EXPECT_EQ(c.origin.x, in.eye.x);
         else EXPECT_EQ(c.origin.x, 0.0);
+        // An object drawn with to_setup_space(world) lands where the setup expects it:
+        // the world-space mirror centre through the relative world matrix projects
+        // inside the virtual camera's frustum.
+        D3DXMATRIX world, rel;
+        D3DXMatrixTranslation(&world, 0, 0, 0);
+        rel = vcp::to_setup_space(world, c.origin);
+        D3DXVECTOR3 centre(0, 0, 0), setup;
+        D3DXVec3TransformCoord(&setup, &centre, &rel); // the world origin, in setup space
+        EXPECT_NEAR(setup.x, -c.origin.x, 1e-6);
+        D3DXVECTOR3 mid = (c.mirror[0] + c.mirror[2]) * 0.5f;
+        D3DXVECTOR3 q = ndc(c, mid);
+        EXPECT_LT(std::fabs(q.x), 1.0f);
+        EXPECT_LT(std::fabs(q.y), 1.0f);
     }
 }
 
