@@ -249,7 +249,7 @@ std::string markdown(const std::vector<Sweep> &sweeps, const Worst &w, const std
          "The article's steps 2-10 (`compute_mirror_camera`, sample/vcp_mirror/mirror_camera.h) at the extremes of\n"
          "issue 6, for each setup precision (`float` = D3DX float calls as the article; `double` = the same steps in\n"
          "double, matrices rounded to float at the end; `camera-relative` = the camera position subtracted in double\n"
-         "first, then the float steps) and each step-5 rotation (`article` = acos angles + z-sign check; `basis` =\n"
+         "first and the mirror plane taken in double, then the float steps) and each step-5 rotation (`article` = acos angles + z-sign check; `basis` =\n"
          "the LookAt basis of step 10). The reference is exact: long double, written from first principles\n"
          "(stability.cpp: Newell normal, VCP = eye - 2dn, frame from world up, box of the camera-space mirror),\n"
          "sharing no code with the steps. Base case: a 1 x 1 mirror yawed -20 deg and pitched 10 deg from facing -z,\n"
@@ -281,33 +281,69 @@ std::string markdown(const std::vector<Sweep> &sweeps, const Worst &w, const std
     if (w.not_ok_where.empty()) o << " none";
     o << " (at the 1e7 offset the float-rounded vertices of the 1 x 1 mirror collapse: a defined\n"
          "`degenerate_polygon`, not a NaN).\n\n"
-         "### Findings\n\n"
-         "- **Scene offset**: `float` and `double` both break (>= 2 px at 1e5, fail / hundreds of px at 1e7): the\n"
-         "  float view matrix cannot hold an absolute translation of 1e5..1e7 to better than its ulp. Only\n"
-         "  `camera-relative` is offset-independent (bit-identical rows at every offset).\n"
+         "### Findings\n\n";
+    // The numbers quoted here are looked up in the tables, so the text cannot drift from them.
+    auto at = [&sweeps](const std::string &title, const std::string &row, int precision, int rotation) {
+        for (const Sweep &s : sweeps)
+            if (s.title == title)
+                for (const Row &r : s.rows)
+                    if (r.label == row) return r.e[precision][rotation];
+        return SetupError{MirrorStatus::numerical_failure, false, NAN, NAN, NAN};
+    };
+    const int F = 0, D = 1, C = 2, ART = 0, BAS = 1;
+    o << "- **Scene offset**: `float` and `double` both break (" << num(at("Scene offset", "100000", F, BAS).corner_px)
+      << " and " << num(at("Scene offset", "100000", D, BAS).corner_px) << " px at 1e5; "
+      << num(at("Scene offset", "1e+07", F, BAS).corner_px) << " and "
+      << num(at("Scene offset", "1e+07", D, BAS).corner_px)
+      << " px at 1e7): the float view matrix cannot hold an absolute\n"
+         "  translation of 1e5..1e7 to better than its ulp. `camera-relative` is offset-independent ("
+      << num(at("Scene offset", "0", C, BAS).corner_px) << " px at 0, " << num(at("Scene offset", "1e+07", C, BAS).corner_px)
+      << " px at 1e7).\n"
          "- **Grazing angles**: LookAt's direction `eye - VCP` = 2dn is the difference of two nearly equal float\n"
-         "  positions when d is small, so the `float` view tilts by ulp/d: 16 px at 89.9 deg, 1.6e3 px at 89.99 deg.\n"
-         "  `camera-relative` has eye = 0 and VCP = -2dn from a double plane: 0.29 px at 89.99 deg.\n"
+         "  positions when d is small, so the `float` view tilts by ulp/d: "
+      << num(at("Viewing angle", "89.9", F, BAS).corner_px) << " px at 89.9 deg, "
+      << num(at("Viewing angle", "89.99", F, BAS).corner_px)
+      << " px at 89.99 deg.\n"
+         "  `camera-relative` has eye = 0 and VCP = -2dn from a double plane: "
+      << num(at("Viewing angle", "89.99", C, BAS).corner_px)
+      << " px at 89.99 deg.\n"
          "- **Very close cameras** (< 1e-4 sizes): any float view matrix's rotation rounding (~6e-8 rad) tilts the\n"
-         "  near plane against the mirror by more than d at the mirror's edge: corner fit 1..14 px at 1e-6 sizes for\n"
-         "  every setup, while refl px stays < 1e-5 (the centre of projection is right). With projective\n"
-         "  texturing the viewer sees refl px; the corner error only shifts the fit by a few texels (keep a\n"
-         "  texel of border / clamp addressing).\n"
-         "- **The article's rotation**: acos near 0/180 deg and the sign loss make it 5 px off for a normal 1e-3\n"
-         "  rad from -z, and thousands of px for whole ranges of yaw and for mirrors facing down (table below);\n"
-         "  near a horizontal mirror it disagrees with LookAt's roll (2.8e3 px at 1e-4 rad from up). Basis stays\n"
-         "  at float rounding (< 0.001 px) in the same rows.\n"
+         "  near plane against the mirror by more than d at the mirror's edge: corner fit "
+      << num(at("Camera distance", "1e-06", D, BAS).corner_px) << " (double) to "
+      << num(at("Camera distance", "1e-06", F, BAS).corner_px) << " (float) px at 1e-6 sizes ("
+      << num(at("Camera distance", "1e-06", C, BAS).corner_px) << " camera-relative), while refl px stays "
+      << num(std::max({at("Camera distance", "1e-06", F, BAS).reflection_px,
+                       at("Camera distance", "1e-06", D, BAS).reflection_px,
+                       at("Camera distance", "1e-06", C, BAS).reflection_px}))
+      << "\n  (the centre of projection is right). With projective texturing the viewer sees refl px; the corner\n"
+         "  error only shifts the fit by a few texels (keep a texel of border / clamp addressing).\n"
+         "- **The article's rotation**: acos near 0/180 deg and the sign loss: "
+      << num(at("Normal near -z", "0.001", F, ART).corner_px) << " px for a normal 1e-3 rad from -z (basis "
+      << num(at("Normal near -z", "0.001", F, BAS).corner_px) << "), "
+      << num(at("Normal near +z", "-1e-05", F, ART).corner_px) << " px at 1e-5 rad from +z in float (basis "
+      << num(at("Normal near +z", "-1e-05", F, BAS).corner_px)
+      << "), and\n  thousands of px for whole ranges of yaw and for mirrors facing down (table below); near a\n"
+         "  horizontal mirror it disagrees with LookAt's roll ("
+      << num(at("Floor mirror", "0.0001", D, ART).corner_px) << " px at 1e-4 rad from up, basis "
+      << num(at("Floor mirror", "0.0001", D, BAS).corner_px)
+      << ").\n"
          "- **Far/near** does not affect the xy fit (identical rows); it is a depth-precision question (last table).\n\n";
     o << "### Defaults chosen from this study\n\n"
          "- **`--rotation basis`**: it is step 10's own orientation by construction, so the fitted frustum matches\n"
          "  the view to float rounding at every extreme; the article's rotation loses the angle's sign (wrong\n"
          "  frustum for whole ranges of orientations, table *Article rotation over all yaws*) and precision near\n"
          "  0/180 deg and near horizontal mirrors.\n"
-         "- **precision `camera-relative`**: the only setup accurate everywhere: corner fit < 0.5 px in every row\n"
+         "- **precision `camera-relative`**: the only setup accurate everywhere: corner fit at most "
+      << num(w.corner_not_close[C][BAS])
+      << " px in every row\n"
          "  with the camera at least 1e-4 mirror sizes away (offsets to 1e7, grazing to 89.99 deg, sizes 1e-3..1e3,\n"
-         "  far/near to 1e9, normals within 1e-7 rad of the axes), < 5 px closer, and the reflection error a viewer\n"
-         "  sees (refl px) < 0.001 px in every row. It asks the renderer to draw with world matrices translated by\n"
-         "  -origin (in double): docs/mirror-setup.md.\n\n";
+         "  far/near to 1e9, normals within 1e-7 rad of the axes), "
+      << num(w.corner[C][BAS])
+      << " px closer, and the reflection error a viewer\n"
+         "  sees (refl px) at most "
+      << num(w.reflection[C][BAS])
+      << " px in every row. It asks the renderer to draw with world matrices translated\n"
+         "  by -origin (in double): docs/mirror-setup.md.\n\n";
 
     for (const Sweep &s : sweeps) {
         o << "## " << s.title << "\n\n" << s.what << ".\n\n";
