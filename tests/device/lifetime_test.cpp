@@ -1,0 +1,104 @@
+// Resource lifetime: creating and releasing 10,000 textures and 10,000
+// ID3DXRenderToSurface objects leaves the live GL object count and RSS flat.
+#include "test_device.h"
+
+#include <d3dx8core.h>
+
+#include <cstdio>
+#include <unistd.h>
+
+#include "backend/gl_backend.h"
+
+using d3dx_compat_test::DeviceTest;
+
+namespace {
+
+long rss_kib()
+{
+    long pages_total = 0, pages_resident = 0;
+    FILE *f = std::fopen("/proc/self/statm", "r");
+    if (!f) return -1;
+    if (std::fscanf(f, "%ld %ld", &pages_total, &pages_resident) != 2) pages_resident = -1;
+    std::fclose(f);
+    return pages_resident * (sysconf(_SC_PAGESIZE) / 1024);
+}
+
+} // namespace
+
+TEST_F(DeviceTest, TenThousandTexturesLeaveGlObjectsAndRssFlat)
+{
+    using d3dx_compat::live_gl_objects_total;
+    // Warm-up: allocator pools and driver caches settle.
+    for (int i = 0; i < 500; ++i) {
+        IDirect3DTexture8 *t = nullptr;
+        ASSERT_EQ(device_->CreateTexture(16, 16, 0, i % 2 ? D3DUSAGE_RENDERTARGET : 0, D3DFMT_X8R8G8B8,
+                                         D3DPOOL_DEFAULT, &t),
+                  D3D_OK);
+        t->Release();
+    }
+    const long objects = live_gl_objects_total();
+    const long rss = rss_kib();
+    for (int i = 0; i < 10000; ++i) {
+        IDirect3DTexture8 *t = nullptr;
+        const D3DPOOL pool = i % 3 == 0 ? D3DPOOL_MANAGED : i % 3 == 1 ? D3DPOOL_DEFAULT : D3DPOOL_SYSTEMMEM;
+        ASSERT_EQ(device_->CreateTexture(16, 16, 0, 0, D3DFMT_A8R8G8B8, pool, &t), D3D_OK);
+        IDirect3DSurface8 *s = nullptr;
+        t->GetSurfaceLevel(0, &s);
+        s->Release();
+        ASSERT_EQ(t->Release(), 0u);
+    }
+    EXPECT_EQ(live_gl_objects_total(), objects);
+    const long growth = rss_kib() - rss;
+    std::printf("RSS growth over 10,000 textures: %ld KiB\n", growth);
+    EXPECT_LT(growth, 4096) << "RSS grew by " << growth << " KiB";
+}
+
+TEST_F(DeviceTest, TenThousandRenderToSurfaceObjectsLeaveGlObjectsAndRssFlat)
+{
+    using d3dx_compat::live_gl_objects_total;
+    IDirect3DTexture8 *t = nullptr;
+    ASSERT_EQ(device_->CreateTexture(16, 16, 1, D3DUSAGE_RENDERTARGET, D3DFMT_X8R8G8B8, D3DPOOL_DEFAULT, &t), D3D_OK);
+    IDirect3DSurface8 *s = nullptr;
+    t->GetSurfaceLevel(0, &s);
+    auto one = [&](int i) {
+        ID3DXRenderToSurface *rts = nullptr;
+        ASSERT_EQ(D3DXCreateRenderToSurface(device_, 16, 16, D3DFMT_X8R8G8B8, i % 2, D3DFMT_D16, &rts), D3D_OK);
+        if (i % 4 < 2) {
+            ASSERT_EQ(rts->BeginScene(s, nullptr), D3D_OK);
+            ASSERT_EQ(rts->EndScene(), D3D_OK);
+        }
+        ASSERT_EQ(rts->Release(), 0u);
+    };
+    for (int i = 0; i < 500; ++i) one(i);
+    const long objects = live_gl_objects_total();
+    const long rss = rss_kib();
+    for (int i = 0; i < 10000; ++i) one(i);
+    EXPECT_EQ(live_gl_objects_total(), objects);
+    const long growth = rss_kib() - rss;
+    std::printf("RSS growth over 10,000 ID3DXRenderToSurface: %ld KiB\n", growth);
+    EXPECT_LT(growth, 4096) << "RSS grew by " << growth << " KiB";
+    s->Release();
+    EXPECT_EQ(t->Release(), 0u);
+}
+
+TEST(DeviceLifetime, ReleasingADeviceFreesAllItsGlObjects)
+{
+    const long before = d3dx_compat::live_gl_objects_total();
+    IDirect3D8 *d3d = Direct3DCreate8(D3D_SDK_VERSION);
+    ASSERT_NE(d3d, nullptr);
+    D3DPRESENT_PARAMETERS pp = d3dx_compat_test::default_present_parameters();
+    IDirect3DDevice8 *device = nullptr;
+    if (FAILED(d3d->CreateDevice(0, D3DDEVTYPE_HAL, nullptr, D3DCREATE_SOFTWARE_VERTEXPROCESSING, &pp, &device))) {
+        d3d->Release();
+        GTEST_SKIP() << D3DXCompatGetLastError();
+    }
+    // An orphaned render target (public count 0, still bound) dies with the device.
+    IDirect3DSurface8 *rt = nullptr;
+    ASSERT_EQ(device->CreateRenderTarget(8, 8, D3DFMT_X8R8G8B8, D3DMULTISAMPLE_NONE, FALSE, &rt), D3D_OK);
+    ASSERT_EQ(device->SetRenderTarget(rt, nullptr), D3D_OK);
+    EXPECT_EQ(rt->Release(), 0u);
+    EXPECT_GT(d3dx_compat::live_gl_objects_total(), before);
+    EXPECT_EQ(device->Release(), 0u);
+    EXPECT_EQ(d3dx_compat::live_gl_objects_total(), before);
+    EXPECT_EQ(d3d->Release(), 0u);
+}
