@@ -4,8 +4,47 @@
 #include <cstdio>
 #include <cstring>
 
+#include "d3d8types.h"
+
 namespace d3dx_compat {
 namespace ffp {
+
+// The key stores the SDK's values verbatim: pin them to d3d8types.h.
+// (eq() compares as integers: the enum types differ.)
+namespace {
+constexpr bool eq(long long a, long long b) { return a == b; }
+}  // namespace
+static_assert(eq(kFvfXyz, D3DFVF_XYZ) && eq(kFvfXyzRhw, D3DFVF_XYZRHW) && eq(kFvfPositionMask, D3DFVF_POSITION_MASK) &&
+                  eq(kFvfNormal, D3DFVF_NORMAL) && eq(kFvfPSize, D3DFVF_PSIZE) && eq(kFvfDiffuse, D3DFVF_DIFFUSE) &&
+                  eq(kFvfSpecular, D3DFVF_SPECULAR) && eq(kFvfTexCountMask, D3DFVF_TEXCOUNT_MASK) &&
+                  eq(kFvfTexCountShift, D3DFVF_TEXCOUNT_SHIFT) && eq(kFvfTex1, D3DFVF_TEX1) && eq(kFvfTex2, D3DFVF_TEX2),
+              "D3DFVF_*");
+static_assert(eq(kLightPoint, D3DLIGHT_POINT) && eq(kLightSpot, D3DLIGHT_SPOT) && eq(kLightDirectional, D3DLIGHT_DIRECTIONAL),
+              "D3DLIGHTTYPE");
+static_assert(eq(kTopDisable, D3DTOP_DISABLE) && eq(kTopSelectArg1, D3DTOP_SELECTARG1) &&
+                  eq(kTopSelectArg2, D3DTOP_SELECTARG2) && eq(kTopModulate, D3DTOP_MODULATE) &&
+                  eq(kTopModulate2x, D3DTOP_MODULATE2X) && eq(kTopModulate4x, D3DTOP_MODULATE4X) && eq(kTopAdd, D3DTOP_ADD),
+              "D3DTEXTUREOP");
+static_assert(eq(kTaSelectMask, D3DTA_SELECTMASK) && eq(kTaDiffuse, D3DTA_DIFFUSE) && eq(kTaCurrent, D3DTA_CURRENT) &&
+                  eq(kTaTexture, D3DTA_TEXTURE) && eq(kTaTFactor, D3DTA_TFACTOR) && eq(kTaSpecular, D3DTA_SPECULAR) &&
+                  eq(kTaComplement, D3DTA_COMPLEMENT) && eq(kTaAlphaReplicate, D3DTA_ALPHAREPLICATE),
+              "D3DTA_*");
+static_assert(eq(kCmpNever, D3DCMP_NEVER) && eq(kCmpLess, D3DCMP_LESS) && eq(kCmpEqual, D3DCMP_EQUAL) &&
+                  eq(kCmpLessEqual, D3DCMP_LESSEQUAL) && eq(kCmpGreater, D3DCMP_GREATER) &&
+                  eq(kCmpNotEqual, D3DCMP_NOTEQUAL) && eq(kCmpGreaterEqual, D3DCMP_GREATEREQUAL) &&
+                  eq(kCmpAlways, D3DCMP_ALWAYS),
+              "D3DCMPFUNC");
+static_assert(eq(kMcsMaterial, D3DMCS_MATERIAL) && eq(kMcsColor1, D3DMCS_COLOR1) && eq(kMcsColor2, D3DMCS_COLOR2),
+              "D3DMATERIALCOLORSOURCE");
+static_assert(eq(kShadeFlat, D3DSHADE_FLAT) && eq(kShadeGouraud, D3DSHADE_GOURAUD), "D3DSHADEMODE");
+static_assert(eq(kFogNone, D3DFOG_NONE) && eq(kFogLinear, D3DFOG_LINEAR), "D3DFOGMODE");
+static_assert(eq(kTciPassthru, D3DTSS_TCI_PASSTHRU) && eq(kTciCameraSpaceNormal, D3DTSS_TCI_CAMERASPACENORMAL) &&
+                  eq(kTciCameraSpacePosition, D3DTSS_TCI_CAMERASPACEPOSITION),
+              "D3DTSS_TCI_*");
+static_assert(eq(kTtffDisable, D3DTTFF_DISABLE) && eq(kTtffCount1, D3DTTFF_COUNT1) && eq(kTtffCount2, D3DTTFF_COUNT2) &&
+                  eq(kTtffCount3, D3DTTFF_COUNT3) && eq(kTtffCount4, D3DTTFF_COUNT4) &&
+                  eq(kTtffProjected, D3DTTFF_PROJECTED),
+              "D3DTEXTURETRANSFORMFLAGS");
 
 FfpKey default_key() {
   FfpKey k;

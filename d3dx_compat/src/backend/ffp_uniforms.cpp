@@ -7,6 +7,29 @@
 namespace d3dx_compat {
 namespace ffp {
 
+// LightDesc / MaterialDesc are D3DLIGHT8 / D3DMATERIAL8 member for member.
+#define D3DX_COMPAT_FFP_SAME(a, b, m) static_assert(offsetof(a, m) == offsetof(b, m), #a "::" #m)
+static_assert(sizeof(LightDesc) == sizeof(D3DLIGHT8), "LightDesc layout");
+static_assert(sizeof(MaterialDesc) == sizeof(D3DMATERIAL8), "MaterialDesc layout");
+static_assert(sizeof(D3DLIGHTTYPE) == sizeof(uint32_t), "D3DLIGHTTYPE is a DWORD");
+D3DX_COMPAT_FFP_SAME(LightDesc, D3DLIGHT8, Diffuse);
+D3DX_COMPAT_FFP_SAME(LightDesc, D3DLIGHT8, Specular);
+D3DX_COMPAT_FFP_SAME(LightDesc, D3DLIGHT8, Ambient);
+D3DX_COMPAT_FFP_SAME(LightDesc, D3DLIGHT8, Position);
+D3DX_COMPAT_FFP_SAME(LightDesc, D3DLIGHT8, Direction);
+D3DX_COMPAT_FFP_SAME(LightDesc, D3DLIGHT8, Range);
+D3DX_COMPAT_FFP_SAME(LightDesc, D3DLIGHT8, Falloff);
+D3DX_COMPAT_FFP_SAME(LightDesc, D3DLIGHT8, Attenuation0);
+D3DX_COMPAT_FFP_SAME(LightDesc, D3DLIGHT8, Attenuation2);
+D3DX_COMPAT_FFP_SAME(LightDesc, D3DLIGHT8, Theta);
+D3DX_COMPAT_FFP_SAME(LightDesc, D3DLIGHT8, Phi);
+D3DX_COMPAT_FFP_SAME(MaterialDesc, D3DMATERIAL8, Diffuse);
+D3DX_COMPAT_FFP_SAME(MaterialDesc, D3DMATERIAL8, Ambient);
+D3DX_COMPAT_FFP_SAME(MaterialDesc, D3DMATERIAL8, Specular);
+D3DX_COMPAT_FFP_SAME(MaterialDesc, D3DMATERIAL8, Emissive);
+D3DX_COMPAT_FFP_SAME(MaterialDesc, D3DMATERIAL8, Power);
+#undef D3DX_COMPAT_FFP_SAME
+
 namespace {
 void identity(float m[16]) {
   std::memset(m, 0, 16 * sizeof(float));
@@ -117,6 +140,24 @@ void set_viewport(FfpUniforms& u, const D3DVIEWPORT8& vp, float y_flip, float pi
   u.ndc_offset[0] = vp.Width ? pixel_center / static_cast<float>(vp.Width) : 0.0f;
   u.ndc_offset[1] = vp.Height ? -u.y_flip * pixel_center / static_cast<float>(vp.Height) : 0.0f;
   u.ndc_offset[2] = u.ndc_offset[3] = 0.0f;
+}
+
+}  // namespace ffp
+}  // namespace d3dx_compat
+
+namespace d3dx_compat {
+namespace ffp {
+
+void set_light(FfpLightBlock& dst, const D3DLIGHT8& light) {
+  LightDesc l;
+  std::memcpy(&l, &light, sizeof l);
+  set_light(dst, l);
+}
+
+void set_material(FfpMaterialBlock& dst, const D3DMATERIAL8& m) {
+  MaterialDesc d;
+  std::memcpy(&d, &m, sizeof d);
+  set_material(dst, d);
 }
 
 }  // namespace ffp

@@ -115,6 +115,9 @@ void update_derived(FfpUniforms& u);
 void color_from_argb(float dst[4], uint32_t argb);
 void set_light(FfpLightBlock& dst, const LightDesc& light);  // precomputes the cosines
 void set_material(FfpMaterialBlock& dst, const MaterialDesc& m);
+// The same from the SDK structs (layouts static_asserted identical).
+void set_light(FfpLightBlock& dst, const D3DLIGHT8& light);
+void set_material(FfpMaterialBlock& dst, const D3DMATERIAL8& m);
 // viewport (D3D values) plus the render-target convention:
 // y_flip +1 renders D3D's top row to GL's top row (window y = H-1-row, the OSMesa
 // colour buffer's natural orientation); y_flip -1 renders it to GL row 0, so GL
