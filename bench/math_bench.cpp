@@ -28,6 +28,10 @@
 
 #include <unistd.h>
 
+#ifndef D3DX_COMPAT_BUILD_TYPE
+#define D3DX_COMPAT_BUILD_TYPE "unknown"
+#endif
+
 namespace {
 
 constexpr size_t kRing = 1024;
@@ -358,13 +362,27 @@ std::string notes()
             }
         std::fclose(f);
     }
-    n += std::string("- CPU: ") + host + "; both sides built with the project flags (-O2, -ffp-contract=off, no "
-         "fast-math, no -march).\n";
+    double load = -1;
+    if (FILE *f = std::fopen("/proc/loadavg", "r")) {
+        if (std::fscanf(f, "%lf", &load) != 1) load = -1;
+        std::fclose(f);
+    }
+    char line[512];
+    std::snprintf(line, sizeof line,
+                  "- CPU: %s, %ld online cores, 1-minute load average %.1f at the end of the run (a shared "
+                  "machine: hence CPU time and the fastest repetition). Build type %s; both sides use the project "
+                  "flags (-ffp-contract=off, no fast-math, no -march).\n",
+                  host, sysconf(_SC_NPROCESSORS_ONLN), load, D3DX_COMPAT_BUILD_TYPE);
+    n += line;
     n += "- D3DX functions are out-of-line calls into the static library, as a ported program calls them; GLM is "
          "header-only and inlined into the benchmark loop.\n";
     n += "- LookAt: D3DX normalizes three vectors (z, x, y); glm::lookAt normalizes two (f, s) and multiplies by "
          "inversesqrt instead of dividing. The native formula needs the third normalization and the divisions; "
-         "we keep them (ULP parity) and instead divide x and y in packed lanes.\n";
+         "we keep them (ULP parity) and instead group the divider work into packed lanes (one division for z, one square "
+         "root for |x| and |y|, two divisions for x and y: 5 divider operations instead of 8).\n";
+    n += "- Inverse and Multiply evaluate each element's native expression in 4-wide lanes (GCC/Clang vector "
+         "extensions): the same IEEE operations per element, bit-identical results (math_accuracy's native-order "
+         "column stays 0).\n";
     n += "- PerspectiveOffCenterLH's GLM counterpart glm::frustumLH_ZO has the opposite sign on m20/m21 (GLM 0.9.9; "
          "see math-accuracy.md): the timing is comparable, the result is not.\n";
     return n;
