@@ -561,6 +561,18 @@ MirrorRotation step5_rotation_basis(const D3DXVECTOR3 &eye, const D3DXVECTOR3 &v
     r.rotation = dxm(s5_basis(fv(eye), fv(vcp), fv(up)));
     return r;
 }
+MirrorRotation step5_rotation(Rotation method, const std::vector<D3DXVECTOR3> &mirror, const D3DXVECTOR3 &unit_normal,
+                              const D3DXVECTOR3 &eye, const D3DXVECTOR3 &vcp, const D3DXVECTOR3 &up)
+{
+    return method == Rotation::article ? step5_rotation_article(mirror, unit_normal)
+                                       : step5_rotation_basis(eye, vcp, up);
+}
+D3DXVECTOR3 mirror_up_vector(const std::vector<D3DXVECTOR3> &mirror, const D3DXVECTOR3 &unit_normal)
+{
+    std::vector<V3<float>> v;
+    for (const D3DXVECTOR3 &p : mirror) v.push_back(fv(p));
+    return dx(normalize(cross(fv(unit_normal), first_edge(v))));
+}
 D3DXVECTOR3 step6_rotate_vcp(const D3DXMATRIX &rotation, const D3DXVECTOR3 &vcp)
 {
     return dx(s6_rotate(fm(rotation), fv(vcp)));

@@ -143,6 +143,12 @@ MirrorRotation step5_rotation_article(const std::vector<D3DXVECTOR3> &mirror, co
 // the orientation step 10 gives the view, so steps 8-9 fit the view's frustum.
 MirrorRotation step5_rotation_basis(const D3DXVECTOR3 &eye, const D3DXVECTOR3 &vcp, const D3DXVECTOR3 &up);
 
+// Step 5, either way (basis uses `up` from choose_view_up, article ignores it).
+MirrorRotation step5_rotation(Rotation method, const std::vector<D3DXVECTOR3> &mirror, const D3DXVECTOR3 &unit_normal,
+                              const D3DXVECTOR3 &eye, const D3DXVECTOR3 &vcp, const D3DXVECTOR3 &up);
+// The mirror's own up, normal x unit(first non-zero edge): choose_view_up's fallback.
+D3DXVECTOR3 mirror_up_vector(const std::vector<D3DXVECTOR3> &mirror, const D3DXVECTOR3 &unit_normal);
+
 // Step 6: the VCP rotated by the step-5 rotation.
 D3DXVECTOR3 step6_rotate_vcp(const D3DXMATRIX &rotation, const D3DXVECTOR3 &vcp);
 

@@ -237,6 +237,59 @@ TEST(MirrorCamera, ArticleRotationSignLossIsWhereExpected)
     }
 }
 
+// The public float steps, called one by one in the article's order (as the
+// sample's render_frame does), give bit for bit what compute_mirror_camera
+// gives. Mutation caught: the composed pipeline and the step functions drifting
+// apart (e.g. a different up or near plane in one of them).
+TEST(MirrorSteps, StepByStepEqualsComputeMirrorCamera)
+{
+    vcp::ScenarioParams p;
+    for (vcp::Rotation r : {vcp::Rotation::article, vcp::Rotation::basis}) {
+        vcp::MirrorSetupInput in = vcp::make_scenario(p, r, vcp::Precision::float32);
+        vcp::MirrorCamera c = vcp::compute_mirror_camera(in);
+        ASSERT_EQ(c.status, vcp::MirrorStatus::ok);
+        std::vector<D3DXVECTOR3> mirror;
+        for (const Vec3d &v : in.mirror) mirror.push_back(vcp::to_d3dx(v));
+        D3DXVECTOR3 eye = vcp::to_d3dx(in.eye), world_up(0, 1, 0);
+        D3DXPLANE plane = vcp::mirror_plane(mirror);
+        D3DXVECTOR3 n(plane.a, plane.b, plane.c);
+        D3DXMATRIX reflection = vcp::step2_reflection_matrix(plane);                         // step 2
+        D3DXVECTOR3 vcp_pos = vcp::step3_virtual_camera_position(reflection, eye);           // step 3
+        vcp::CameraDistance d = vcp::step4_camera_distance(eye, mirror[0], n,                // step 4
+                                                           (float)vcp::polygon_plane(mirror).size);
+        ASSERT_EQ(d.side, vcp::CameraSide::front);
+        vcp::ViewUp up = vcp::choose_view_up(eye, vcp_pos, world_up, vcp::mirror_up_vector(mirror, n));
+        vcp::MirrorRotation rot = vcp::step5_rotation(r, mirror, n, eye, vcp_pos, up.up);    // step 5
+        D3DXVECTOR3 rvcp = vcp::step6_rotate_vcp(rot.rotation, vcp_pos);                     // step 6
+        std::vector<D3DXVECTOR3> cs = vcp::step7_translate_mirror(mirror, rot.rotation, rvcp); // step 7
+        vcp::FrustumBox box = vcp::step8_min_max(cs);                                         // step 8
+        D3DXMATRIX proj = vcp::step9_projection(box, d.distance, (float)in.far_plane);      // step 9
+        D3DXMATRIX view = vcp::step10_view(vcp_pos, eye, up.up);                             // step 10
+        EXPECT_TRUE(reflection == c.reflection);
+        EXPECT_TRUE(vcp_pos == c.vcp);
+        EXPECT_EQ(d.distance, c.distance.distance);
+        EXPECT_TRUE(rot.rotation == c.rotation_step.rotation);
+        EXPECT_EQ(box.min_x, c.box.min_x);
+        EXPECT_EQ(box.max_y, c.box.max_y);
+        EXPECT_TRUE(proj == c.projection);
+        EXPECT_TRUE(view == c.view);
+    }
+}
+
+// The defaults are the study's choice (docs/stability.md): basis + camera-relative.
+TEST(MirrorCamera, DefaultsAreTheStudysChoice)
+{
+    vcp::MirrorSetupInput in;
+    EXPECT_EQ(in.rotation, vcp::Rotation::basis);
+    EXPECT_EQ(in.precision, vcp::Precision::camera_relative);
+    vcp::Rotation r;
+    vcp::Precision p;
+    EXPECT_TRUE(vcp::parse_rotation("article", &r) && r == vcp::Rotation::article);
+    EXPECT_TRUE(vcp::parse_precision("camera-relative", &p) && p == vcp::Precision::camera_relative);
+    EXPECT_FALSE(vcp::parse_rotation("Basis", &r));
+    EXPECT_FALSE(vcp::parse_precision("half", &p));
+}
+
 TEST(MirrorCamera, DegenerateAndNonPlanarPolygons)
 {
     using S = vcp::MirrorStatus;
