@@ -165,6 +165,15 @@ TEST(FfpKey, CanonicalMergesEquivalentStates) {
   a.fvf = kFvfXyz | kFvfDiffuse;
   b.fvf = a.fvf;
   EXPECT_FALSE(canonical_key(a) == canonical_key(b));
+  // NORMALIZENORMALS survives LIGHTING off while CAMERASPACENORMAL texgen uses it.
+  a = default_key();
+  a.lighting = 0;
+  a.fvf = kFvfXyz | kFvfNormal;
+  a.normalize_normals = 1;
+  EXPECT_EQ(canonical_key(a).normalize_normals, 0);
+  a.stage[0].texture_bound = 1;
+  a.stage[0].texcoord_source = kTexSrcCameraNormal;
+  EXPECT_EQ(canonical_key(a).normalize_normals, 1);
   // Canonicalizing is idempotent.
   EXPECT_TRUE(canonical_key(canonical_key(a)) == canonical_key(a));
 }

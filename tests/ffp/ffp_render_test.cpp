@@ -817,3 +817,153 @@ TEST_F(FfpRender, FrontFaceRuleForBothYConventions) {
   gl.Disable(GL_CULL_FACE);
   gl.FrontFace(GL_CCW);
 }
+
+// TCI_CAMERASPACENORMAL with no transform: (u, v) = the camera-space normal's
+// x, y. View = identity, normal (0.64, 0.48, -0.6) (unit, NORMALIZENORMALS on):
+// u = 0.64 -> column 2, v = 0.48 -> row 1 of a 4x4 texture.
+// Mutation caught: the unnormalized normal used (world scale 2 makes |n| = 0.5
+// before normalizing: u = 0.32 -> column 1, v = 0.24 -> row 0), NORMALIZENORMALS
+// dropped from the key when LIGHTING is off.
+TEST_F(FfpRender, CameraSpaceNormalTexCoords) {
+  D3DXMATRIX ident, s;
+  D3DXMatrixIdentity(&ident);
+  D3DXMatrixScaling(&s, 2.0f, 2.0f, 2.0f);
+  rs.view = to_d3d(ident);
+  rs.world = to_d3d(s);
+  rs.key.fvf = kFvfXyz | kFvfNormal;
+  rs.key.normalize_normals = 1;
+  rs.key.stage[0].texture_bound = 1;
+  rs.key.stage[0].color_op = kTopSelectArg1;
+  rs.key.stage[0].alpha_op = kTopSelectArg1;
+  std::string err;
+  ASSERT_TRUE(set_texcoord_index(rs.key.stage[0], kTciCameraSpaceNormal, &err));
+  std::vector<uint32_t> texels(16);
+  for (int i = 0; i < 16; ++i) texels[i] = 0xFF000000u | uint32_t(i * 16 + 8) << 8 | uint32_t(i * 13);
+  tex[0] = make_texture(4, 4, texels);
+  RefVertex v = at_pixel(20, 44, 3.0f);
+  v.normal[0] = 0.64f;
+  v.normal[1] = 0.48f;
+  v.normal[2] = -0.6f;
+  target->clear(kBackground);
+  draw(GL_POINTS, {v});
+  EXPECT_EQ(hex(pixel(20, 44)), hex(texels[1 * 4 + 2]));
+  const auto uv = reference_texcoord(reference_vertex(rs, v), 0);
+  EXPECT_NEAR(uv[0], 0.64, 1e-6);
+  EXPECT_NEAR(uv[1], 0.48, 1e-6);
+}
+
+// Pre-transformed vertices with FOGENABLE take the fog factor from the
+// specular alpha. Mutation caught: computing z-based fog for XYZRHW.
+TEST_F(FfpRender, PretransformedFogFromSpecularAlpha) {
+  rs.key.fvf = kFvfXyzRhw | kFvfDiffuse | kFvfSpecular;
+  rs.key.fog_enable = 1;
+  rs.fog_color = 0xFF00FF80u;
+  rs.fog_start = 0.0f;
+  rs.fog_end = 1.0f;
+  std::vector<RefVertex> vs;
+  const uint32_t fogs[] = {0xFF, 0xC0, 0x40, 0x00};
+  for (int i = 0; i < 4; ++i) {
+    RefVertex v;
+    std::memset(&v, 0, sizeof v);
+    v.position[0] = 10.0f + 12.0f * i;
+    v.position[1] = 30.0f;
+    v.position[2] = 0.9f;  // z-based fog would be nearly full
+    v.position[3] = 1.0f;
+    v.diffuse = 0xFF8020C0u;
+    v.specular = fogs[i] << 24;
+    vs.push_back(v);
+  }
+  check_points(vs, 1, "rhw fog");
+  EXPECT_EQ(pixel(10, 30), 0xFF8020C0u);
+  EXPECT_EQ(pixel(46, 30), 0xFF00FF80u);
+}
+
+// Everything at once on one probe: lit (point + spot + directional, specular,
+// local viewer, vertex diffuse as material), two textured stages, TFACTOR,
+// specular add, fog, alpha test passing.
+TEST_F(FfpRender, CompositeLitTexturedFogged) {
+  lit_setup(rs, kFvfXyz | kFvfNormal | kFvfDiffuse | kFvfTex1);
+  rs.key.specular_enable = 1;
+  rs.key.normalize_normals = 1;
+  rs.key.light_type[0] = kLightPoint;
+  rs.key.light_type[1] = kLightSpot;
+  rs.key.light_type[2] = kLightDirectional;
+  for (int i = 0; i < 3; ++i) {
+    LightDesc& l = rs.lights[i];
+    l.Type = rs.key.light_type[i];
+    l.Diffuse = cv(0.3f + 0.1f * i, 0.3f, 0.2f);
+    l.Specular = cv(0.4f, 0.4f, 0.4f);
+    l.Ambient = cv(0.05f, 0.05f, 0.1f);
+    l.Position = {2.0f, 3.0f, -4.0f};
+    l.Direction = {-0.2f, -0.3f, 1.0f};
+    l.Range = 30.0f;
+    l.Attenuation0 = 0.8f;
+    l.Attenuation1 = 0.05f;
+    l.Theta = 0.6f;
+    l.Phi = 1.8f;
+    l.Falloff = 1.0f;
+  }
+  rs.key.stage[0].texture_bound = rs.key.stage[1].texture_bound = 1;
+  rs.key.stage[1].texcoord_index = 0;
+  rs.key.stage[1].color_op = kTopModulate2x;
+  rs.key.stage[1].color_arg1 = kTaTFactor;
+  rs.key.stage[1].alpha_op = kTopModulate;
+  rs.tfactor = 0xC0A0B0E0u;
+  rs.key.fog_enable = 1;
+  rs.fog_start = 2.0f;
+  rs.fog_end = 20.0f;
+  rs.fog_color = 0xFF304050u;
+  rs.key.alpha_test_enable = 1;
+  rs.key.alpha_func = kCmpGreater;
+  rs.alpha_ref = 0x10;
+  set_textures_1x1(0xE0C08060u, 0xFF90A0B0u);
+  std::vector<RefVertex> vs;
+  for (int i = 0; i < 6; ++i) {
+    RefVertex v = at_pixel(6 + 10 * i, 14 + 7 * i, 3.0f + 1.5f * i);
+    v.normal[0] = 0.2f * i - 0.5f;
+    v.normal[1] = 0.8f;
+    v.normal[2] = -0.6f;
+    v.diffuse = 0xD0806040u + 0x00101010u * i;
+    v.texcoord[0][0] = v.texcoord[0][1] = 0.5f;
+    vs.push_back(v);
+  }
+  check_points(vs, 1, "composite");
+}
+
+// Gouraud: a lit triangle's interior is the barycentric blend of the
+// reference vertex colours (perspective-correct). Probes at the centroid of a
+// screen-aligned triangle at constant depth (so perspective-correct and
+// screen-linear interpolation agree).
+// Mutation caught: lighting moved to the fragment shader (per-pixel), or the
+// vertex colours not interpolated.
+TEST_F(FfpRender, GouraudInterpolatesVertexLighting) {
+  lit_setup(rs, kFvfXyz | kFvfNormal);
+  D3DXMATRIX ident;
+  D3DXMatrixIdentity(&ident);
+  rs.view = to_d3d(ident);
+  rs.key.light_type[0] = kLightPoint;
+  rs.lights[0].Type = kLightPoint;
+  rs.lights[0].Diffuse = cv(1.0f, 0.9f, 0.7f);
+  rs.lights[0].Position = {0.0f, 0.0f, 2.0f};
+  rs.lights[0].Range = 50.0f;
+  rs.lights[0].Attenuation0 = 0.2f;
+  rs.lights[0].Attenuation2 = 0.3f;
+  std::vector<RefVertex> tri = {at_pixel(2, 2, 4.0f), at_pixel(62, 2, 4.0f), at_pixel(2, 62, 4.0f)};
+  for (RefVertex& v : tri) {
+    v.normal[0] = 0.0f;
+    v.normal[1] = 0.0f;
+    v.normal[2] = -1.0f;
+  }
+  target->clear(kBackground);
+  draw(GL_TRIANGLES, tri);
+  // Barycentric weights of D3D pixel (12, 22): x = 2 + 60*b1, y = 2 + 60*b2.
+  const double b1 = 10.0 / 60.0, b2 = 20.0 / 60.0, b0 = 1.0 - b1 - b2;
+  Vec4d blend{0, 0, 0, 0};
+  for (int c = 0; c < 4; ++c)
+    blend[c] = b0 * reference_vertex(rs, tri[0]).diffuse[c] + b1 * reference_vertex(rs, tri[1]).diffuse[c] +
+               b2 * reference_vertex(rs, tri[2]).diffuse[c];
+  // The three vertices differ a lot; a per-pixel evaluation would not match.
+  const RefVertexOut mid = reference_vertex(rs, at_pixel(12, 22, 4.0f));
+  EXPECT_GT(std::fabs(mid.diffuse[0] - blend[0]) + std::fabs(mid.diffuse[2] - blend[2]), 0.03);
+  EXPECT_TRUE(close(pixel(12, 22), argb_of(blend), 2)) << hex(pixel(12, 22)) << " vs " << hex(argb_of(blend));
+}

@@ -124,13 +124,11 @@ FfpKey canonical_key(const FfpKey& in) {
   k.clip_plane_mask &= (1u << kMaxClipPlanes) - 1u;
   if (!k.lighting) {
     std::memset(k.light_type, 0, sizeof k.light_type);
-    k.normalize_normals = 0;
     k.local_viewer = 0;
     k.color_vertex = 0;
     k.diffuse_source = k.specular_source = k.ambient_source = k.emissive_source = 0;
   } else {
     if (!k.specular_enable) k.local_viewer = 0;
-    if (!(k.fvf & kFvfNormal)) k.normalize_normals = 0;
     // A material source reading a colour the vertex lacks uses the material.
     uint8_t* srcs[4] = {&k.diffuse_source, &k.specular_source, &k.ambient_source, &k.emissive_source};
     for (uint8_t* s : srcs) {
@@ -175,6 +173,12 @@ FfpKey canonical_key(const FfpKey& in) {
       if (st.transform_count == kTtffDisable) st.projected = 0;
     }
   }
+  // NORMALIZENORMALS matters wherever a normal is used: lighting and
+  // CAMERASPACENORMAL texture coordinates.
+  bool normal_used = k.lighting != 0;
+  for (int s = 0; s < kMaxStages; ++s)
+    if (k.stage[s].texture_bound && k.stage[s].texcoord_source == kTexSrcCameraNormal) normal_used = true;
+  if (!normal_used || !(k.fvf & kFvfNormal)) k.normalize_normals = 0;
   return k;
 }
 
