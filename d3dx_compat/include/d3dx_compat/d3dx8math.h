@@ -161,6 +161,7 @@ public:
 
     friend D3DXMATRIX operator*(FLOAT, CONST D3DXMATRIX &);
 
+    /* D3DX8: bitwise (memcmp), so -0.0f != +0.0f; the vector and plane == compare as floats. */
     BOOL operator==(CONST D3DXMATRIX &) const;
     BOOL operator!=(CONST D3DXMATRIX &) const;
 } D3DXMATRIX, *LPD3DXMATRIX;
@@ -203,6 +204,7 @@ D3DXINLINE D3DXVECTOR3 *D3DXVec3Maximize(D3DXVECTOR3 *pOut, CONST D3DXVECTOR3 *p
 D3DXINLINE D3DXVECTOR3 *D3DXVec3Scale(D3DXVECTOR3 *pOut, CONST D3DXVECTOR3 *pV, FLOAT s);
 D3DXINLINE D3DXVECTOR3 *D3DXVec3Lerp(D3DXVECTOR3 *pOut, CONST D3DXVECTOR3 *pV1, CONST D3DXVECTOR3 *pV2, FLOAT s);
 D3DXINLINE D3DXMATRIX *D3DXMatrixIdentity(D3DXMATRIX *pOut);
+/* Exact compare with 1 and 0 (-0.0f counts as 0); NULL is not the identity. */
 D3DXINLINE BOOL D3DXMatrixIsIdentity(CONST D3DXMATRIX *pM);
 D3DXINLINE FLOAT D3DXPlaneDot(CONST D3DXPLANE *pP, CONST D3DXVECTOR4 *pV);
 D3DXINLINE FLOAT D3DXPlaneDotCoord(CONST D3DXPLANE *pP, CONST D3DXVECTOR3 *pV);
@@ -213,13 +215,17 @@ extern "C" {
 #endif
 
 /* ---- vectors ---- */
+/* A zero vector normalizes to the zero vector (no NaN). */
 D3DXVECTOR3 *WINAPI D3DXVec3Normalize(D3DXVECTOR3 *pOut, CONST D3DXVECTOR3 *pV);
 D3DXVECTOR4 *WINAPI D3DXVec3Transform(D3DXVECTOR4 *pOut, CONST D3DXVECTOR3 *pV, CONST D3DXMATRIX *pM);
+/* Divides by w = x*m14 + y*m24 + z*m34 + m44 with no guard: w == 0 gives inf/NaN. */
 D3DXVECTOR3 *WINAPI D3DXVec3TransformCoord(D3DXVECTOR3 *pOut, CONST D3DXVECTOR3 *pV, CONST D3DXMATRIX *pM);
 D3DXVECTOR3 *WINAPI D3DXVec3TransformNormal(D3DXVECTOR3 *pOut, CONST D3DXVECTOR3 *pV, CONST D3DXMATRIX *pM);
+/* M = world*view*proj (NULL matrices skipped); NULL viewport returns the NDC point. */
 D3DXVECTOR3 *WINAPI D3DXVec3Project(D3DXVECTOR3 *pOut, CONST D3DXVECTOR3 *pV, CONST D3DVIEWPORT8 *pViewport,
                                     CONST D3DXMATRIX *pProjection, CONST D3DXMATRIX *pView,
                                     CONST D3DXMATRIX *pWorld);
+/* Inverse of Project; a singular combined matrix is used as is (not inverted). */
 D3DXVECTOR3 *WINAPI D3DXVec3Unproject(D3DXVECTOR3 *pOut, CONST D3DXVECTOR3 *pV, CONST D3DVIEWPORT8 *pViewport,
                                       CONST D3DXMATRIX *pProjection, CONST D3DXMATRIX *pView,
                                       CONST D3DXMATRIX *pWorld);
@@ -238,10 +244,12 @@ D3DXMATRIX *WINAPI D3DXMatrixRotationX(D3DXMATRIX *pOut, FLOAT Angle);
 D3DXMATRIX *WINAPI D3DXMatrixRotationY(D3DXMATRIX *pOut, FLOAT Angle);
 D3DXMATRIX *WINAPI D3DXMatrixRotationZ(D3DXMATRIX *pOut, FLOAT Angle);
 D3DXMATRIX *WINAPI D3DXMatrixRotationAxis(D3DXMATRIX *pOut, CONST D3DXVECTOR3 *pV, FLOAT Angle);
+/* eye == at, or up parallel to at - eye, gives zero basis columns (normalize(0) = 0), not NaN. */
 D3DXMATRIX *WINAPI D3DXMatrixLookAtRH(D3DXMATRIX *pOut, CONST D3DXVECTOR3 *pEye, CONST D3DXVECTOR3 *pAt,
                                       CONST D3DXVECTOR3 *pUp);
 D3DXMATRIX *WINAPI D3DXMatrixLookAtLH(D3DXMATRIX *pOut, CONST D3DXVECTOR3 *pEye, CONST D3DXVECTOR3 *pAt,
                                       CONST D3DXVECTOR3 *pUp);
+/* Projections validate nothing: zn > zf is legal (reversed depth); zn == zf, w == 0, l == r give inf/NaN. */
 D3DXMATRIX *WINAPI D3DXMatrixPerspectiveRH(D3DXMATRIX *pOut, FLOAT w, FLOAT h, FLOAT zn, FLOAT zf);
 D3DXMATRIX *WINAPI D3DXMatrixPerspectiveLH(D3DXMATRIX *pOut, FLOAT w, FLOAT h, FLOAT zn, FLOAT zf);
 D3DXMATRIX *WINAPI D3DXMatrixPerspectiveFovRH(D3DXMATRIX *pOut, FLOAT fovy, FLOAT Aspect, FLOAT zn, FLOAT zf);
@@ -263,11 +271,15 @@ D3DXMATRIX *WINAPI D3DXMatrixReflect(D3DXMATRIX *pOut, CONST D3DXPLANE *pPlane);
 /* D3DX8: a,b,c are written before d is computed, so with pOut == (D3DXPLANE*)pPoint
  * the d comes from the new a,b,c (reproduced). */
 D3DXPLANE *WINAPI D3DXPlaneFromPointNormal(D3DXPLANE *pOut, CONST D3DXVECTOR3 *pPoint, CONST D3DXVECTOR3 *pNormal);
+/* Unit plane (normalized cross product); collinear points give the zero plane, no error. */
 D3DXPLANE *WINAPI D3DXPlaneFromPoints(D3DXPLANE *pOut, CONST D3DXVECTOR3 *pV1, CONST D3DXVECTOR3 *pV2,
                                       CONST D3DXVECTOR3 *pV3);
+/* Divides all four coefficients by |(a,b,c)|; a zero normal gives the zero plane. */
 D3DXPLANE *WINAPI D3DXPlaneNormalize(D3DXPLANE *pOut, CONST D3DXPLANE *pP);
+/* Infinite line; parallel to the plane (n.(v2-v1) == 0): returns NULL, pOut untouched. */
 D3DXVECTOR3 *WINAPI D3DXPlaneIntersectLine(D3DXVECTOR3 *pOut, CONST D3DXPLANE *pP, CONST D3DXVECTOR3 *pV1,
                                            CONST D3DXVECTOR3 *pV2);
+/* The plane as a row 4-vector times pM: pass the inverse transpose of the point transform. */
 D3DXPLANE *WINAPI D3DXPlaneTransform(D3DXPLANE *pOut, CONST D3DXPLANE *pP, CONST D3DXMATRIX *pM);
 
 #ifdef __cplusplus
