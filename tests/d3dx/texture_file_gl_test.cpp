@@ -4,6 +4,10 @@
 #include "d3dx8tex.h"
 
 #include "image_codec.h"
+#if __has_include("headless.h")
+#include "headless.h"
+#define D3DX_TEX_TEST_HAVE_LAST_ERROR 1
+#endif
 
 #include <gtest/gtest.h>
 
@@ -41,9 +45,13 @@ protected:
         pp.Windowed = TRUE;
         const HRESULT hr = d3d_->CreateDevice(D3DADAPTER_DEFAULT, D3DDEVTYPE_HAL, nullptr,
                                               D3DCREATE_SOFTWARE_VERTEXPROCESSING, &pp, &dev_);
-        if (FAILED(hr) || !dev_)
-            GTEST_SKIP() << "no headless GL device (CreateDevice returned 0x" << std::hex << hr
-                         << "); see the message above";
+        if (FAILED(hr) || !dev_) {
+            std::string why = "see the message above";
+#ifdef D3DX_TEX_TEST_HAVE_LAST_ERROR
+            if (const char *e = D3DXCompatGetLastError()) why = e;
+#endif
+            GTEST_SKIP() << "no headless GL device (CreateDevice returned 0x" << std::hex << hr << "): " << why;
+        }
         std::string templ = ::testing::TempDir() + "d3dx_texgl_XXXXXX";
         ASSERT_NE(::mkdtemp(&templ[0]), nullptr) << std::strerror(errno);
         dir_ = templ;
