@@ -41,6 +41,8 @@ class FfpCompile : public ::testing::Test {
       if (prog) gl.DeleteProgram(prog);
       ++built;
     }
+    std::printf("[ ffp      ] %d distinct programs compiled and linked (%zu so far) on %s\n", built, seen.size(),
+                renderer_string().c_str());
     return built;
   }
   static std::string describe(const FfpKey& k) {

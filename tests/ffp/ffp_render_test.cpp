@@ -632,7 +632,7 @@ TEST_F(FfpRender, AlphaTestEveryFunc) {
 // Model: a red quad at model x < 0, a green one at x > 0, both at z = 0.
 // Plane (1,0,0,0): keep world x >= 0.
 //   world = I:            right half green, left half clipped.
-//   world = scale(-1,1,1): red is now at world x > 0: right half red.
+//   world = D3DXMatrixReflect(x = 0) = scale(-1,1,1): red is now at world x > 0: right half red.
 // Mutation caught: planes applied to model-space (or camera-space) positions,
 // the plane sign flipped (keeping dot < 0).
 TEST_F(FfpRender, ClipPlaneHalvesQuadInWorldSpace) {
@@ -658,7 +658,11 @@ TEST_F(FfpRender, ClipPlaneHalvesQuadInWorldSpace) {
   vs.insert(vs.end(), green.begin(), green.end());
   for (int reflected = 0; reflected < 2; ++reflected) {
     D3DXMATRIX w;
-    D3DXMatrixScaling(&w, reflected ? -1.0f : 1.0f, 1.0f, 1.0f);
+    const D3DXPLANE mirror(1.0f, 0.0f, 0.0f, 0.0f);  // the plane x = 0
+    if (reflected)
+      D3DXMatrixReflect(&w, &mirror);  // = scale(-1, 1, 1), det -1
+    else
+      D3DXMatrixIdentity(&w);
     rs.world = to_d3d(w);
     target->clear(kBackground);
     draw(GL_TRIANGLES, vs);
