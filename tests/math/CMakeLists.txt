@@ -6,6 +6,7 @@ d3dx_compat_add_gtest(math_tests LABELS math
     test_plane.cpp
     test_vector.cpp
     test_properties.cpp
+    test_extremes.cpp
   LIBS d3dx_compat::math)
 
 # The public header compiles as C++11 and as C11 (built as part of `all`).
