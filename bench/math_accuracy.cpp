@@ -798,6 +798,8 @@ std::string cell(const std::string &s)
     return o;
 }
 
+std::string extremes();
+
 std::string render(const Ctx &c)
 {
     std::string o;
@@ -843,10 +845,60 @@ std::string render(const Ctx &c)
          "operations is the same (the ULP-vs-native-order column is 0); against the exact real result a "
          "4-term float dot product is of course off by up to a couple of ULPs.\n"
          "- Structural zeros are exactly zero in every function (pinned by the unit tests).\n";
+    o += extremes();
     if (!c.glm_notes.empty()) {
         o += "\n## GLM comparison (issue 2: \"GLM's lookAtLH orders operations differently\")\n\n";
         for (const std::string &n : c.glm_notes) o += "- " + n + "\n";
     }
+    return o;
+}
+
+// Behaviour at the ends of float range, computed live (pinned by tests/math/test_extremes.cpp).
+std::string extremes()
+{
+    std::string o = "\n## At the extremes of float range\n\n"
+                    "Native D3DX has no range safeguards; these follow from its float32 formulas and are "
+                    "reproduced (tests/math/test_extremes.cpp pins them):\n\n";
+    char buf[512];
+    D3DXVECTOR3 v, r;
+    v = D3DXVECTOR3(1e-22f, 0, 0);
+    D3DXVec3Normalize(&r, &v);
+    std::snprintf(buf, sizeof buf,
+                  "- D3DXVec3Normalize: squared lengths below ~1.2e-38 are denormal: (1e-22, 0, 0) normalizes to "
+                  "(%.6g, 0, 0). Below ~1e-23 (underflow to 0) and above ~1.8e19 (overflow to inf) the result is "
+                  "the zero vector.\n",
+                  (double)r.x);
+    o += buf;
+    D3DXMATRIX s, inv;
+    float det = 0;
+    D3DXMatrixScaling(&s, 1e-13f, 1e-13f, 1e-13f);
+    D3DXMatrixInverse(&inv, &det, &s);
+    std::snprintf(buf, sizeof buf,
+                  "- D3DXMatrixInverse: only det == 0 is singular. Uniform scale 1e-13 has det = %g (denormal), "
+                  "1/det overflows, and the returned \"inverse\" has m11 = %g and NaN off the diagonal; scale "
+                  "1e13 has det = inf and returns a zero matrix. Both return success.\n",
+                  (double)det, (double)inv._11);
+    o += buf;
+    D3DXMATRIX p;
+    D3DXMatrixPerspectiveOffCenterLH(&p, -1e-3f, 1e-3f, -1e-3f, 1e-3f, 1e-3f, 1e6f);
+    const D3DXVECTOR3 a(0, 0, 1e3f), b(0, 0, 1e5f);
+    D3DXVECTOR3 pa, pb;
+    D3DXVec3TransformCoord(&pa, &a, &p);
+    D3DXVec3TransformCoord(&pb, &b, &p);
+    std::snprintf(buf, sizeof buf,
+                  "- D3DXMatrixPerspectiveOffCenterLH with zn = 1e-3, zf = 1e6: depth at z = 1e3 is %.9g, at "
+                  "z = 1e5 already %.9g (= far). Keep zf/zn small in the reflection pass (article step 9).\n",
+                  (double)pa.z, (double)pb.z);
+    o += buf;
+    const D3DXPLANE tiny(1e-23f, 0, 0, 0);
+    D3DXMatrixReflect(&p, &tiny);
+    std::snprintf(buf, sizeof buf,
+                  "- D3DXMatrixReflect of a plane whose |n|^2 under- or overflows (e.g. (1e-23, 0, 0, 0)) is the "
+                  "identity (%s): the plane normalizes to zero.\n",
+                  D3DXMatrixIsIdentity(&p) ? "checked" : "NOT the identity?");
+    o += buf;
+    o += "- D3DXMatrixLookAtLH computes at - eye in float: at x = 1e7 (float spacing 1) a 0.3 sideways offset of "
+         "the target is lost. Keep cameras and mirrors near the origin, or re-centre the scene.\n";
     return o;
 }
 
