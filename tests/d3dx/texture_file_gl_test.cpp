@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
@@ -379,17 +380,35 @@ TEST_F(D3dxTexFileGL, RenderTargetTextureRoundTrip)
     EXPECT_EQ(tex->Release(), 0u);
 }
 
-// Loading and releasing many textures leaves the device's reference count flat.
+long resident_kib()
+{
+    long pages = 0, resident = 0;
+    if (FILE *f = std::fopen("/proc/self/statm", "r")) {
+        if (std::fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = 0;
+        std::fclose(f);
+    }
+    return resident * (::sysconf(_SC_PAGESIZE) / 1024);
+}
+
+// Loading and releasing many textures leaves the device's reference count and
+// the resident set flat (after a warm-up that lets the driver reach steady state).
 TEST_F(D3dxTexFileGL, RepeatedLoadsDoNotLeak)
 {
     const std::string path = write_image("r.png", quadrants(), true);
     const ULONG refs = ref_count(dev_);
-    for (int i = 0; i < 500; ++i) {
-        IDirect3DTexture8 *tex = nullptr;
-        ASSERT_EQ(D3DXCreateTextureFromFileA(dev_, path.c_str(), &tex), D3D_OK);
-        ASSERT_EQ(tex->Release(), 0u);
-    }
+    auto cycle = [&](int n) {
+        for (int i = 0; i < n; ++i) {
+            IDirect3DTexture8 *tex = nullptr;
+            ASSERT_EQ(D3DXCreateTextureFromFileA(dev_, path.c_str(), &tex), D3D_OK);
+            ASSERT_EQ(tex->Release(), 0u);
+        }
+    };
+    cycle(200);
+    const long before = resident_kib();
+    cycle(2000);
+    const long growth = resident_kib() - before;
     EXPECT_EQ(ref_count(dev_), refs);
+    EXPECT_LT(growth, 4096) << "RSS grew by " << growth << " KiB over 2000 load/release cycles";
 }
 
 }  // namespace
