@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "mirror_camera.h"
+#include "scene.h"
 #include "stability.h"
 
 #include <cmath>
@@ -173,6 +174,69 @@ TEST(MirrorCamera, ReflectedPointMatchesTheTextureLookupAtTheMirror)
             EXPECT_NEAR(tp.x, tm.x, 1e-5f);
             EXPECT_NEAR(tp.y, tm.y, 1e-5f);
         }
+    }
+}
+
+// End to end on the CPU, the article's Figure 8 tell: the floor seen in the
+// default room's mirror. The reflection texture (N x N) "renders" at texel
+// (s, t) the floor point on the ray of its D3D8 pixel centre (screen (s, t)) from
+// the VCP through inverse(view * projection); the mirror looks the texture up at
+// mirror point M through texture_transform. The floor point found must be the
+// one the real camera sees by reflecting its ray at M, to a small fraction of a
+// texel. Mutations caught: v not flipped in texture_transform (metres off), the
+// half-texel bias missing (0.5 texel), the VCP not reflected (step 3 skipped).
+TEST(MirrorTexture, CpuRaycastOfTheFloorThroughTheMirrorMatchesTheReflectedRay)
+{
+    vcp::Scene scene = vcp::default_scene();
+    vcp::MirrorSetupInput in;
+    for (const D3DXVECTOR3 &v : scene.mirror) in.mirror.push_back(vcp::to_vec3d(v));
+    for (const D3DXVECTOR3 eye : {scene.eye, D3DXVECTOR3(-1.5f, 2.4f, 1.0f), D3DXVECTOR3(2.0f, 0.9f, 3.5f)}) {
+        in.eye = vcp::to_vec3d(eye);
+        in.precision = vcp::Precision::float32;
+        vcp::MirrorCamera c = vcp::compute_mirror_camera(in);
+        ASSERT_EQ(c.status, vcp::MirrorStatus::ok);
+        const int N = 128;
+        D3DXMATRIX vp, inv;
+        D3DXMatrixMultiply(&vp, &c.view, &c.projection);
+        ASSERT_TRUE(D3DXMatrixInverse(&inv, NULL, &vp));
+        // The floor point (x, z) texel coordinate (s, t) shows; false if its ray misses the floor.
+        auto texel_sees = [&](double s_, double t_, double *x, double *z) {
+            D3DXVECTOR3 ndc(float(2 * s_ / N - 1), float(1 - 2 * t_ / N), 0.5f), w;
+            D3DXVec3TransformCoord(&w, &ndc, &inv);
+            double dx = w.x - c.vcp.x, dy = w.y - c.vcp.y, dz = w.z - c.vcp.z;
+            if (dy >= 0) return false;
+            double k = -c.vcp.y / dy;
+            *x = c.vcp.x + k * dx;
+            *z = c.vcp.z + k * dz;
+            return true;
+        };
+        D3DXMATRIX tt = vcp::texture_transform(c, N, N);
+        D3DXVECTOR3 n(c.plane.a, c.plane.b, c.plane.c);
+        double worst = 0;
+        int count = 0;
+        for (int b = 1; b < 40; ++b)
+            for (int a = 1; a < 40; ++a) {
+                D3DXVECTOR3 m = scene.mirror[0] + (a / 40.0f) * (scene.mirror[1] - scene.mirror[0]) +
+                                (b / 40.0f) * (scene.mirror[3] - scene.mirror[0]);
+                // Direct: the eye's ray reflected at M onto the floor.
+                D3DXVECTOR3 d = m - eye;
+                D3DXVECTOR3 r = d - 2 * D3DXVec3Dot(&d, &n) * n;
+                if (r.y >= 0) continue;
+                double k = -double(m.y) / r.y, fx = m.x + k * r.x, fz = m.z + k * r.z;
+                // VCP: projective texture lookup at M -> texel coordinate (texel centres at integers).
+                D3DXVECTOR4 h;
+                D3DXVec3Transform(&h, &m, &tt);
+                double s_ = h.x / h.w * N - 0.5, t_ = h.y / h.w * N - 0.5;
+                double x0, z0, x1, z1, x2, z2;
+                if (!texel_sees(s_, t_, &x0, &z0) || !texel_sees(s_ + 1, t_, &x1, &z1) ||
+                    !texel_sees(s_, t_ + 1, &x2, &z2))
+                    continue;
+                double texel = std::min(std::hypot(x1 - x0, z1 - z0), std::hypot(x2 - x0, z2 - z0));
+                worst = std::max(worst, std::hypot(fx - x0, fz - z0) / texel);
+                ++count;
+            }
+        ASSERT_GT(count, 100) << "too few mirror points see the floor";
+        EXPECT_LT(worst, 0.05) << "texels";
     }
 }
 
