@@ -408,7 +408,11 @@ TEST_F(D3dxTexFileGL, RepeatedLoadsDoNotLeak)
     cycle(2000);
     const long growth = resident_kib() - before;
     EXPECT_EQ(ref_count(dev_), refs);
+#if defined(__SANITIZE_ADDRESS__)
+    (void)growth;  // ASan quarantines freed memory: RSS grows by design; LSan checks leaks instead
+#else
     EXPECT_LT(growth, 4096) << "RSS grew by " << growth << " KiB over 2000 load/release cycles";
+#endif
 }
 
 }  // namespace
