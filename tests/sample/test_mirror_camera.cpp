@@ -177,66 +177,88 @@ TEST(MirrorCamera, ReflectedPointMatchesTheTextureLookupAtTheMirror)
     }
 }
 
-// End to end on the CPU, the article's Figure 8 tell: the floor seen in the
-// default room's mirror. The reflection texture (N x N) "renders" at texel
-// (s, t) the floor point on the ray of its D3D8 pixel centre (screen (s, t)) from
-// the VCP through inverse(view * projection); the mirror looks the texture up at
-// mirror point M through texture_transform. The floor point found must be the
-// one the real camera sees by reflecting its ray at M, to a small fraction of a
-// texel. Mutations caught: v not flipped in texture_transform (metres off), the
-// half-texel bias missing (0.5 texel), the VCP not reflected (step 3 skipped).
-TEST(MirrorTexture, CpuRaycastOfTheFloorThroughTheMirrorMatchesTheReflectedRay)
+// End to end on the CPU. The reflection texture (N x N) "renders" at texel
+// (s, t) the point of the horizontal plane y = target_y on the ray of its D3D8
+// pixel centre (screen (s, t)) from the VCP through inverse(view * projection);
+// the mirror looks the texture up at mirror point M through texture_transform.
+// The point found must be the one the real camera sees by reflecting its ray
+// at M, to a small fraction of a texel. Returns the worst error in texels.
+double texture_lookup_error(const std::vector<D3DXVECTOR3> &mirror, const D3DXVECTOR3 &eye, float target_y,
+                            vcp::Precision precision, int *count)
+{
+    vcp::MirrorSetupInput in;
+    for (const D3DXVECTOR3 &v : mirror) in.mirror.push_back(vcp::to_vec3d(v));
+    in.eye = vcp::to_vec3d(eye);
+    in.precision = precision;
+    vcp::MirrorCamera c = vcp::compute_mirror_camera(in);
+    EXPECT_EQ(c.status, vcp::MirrorStatus::ok);
+    const int N = 128;
+    const double ox = c.origin.x, oy = c.origin.y, oz = c.origin.z;
+    D3DXMATRIX vp, inv;
+    D3DXMatrixMultiply(&vp, &c.view, &c.projection);
+    if (!D3DXMatrixInverse(&inv, NULL, &vp)) return 1e30;
+    // The target-plane point (world x, z) texel coordinate (s, t) shows.
+    auto texel_sees = [&](double s_, double t_, double *x, double *z) {
+        D3DXVECTOR3 ndc(float(2 * s_ / N - 1), float(1 - 2 * t_ / N), 0.5f), w;
+        D3DXVec3TransformCoord(&w, &ndc, &inv);
+        double px = c.vcp.x + ox, py = c.vcp.y + oy, pz = c.vcp.z + oz;
+        double dx = w.x - c.vcp.x, dy = w.y - c.vcp.y, dz = w.z - c.vcp.z;
+        double k = (target_y - py) / dy;
+        if (!(k > 0)) return false;
+        *x = px + k * dx;
+        *z = pz + k * dz;
+        return true;
+    };
+    D3DXMATRIX tt = vcp::texture_transform(c, N, N);
+    vcp::PolygonPlane plane = vcp::polygon_plane(mirror);
+    D3DXVECTOR3 n = vcp::to_d3dx(plane.normal);
+    double worst = 0;
+    *count = 0;
+    for (int b = 1; b < 40; ++b)
+        for (int a = 1; a < 40; ++a) {
+            D3DXVECTOR3 m = mirror[0] + (a / 40.0f) * (mirror[1] - mirror[0]) + (b / 40.0f) * (mirror[3] - mirror[0]);
+            // Direct: the eye's ray reflected at M onto the target plane.
+            D3DXVECTOR3 d = m - eye;
+            D3DXVECTOR3 r = d - 2 * D3DXVec3Dot(&d, &n) * n;
+            double k = (target_y - double(m.y)) / r.y;
+            if (!(k > 0)) continue;
+            double fx = m.x + k * r.x, fz = m.z + k * r.z;
+            // VCP: projective texture lookup at M (setup coordinates), texel centres at integers.
+            D3DXVECTOR3 ms(float(m.x - ox), float(m.y - oy), float(m.z - oz));
+            D3DXVECTOR4 h;
+            D3DXVec3Transform(&h, &ms, &tt);
+            double s_ = h.x / h.w * N - 0.5, t_ = h.y / h.w * N - 0.5;
+            double x0, z0, x1, z1, x2, z2;
+            if (!texel_sees(s_, t_, &x0, &z0) || !texel_sees(s_ + 1, t_, &x1, &z1) || !texel_sees(s_, t_ + 1, &x2, &z2))
+                continue;
+            double texel = std::min(std::hypot(x1 - x0, z1 - z0), std::hypot(x2 - x0, z2 - z0));
+            worst = std::max(worst, std::hypot(fx - x0, fz - z0) / texel);
+            ++*count;
+        }
+    return worst;
+}
+
+// The article's Figure 8 tell (the floor seen in the default room's wall
+// mirror) and a floor mirror seeing the ceiling (the horizontal-mirror
+// fallback), float and camera-relative. Mutations caught: v not flipped in
+// texture_transform (metres off), the half-texel bias missing (0.5 texel), the
+// VCP not reflected (step 3 skipped), camera-relative origin not applied.
+TEST(MirrorTexture, CpuRaycastThroughTheMirrorMatchesTheReflectedRay)
 {
     vcp::Scene scene = vcp::default_scene();
-    vcp::MirrorSetupInput in;
-    for (const D3DXVECTOR3 &v : scene.mirror) in.mirror.push_back(vcp::to_vec3d(v));
-    for (const D3DXVECTOR3 eye : {scene.eye, D3DXVECTOR3(-1.5f, 2.4f, 1.0f), D3DXVECTOR3(2.0f, 0.9f, 3.5f)}) {
-        in.eye = vcp::to_vec3d(eye);
-        in.precision = vcp::Precision::float32;
-        vcp::MirrorCamera c = vcp::compute_mirror_camera(in);
-        ASSERT_EQ(c.status, vcp::MirrorStatus::ok);
-        const int N = 128;
-        D3DXMATRIX vp, inv;
-        D3DXMatrixMultiply(&vp, &c.view, &c.projection);
-        ASSERT_TRUE(D3DXMatrixInverse(&inv, NULL, &vp));
-        // The floor point (x, z) texel coordinate (s, t) shows; false if its ray misses the floor.
-        auto texel_sees = [&](double s_, double t_, double *x, double *z) {
-            D3DXVECTOR3 ndc(float(2 * s_ / N - 1), float(1 - 2 * t_ / N), 0.5f), w;
-            D3DXVec3TransformCoord(&w, &ndc, &inv);
-            double dx = w.x - c.vcp.x, dy = w.y - c.vcp.y, dz = w.z - c.vcp.z;
-            if (dy >= 0) return false;
-            double k = -c.vcp.y / dy;
-            *x = c.vcp.x + k * dx;
-            *z = c.vcp.z + k * dz;
-            return true;
-        };
-        D3DXMATRIX tt = vcp::texture_transform(c, N, N);
-        D3DXVECTOR3 n(c.plane.a, c.plane.b, c.plane.c);
-        double worst = 0;
+    const std::vector<D3DXVECTOR3> floor_mirror = {{1, 0.01f, 0}, {-1, 0.01f, 0}, {-1, 0.01f, 2}, {1, 0.01f, 2}};
+    ASSERT_GT(vcp::polygon_plane(floor_mirror).normal.y, 0.99);
+    for (vcp::Precision pr : {vcp::Precision::float32, vcp::Precision::camera_relative}) {
+        SCOPED_TRACE(vcp::to_string(pr));
         int count = 0;
-        for (int b = 1; b < 40; ++b)
-            for (int a = 1; a < 40; ++a) {
-                D3DXVECTOR3 m = scene.mirror[0] + (a / 40.0f) * (scene.mirror[1] - scene.mirror[0]) +
-                                (b / 40.0f) * (scene.mirror[3] - scene.mirror[0]);
-                // Direct: the eye's ray reflected at M onto the floor.
-                D3DXVECTOR3 d = m - eye;
-                D3DXVECTOR3 r = d - 2 * D3DXVec3Dot(&d, &n) * n;
-                if (r.y >= 0) continue;
-                double k = -double(m.y) / r.y, fx = m.x + k * r.x, fz = m.z + k * r.z;
-                // VCP: projective texture lookup at M -> texel coordinate (texel centres at integers).
-                D3DXVECTOR4 h;
-                D3DXVec3Transform(&h, &m, &tt);
-                double s_ = h.x / h.w * N - 0.5, t_ = h.y / h.w * N - 0.5;
-                double x0, z0, x1, z1, x2, z2;
-                if (!texel_sees(s_, t_, &x0, &z0) || !texel_sees(s_ + 1, t_, &x1, &z1) ||
-                    !texel_sees(s_, t_ + 1, &x2, &z2))
-                    continue;
-                double texel = std::min(std::hypot(x1 - x0, z1 - z0), std::hypot(x2 - x0, z2 - z0));
-                worst = std::max(worst, std::hypot(fx - x0, fz - z0) / texel);
-                ++count;
-            }
-        ASSERT_GT(count, 100) << "too few mirror points see the floor";
-        EXPECT_LT(worst, 0.05) << "texels";
+        for (const D3DXVECTOR3 eye : {scene.eye, D3DXVECTOR3(-1.5f, 2.4f, 1.0f), D3DXVECTOR3(2.0f, 0.9f, 3.5f)}) {
+            EXPECT_LT(texture_lookup_error(scene.mirror, eye, 0.0f, pr, &count), 0.05) << "texels, wall mirror";
+            EXPECT_GT(count, 100) << "too few mirror points see the floor";
+        }
+        for (const D3DXVECTOR3 eye : {D3DXVECTOR3(0, 1.7f, 1), D3DXVECTOR3(0.3f, 1.7f, -2)}) {
+            EXPECT_LT(texture_lookup_error(floor_mirror, eye, 3.0f, pr, &count), 0.05) << "texels, floor mirror";
+            EXPECT_GT(count, 100) << "too few mirror points see the ceiling";
+        }
     }
 }
 
