@@ -11,7 +11,12 @@ function(d3dx_compat_add_gtest name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
 
-foreach(area math device gl d3dx sample ffp)
+# Areas that need the GL device are skipped in a math-only build (D3DX_COMPAT_WITH_GL=OFF).
+set(_d3dx_test_areas math sample)
+if(TARGET d3dx_compat_gl)
+  list(APPEND _d3dx_test_areas device gl d3dx ffp)
+endif()
+foreach(area ${_d3dx_test_areas})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
