@@ -47,8 +47,8 @@ TEST(BridgeTest, ColorsViewportsAndRects)
     EXPECT_EQ(s.height, 6);
     float offset[2];
     gl_clip_offset_from_d3d_pixel_centers(64, 32, offset);
-    EXPECT_FLOAT_EQ(offset[0], 1.0f / 64.0f);
-    EXPECT_FLOAT_EQ(offset[1], -1.0f / 32.0f);
+    EXPECT_FLOAT_EQ(offset[0], (63.0f / 64.0f) / 64.0f) << "63/128 of a pixel, right";
+    EXPECT_FLOAT_EQ(offset[1], -(63.0f / 64.0f) / 32.0f) << "and down";
     EXPECT_EQ(gl_clip_origin_for_d3d(), static_cast<GLenum>(GL_UPPER_LEFT));
     EXPECT_EQ(gl_clip_depth_for_d3d(), static_cast<GLenum>(GL_ZERO_TO_ONE));
     EXPECT_EQ(gl_front_face_from_d3d(), static_cast<GLenum>(GL_CW));

@@ -61,10 +61,14 @@ GlRect gl_scissor_from_d3d_rect(const D3DRECT &rect)
 
 void gl_clip_offset_from_d3d_pixel_centers(UINT viewport_width, UINT viewport_height, float offset[2])
 {
-    // Half a pixel is 1/width of NDC in x; +y in NDC is up (towards row 0), so
-    // "half a pixel down" is -1/height.
-    offset[0] = viewport_width ? 1.0f / static_cast<float>(viewport_width) : 0.0f;
-    offset[1] = viewport_height ? -1.0f / static_cast<float>(viewport_height) : 0.0f;
+    // Shift by 63/128 of a pixel, not 1/2 (as wined3d does): edges on integer
+    // D3D coordinates then fall just before GL's half-integer centres, so
+    // D3D's top-left fill rule holds whatever GL's tie-breaking is (with
+    // GL_UPPER_LEFT, llvmpipe's "top" edge is D3D's bottom one). One pixel is
+    // 2/width of NDC; +y in NDC is up (towards row 0), so "down" is negative.
+    const float shift = 63.0f / 64.0f; // 2 * 63/128
+    offset[0] = viewport_width ? shift / static_cast<float>(viewport_width) : 0.0f;
+    offset[1] = viewport_height ? -shift / static_cast<float>(viewport_height) : 0.0f;
 }
 
 } // namespace d3dx_compat

@@ -59,7 +59,8 @@ GlRect gl_scissor_from_d3d_rect(const D3DRECT &rect);
 
 // D3D8 puts pixel centres at integer screen coordinates, GL at +0.5. Add
 // (offset[0] * w, offset[1] * w) to clip-space x, y (w = clip w) in the vertex
-// shader to shift by half a pixel right and down, as wined3d does.
+// shader: a shift of 63/128 pixel right and down (as wined3d does), which also
+// gives D3D's top-left fill rule for edges on integer coordinates.
 void gl_clip_offset_from_d3d_pixel_centers(UINT viewport_width, UINT viewport_height, float offset[2]);
 
 } // namespace d3dx_compat

@@ -147,6 +147,10 @@ Device8::~Device8()
         if (back_buffer_) back_buffer_->destroy_owned();
         if (auto_depth_stencil_) auto_depth_stencil_->destroy_owned();
         backend_->delete_object(GlObjectKind::framebuffer, default_fbo_);
+        backend_->delete_object(GlObjectKind::program, internal_draw_.program);
+        backend_->delete_object(GlObjectKind::vertex_array, internal_draw_.vao);
+        backend_->delete_object(GlObjectKind::buffer, internal_draw_.vbo);
+        backend_->delete_object(GlObjectKind::sampler, internal_draw_.sampler);
         backend_->delete_object(GlObjectKind::texture, front_buffer_);
         backend_.reset();
     }

@@ -197,6 +197,12 @@ public:
     // Forget the attachment cache of an FBO that is being deleted.
     void forget_framebuffer_object(GLuint fbo);
 
+    // GL objects of device/internal_draw.cpp (test-only draw path), freed with the device.
+    struct InternalDrawResources {
+        GLuint program = 0, vao = 0, vbo = 0, sampler = 0;
+    };
+    InternalDrawResources &internal_draw_resources() { return internal_draw_; }
+
 protected:
     bool implements(REFIID riid) const override { return riid == IID_IDirect3DDevice8; }
 
@@ -232,6 +238,7 @@ private:
     GLuint current_fbo_ = 0;
     GLuint bound_fbo_ = 0;
     std::map<GLuint, Attachments> attachments_;
+    InternalDrawResources internal_draw_;
 };
 
 } // namespace d3dx_compat
