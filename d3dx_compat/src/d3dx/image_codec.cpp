@@ -9,6 +9,7 @@
 #include <png.h>
 #include <stb_image.h>
 
+#include <atomic>
 #include <cerrno>
 #include <csetjmp>
 #include <cstdio>
@@ -394,12 +395,12 @@ ImageStatus write_file_atomic(const std::string &path, const void *data, size_t 
     const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
     if (base.empty()) return ImageStatus::io_error("'" + path + "' names a directory");
 
-    static unsigned counter = 0;
+    static std::atomic<unsigned> counter{0};
     std::string tmp;
     int fd = -1;
     for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
         tmp = dir + "/." + base + ".tmp-" + std::to_string(::getpid()) + "-" +
-              std::to_string(__atomic_fetch_add(&counter, 1u, __ATOMIC_RELAXED));
+              std::to_string(counter.fetch_add(1u, std::memory_order_relaxed));
         fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
         if (fd < 0 && errno != EEXIST) break;
     }
