@@ -165,6 +165,14 @@ TEST(FfpKey, CanonicalMergesEquivalentStates) {
   a.fvf = kFvfXyz | kFvfDiffuse;
   b.fvf = a.fvf;
   EXPECT_FALSE(canonical_key(a) == canonical_key(b));
+  // Wine's rule: without DIFFUSE in the FVF, COLORVERTEX has no effect, even
+  // for a COLOR2 source with SPECULAR present.
+  a = default_key();
+  a.fvf = kFvfXyz | kFvfNormal | kFvfSpecular;
+  a.specular_enable = 1;
+  EXPECT_EQ(canonical_key(a).specular_source, kMcsMaterial);
+  a.fvf |= kFvfDiffuse;
+  EXPECT_EQ(canonical_key(a).specular_source, kMcsColor2);
   // NORMALIZENORMALS survives LIGHTING off while CAMERASPACENORMAL texgen uses it.
   a = default_key();
   a.lighting = 0;

@@ -377,6 +377,14 @@ TEST_F(FfpRender, MaterialSourcesFromVertexColours) {
     rs.key.color_vertex = 0;
     check_points(vs, 1, "material sources, COLORVERTEX off");
   }
+  // DIFFUSE present, SPECULAR absent: COLOR2 reads the default specular 0.
+  rs.key.fvf = kFvfXyz | kFvfNormal | kFvfDiffuse;
+  rs.key.color_vertex = 1;
+  rs.key.ambient_source = kMcsColor2;
+  rs.key.specular_source = kMcsColor2;
+  check_points(vs, 1, "COLOR2 without SPECULAR");
+  const RefVertexOut o = reference_vertex(rs, vs[0]);
+  EXPECT_EQ(o.specular[0] + o.specular[1] + o.specular[2], 0.0);
 }
 
 // LIGHTING on, no normal in the FVF: D3D lights with N = 0 (ambient +

@@ -129,13 +129,12 @@ FfpKey canonical_key(const FfpKey& in) {
     k.diffuse_source = k.specular_source = k.ambient_source = k.emissive_source = 0;
   } else {
     if (!k.specular_enable) k.local_viewer = 0;
-    // A material source reading a colour the vertex lacks uses the material.
+    // COLORVERTEX takes effect only when the vertex has a DIFFUSE colour (as
+    // Wine's wined3d_ffp_get_vs_settings() does); COLOR2 without SPECULAR in
+    // the FVF then reads the default specular colour, 0.
     uint8_t* srcs[4] = {&k.diffuse_source, &k.specular_source, &k.ambient_source, &k.emissive_source};
-    for (uint8_t* s : srcs) {
-      if (!k.color_vertex) *s = kMcsMaterial;
-      if (*s == kMcsColor1 && !(k.fvf & kFvfDiffuse)) *s = kMcsMaterial;
-      if (*s == kMcsColor2 && !(k.fvf & kFvfSpecular)) *s = kMcsMaterial;
-    }
+    for (uint8_t* s : srcs)
+      if (!k.color_vertex || !(k.fvf & kFvfDiffuse)) *s = kMcsMaterial;
     if (!k.specular_enable) k.specular_source = kMcsMaterial;
     k.color_vertex = 1;  // folded into the sources (so canonical_key is idempotent)
   }

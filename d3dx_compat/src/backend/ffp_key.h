@@ -133,7 +133,8 @@ FfpKey default_key();
 // D3D8's substitutions, so equal outputs give equal keys:
 // - XYZRHW: no lighting, no clip planes, no camera-space texgen (refused by check_key).
 // - LIGHTING off: lights, normalize, local viewer, material sources zeroed.
-// - COLORVERTEX off, or the source's vertex colour absent: source = MATERIAL.
+// - COLORVERTEX off, or no DIFFUSE in the FVF: every source = MATERIAL (Wine's
+//   rule); COLOR2 without SPECULAR reads the default specular colour 0.
 // - A stage whose op reads D3DTA_TEXTURE with no texture bound becomes
 //   SELECTARG1(CURRENT) (the stage passes its input through; Wine's
 //   is_invalid_op(), what native drivers show).

@@ -30,7 +30,8 @@ int clip_count(const FfpKey& k) {
 }
 
 const char* material_color(uint8_t source, const char* material) {
-  // Sources that name a colour the vertex lacks were folded to MATERIAL.
+  // canonical_key() folded the sources to MATERIAL unless the vertex has a
+  // diffuse colour; a missing specular reads the constant default 0.
   if (source == kMcsColor1) return "a_diffuse";
   if (source == kMcsColor2) return "a_specular";
   return material;
