@@ -98,7 +98,8 @@ TEST_F(FfpCompile, EveryFvfLitUnlitFlatFogged) {
         k.normalize_normals = 1;
       }
       k.flat_shade = variant == 3;
-      k.fog_enable = variant == 4;
+      k.vertex_fog = variant == 4 ? kVertexFogLinear : 0;
+      if (variant == 5) k.vertex_fog = kVertexFogSpecularAlpha;
       k.local_viewer = variant != 5;
       const int sets = static_cast<int>((fvf & kFvfTexCountMask) >> kFvfTexCountShift);
       for (int s = 0; s < sets; ++s) {
@@ -235,7 +236,7 @@ TEST_F(FfpCompile, RandomCombinations) {
     k.specular_source = static_cast<uint8_t>(pick(3));
     k.ambient_source = static_cast<uint8_t>(pick(3));
     k.emissive_source = static_cast<uint8_t>(pick(3));
-    k.fog_enable = static_cast<uint8_t>(pick(2));
+    k.vertex_fog = static_cast<uint8_t>(pick(3));
     k.flat_shade = static_cast<uint8_t>(pick(2));
     k.alpha_test_enable = static_cast<uint8_t>(pick(2));
     k.alpha_func = static_cast<uint8_t>(1 + pick(8));

@@ -182,6 +182,11 @@ TEST(FfpKey, CanonicalMergesEquivalentStates) {
   a.stage[0].texture_bound = 1;
   a.stage[0].texcoord_source = kTexSrcCameraNormal;
   EXPECT_EQ(canonical_key(a).normalize_normals, 1);
+  // Fog on XYZRHW vertices always takes the factor from specular alpha.
+  a = default_key();
+  a.fvf = kFvfXyzRhw | kFvfSpecular;
+  a.vertex_fog = kVertexFogLinear;
+  EXPECT_EQ(canonical_key(a).vertex_fog, kVertexFogSpecularAlpha);
   // Canonicalizing is idempotent.
   EXPECT_TRUE(canonical_key(canonical_key(a)) == canonical_key(a));
 }

@@ -776,7 +776,7 @@ TEST_F(FfpRender, FlatShadingUsesFirstVertex) {
 // applied to alpha.
 TEST_F(FfpRender, LinearVertexFog) {
   rs.key.fvf = kFvfXyz | kFvfDiffuse;
-  rs.key.fog_enable = 1;
+  rs.key.vertex_fog = 1;
   rs.fog_start = 4.0f;
   rs.fog_end = 12.0f;
   rs.fog_color = 0xFF8040C0u;
@@ -868,7 +868,7 @@ TEST_F(FfpRender, CameraSpaceNormalTexCoords) {
 // specular alpha. Mutation caught: computing z-based fog for XYZRHW.
 TEST_F(FfpRender, PretransformedFogFromSpecularAlpha) {
   rs.key.fvf = kFvfXyzRhw | kFvfDiffuse | kFvfSpecular;
-  rs.key.fog_enable = 1;
+  rs.key.vertex_fog = 1;
   rs.fog_color = 0xFF00FF80u;
   rs.fog_start = 0.0f;
   rs.fog_end = 1.0f;
@@ -888,6 +888,21 @@ TEST_F(FfpRender, PretransformedFogFromSpecularAlpha) {
   check_points(vs, 1, "rhw fog");
   EXPECT_EQ(pixel(10, 30), 0xFF8020C0u);
   EXPECT_EQ(pixel(46, 30), 0xFF00FF80u);
+  // Transformed vertices with FOGVERTEXMODE NONE: the same rule, even lit
+  // (the factor is the input specular alpha, not the lit specular).
+  rs.key.fvf = kFvfXyz | kFvfNormal | kFvfDiffuse | kFvfSpecular;
+  rs.key.lighting = 1;
+  rs.key.vertex_fog = kVertexFogSpecularAlpha;
+  rs.material.Ambient = cv(0.5f, 0.5f, 0.5f);
+  rs.ambient = 0xFFFFFFFFu;
+  std::vector<RefVertex> ts;
+  for (int i = 0; i < 4; ++i) {
+    RefVertex v = at_pixel(10 + 12 * i, 40, 5.0f);
+    v.specular = fogs[i] << 24;
+    v.normal[2] = -1.0f;
+    ts.push_back(v);
+  }
+  check_points(ts, 1, "FOGVERTEXMODE NONE");
 }
 
 // Everything at once on one probe: lit (point + spot + directional, specular,
@@ -921,7 +936,7 @@ TEST_F(FfpRender, CompositeLitTexturedFogged) {
   rs.key.stage[1].color_arg1 = kTaTFactor;
   rs.key.stage[1].alpha_op = kTopModulate;
   rs.tfactor = 0xC0A0B0E0u;
-  rs.key.fog_enable = 1;
+  rs.key.vertex_fog = 1;
   rs.fog_start = 2.0f;
   rs.fog_end = 20.0f;
   rs.fog_color = 0xFF304050u;

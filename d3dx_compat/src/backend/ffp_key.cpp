@@ -120,6 +120,7 @@ FfpKey canonical_key(const FfpKey& in) {
     // D3D8 does not light or fog-compute pre-transformed vertices.
     k.lighting = 0;
     k.clip_plane_mask = 0;
+    if (k.vertex_fog) k.vertex_fog = kVertexFogSpecularAlpha;  // Wine: WINED3D_FFP_VS_FOG_FOGCOORD
   }
   k.clip_plane_mask &= (1u << kMaxClipPlanes) - 1u;
   if (!k.lighting) {
@@ -198,6 +199,7 @@ std::string check_key(const FfpKey& k) {
     return "D3DRS_CLIPPLANEENABLE with D3DFVF_XYZRHW vertices is not supported";
   if (k.clip_plane_mask & ~((1u << kMaxClipPlanes) - 1u))
     return fmt("D3DRS_CLIPPLANEENABLE = 0x%x: only planes 0..5 are supported", k.clip_plane_mask);
+  if (k.vertex_fog > kVertexFogSpecularAlpha) return fmt("vertex fog mode %u is not supported", k.vertex_fog);
   if (k.alpha_test_enable && (k.alpha_func < kCmpNever || k.alpha_func > kCmpAlways))
     return fmt("D3DRS_ALPHAFUNC = %u is not a D3DCMPFUNC", k.alpha_func);
   if (k.lighting) {

@@ -60,6 +60,12 @@ enum CmpFunc : uint8_t {
 };
 // D3DMATERIALCOLORSOURCE
 enum MaterialSource : uint8_t { kMcsMaterial = 0, kMcsColor1 = 1, kMcsColor2 = 2 };
+// How the per-vertex fog factor is made (FOGENABLE TRUE, FOGTABLEMODE NONE).
+enum VertexFog : uint8_t {
+  kVertexFogOff = 0,            // FOGENABLE FALSE
+  kVertexFogLinear = 1,         // FOGVERTEXMODE LINEAR: f from camera-space |z| (RANGEFOGENABLE FALSE)
+  kVertexFogSpecularAlpha = 2,  // FOGVERTEXMODE NONE, or XYZRHW vertices: f = specular alpha
+};
 // D3DSHADEMODE
 constexpr uint32_t kShadeFlat = 1, kShadeGouraud = 2;
 // D3DFOGMODE (for D3DRS_FOGVERTEXMODE / FOGTABLEMODE)
@@ -104,7 +110,7 @@ struct FfpKey {
   uint8_t specular_source;    // D3DRS_SPECULARMATERIALSOURCE (default D3DMCS_COLOR2)
   uint8_t ambient_source;     // D3DRS_AMBIENTMATERIALSOURCE (default D3DMCS_MATERIAL)
   uint8_t emissive_source;    // D3DRS_EMISSIVEMATERIALSOURCE (default D3DMCS_MATERIAL)
-  uint8_t fog_enable;         // FOGENABLE with FOGVERTEXMODE LINEAR, FOGTABLEMODE NONE
+  uint8_t vertex_fog;         // VertexFog: FOGENABLE with FOGTABLEMODE NONE, by FOGVERTEXMODE
   uint8_t flat_shade;         // D3DRS_SHADEMODE == D3DSHADE_FLAT
   uint8_t alpha_test_enable;  // D3DRS_ALPHATESTENABLE
   uint8_t alpha_func;         // D3DRS_ALPHAFUNC (D3DCMP_*)
@@ -131,7 +137,8 @@ FfpKey default_key();
 
 // Zeroes every field that cannot change the generated code and resolves
 // D3D8's substitutions, so equal outputs give equal keys:
-// - XYZRHW: no lighting, no clip planes, no camera-space texgen (refused by check_key).
+// - XYZRHW: no lighting, no clip planes, no camera-space texgen (refused by
+//   check_key); any vertex fog takes the factor from specular alpha.
 // - LIGHTING off: lights, normalize, local viewer, material sources zeroed.
 // - COLORVERTEX off, or no DIFFUSE in the FVF: every source = MATERIAL (Wine's
 //   rule); COLOR2 without SPECULAR reads the default specular colour 0.

@@ -237,11 +237,10 @@ RefVertexOut reference_vertex(const RefState& st, const RefVertex& v) {
       o.tex[s] = {t[0], t[1], 1.0, 0.0};
   }
 
-  if (k.fog_enable) {
-    if (rhw)
-      o.fog = o.specular[3];
-    else
-      o.fog = sat((st.fog_end - o.camera[2]) / (static_cast<double>(st.fog_end) - st.fog_start));
+  if (k.vertex_fog == kVertexFogSpecularAlpha) {
+    o.fog = vspecular[3];  // the vertex's own specular alpha, not the lit specular
+  } else if (k.vertex_fog == kVertexFogLinear) {
+    o.fog = sat((st.fog_end - std::fabs(o.camera[2])) / (static_cast<double>(st.fog_end) - st.fog_start));
   } else {
     o.fog = 1.0;
   }
@@ -301,7 +300,7 @@ RefFragment reference_fragment(const RefState& st, const Vec4d& diffuse, const V
   }
   if (k.specular_enable)
     for (int i = 0; i < 3; ++i) cur[i] = std::min(1.0, cur[i] + specular[i]);
-  if (k.fog_enable) {
+  if (k.vertex_fog) {
     const Vec4d fc = color_from_d3dcolor(st.fog_color);
     for (int i = 0; i < 3; ++i) cur[i] = fog * cur[i] + (1.0 - fog) * fc[i];
   }

@@ -58,7 +58,7 @@ std::string vertex_shader(const FfpKey& k) {
   s += std::string(flat) + "out vec4 v_specular;\n";
   for (int st = 0; st < kMaxStages; ++st)
     if (stage_samples(k, st)) s += "out vec3 v_tex" + num(st) + ";\n";
-  if (k.fog_enable) s += "out float v_fog;\n";
+  if (k.vertex_fog) s += "out float v_fog;\n";
   if (clips) s += "out float gl_ClipDistance[" + num(clips) + "];\n";
   s += "void main() {\n";
   if (!has_diffuse) s += "  const vec4 a_diffuse = vec4(1.0);\n";    // D3D default diffuse 0xFFFFFFFF
@@ -172,12 +172,10 @@ std::string vertex_shader(const FfpKey& k) {
     s += "  v_tex" + num(st) + " = " + out + ";\n";
   }
 
-  if (k.fog_enable) {
-    if (rhw)
-      s += "  v_fog = a_specular.a;\n";  // D3D: pre-transformed vertices carry the fog factor in specular alpha
-    else
-      s += "  v_fog = clamp((ffp.fog_end - cpos.z) / (ffp.fog_end - ffp.fog_start), 0.0, 1.0);\n";
-  }
+  if (k.vertex_fog == kVertexFogSpecularAlpha)
+    s += "  v_fog = a_specular.a;\n";  // the application's fog factor (the input specular alpha)
+  else if (k.vertex_fog == kVertexFogLinear)
+    s += "  v_fog = clamp((ffp.fog_end - abs(cpos.z)) / (ffp.fog_end - ffp.fog_start), 0.0, 1.0);\n";
   s += "}\n";
   return s;
 }
@@ -233,7 +231,7 @@ std::string fragment_shader(const FfpKey& k) {
       s += "in vec3 v_tex" + num(st) + ";\n";
       s += "layout(binding = " + num(st) + ") uniform sampler2D ffp_tex" + num(st) + ";\n";
     }
-  if (k.fog_enable) s += "in float v_fog;\n";
+  if (k.vertex_fog) s += "in float v_fog;\n";
   s += "layout(location = 0) out vec4 frag_color;\n"
        "void main() {\n"
        "  vec4 cur = v_diffuse;\n";
@@ -249,7 +247,7 @@ std::string fragment_shader(const FfpKey& k) {
     s += "  cur = clamp(vec4((" + c + ").rgb, (" + a + ").a), 0.0, 1.0);\n";
   }
   if (k.specular_enable) s += "  cur.rgb = min(cur.rgb + v_specular.rgb, vec3(1.0));\n";
-  if (k.fog_enable) s += "  cur.rgb = mix(ffp.fog_color.rgb, cur.rgb, v_fog);\n";
+  if (k.vertex_fog) s += "  cur.rgb = mix(ffp.fog_color.rgb, cur.rgb, v_fog);\n";
   if (k.alpha_test_enable && k.alpha_func != kCmpAlways) {
     // D3D compares the 8-bit alpha with ALPHAREF (0..255).
     s += "  float a8 = floor(cur.a * 255.0 + 0.5);\n";
