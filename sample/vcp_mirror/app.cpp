@@ -1,0 +1,804 @@
+// app.cpp - the vcp_mirror renderer: a DX8 common-framework sample over the
+// d3dx_compat shim. Only D3D8/D3DX calls; no GL here.
+#include "app.h"
+
+#include <d3dx8math.h>
+#include <d3dx8tex.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <sstream>
+
+namespace vcp {
+
+namespace {
+
+const DWORD kSceneFvf = D3DFVF_XYZ | D3DFVF_NORMAL | D3DFVF_TEX1; // vcp::Vertex
+const D3DCOLOR kClearColor = D3DCOLOR_XRGB(16, 16, 24);
+const D3DCOLOR kMirrorBackColor = D3DCOLOR_XRGB(46, 38, 32); // the mirror's dark back / frame
+static_assert(sizeof(Vertex) == 32, "vcp::Vertex must match D3DFVF_XYZ | D3DFVF_NORMAL | D3DFVF_TEX1");
+
+template <class T> void release(T *&p)
+{
+    if (p) p->Release();
+    p = nullptr;
+}
+
+D3DCOLORVALUE colour(const Color3 &c, float a = 1) { return D3DCOLORVALUE{c.r, c.g, c.b, a}; }
+
+std::string hex(HRESULT hr)
+{
+    char b[16];
+    std::snprintf(b, sizeof b, "0x%08X", unsigned(hr));
+    return b;
+}
+
+double ms_since(std::chrono::steady_clock::time_point t0)
+{
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Box-filters an RGBA8 level into the next (for the managed textures' mip chains).
+std::vector<uint8_t> half_level(const std::vector<uint8_t> &src, UINT w, UINT h, UINT *nw, UINT *nh)
+{
+    *nw = std::max(1u, w / 2);
+    *nh = std::max(1u, h / 2);
+    std::vector<uint8_t> out(size_t(*nw) * *nh * 4);
+    for (UINT y = 0; y < *nh; ++y)
+        for (UINT x = 0; x < *nw; ++x)
+            for (int c = 0; c < 4; ++c) {
+                unsigned sum = 0;
+                for (UINT dy = 0; dy < 2; ++dy)
+                    for (UINT dx = 0; dx < 2; ++dx) {
+                        UINT sx = std::min(w - 1, 2 * x + dx), sy = std::min(h - 1, 2 * y + dy);
+                        sum += src[(size_t(sy) * w + sx) * 4 + c];
+                    }
+                out[(size_t(y) * *nw + x) * 4 + c] = uint8_t((sum + 2) / 4);
+            }
+    return out;
+}
+
+} // namespace
+
+const char *to_string(Method m) { return m == Method::vcp ? "vcp" : "reference"; }
+
+std::string FrameStats::line() const
+{
+    char b[256];
+    std::snprintf(b, sizeof b, "frame %.2f ms, reflection %.2f ms, texture %ux%u, mirror %.0f px, %s", frame_ms,
+                  reflection_ms, texture_size, texture_size, footprint_px, mirror.c_str());
+    return b;
+}
+
+PolygonPlane world_mirror_plane(const Scene &scene) { return polygon_plane(scene.mirror); }
+
+ViewSettings fly_through_pose(const Scene &scene, const ViewSettings &base, int i, int n)
+{
+    // An arc in front of the mirror, from 35 degrees left to 35 degrees right,
+    // rising and falling a little, always looking at the mirror's centre.
+    D3DXVECTOR3 centre(0, 0, 0);
+    for (const D3DXVECTOR3 &p : scene.mirror) centre += p / float(scene.mirror.size());
+    const PolygonPlane plane = world_mirror_plane(scene);
+    const D3DXVECTOR3 normal = to_d3dx(plane.normal);
+    const D3DXVECTOR3 offset = scene.eye - centre;
+    const float distance = std::max(0.5f, D3DXVec3Dot(&offset, &normal));
+    const float t = n > 1 ? float(i) / float(n - 1) : 0.5f;
+    const float angle = D3DXToRadian(-35.0f + 70.0f * t);
+    D3DXVECTOR3 side;
+    const D3DXVECTOR3 up(0, 1, 0);
+    D3DXVec3Cross(&side, &up, &normal);
+    if (D3DXVec3Length(&side) < 1e-3f) side = D3DXVECTOR3(1, 0, 0);
+    D3DXVec3Normalize(&side, &side);
+    ViewSettings v = base;
+    const float r = distance * (0.8f + 0.4f * t);
+    v.eye = centre + normal * (r * std::cos(angle)) + side * (r * std::sin(angle));
+    v.eye.y = scene.eye.y + 0.4f * std::sin(6.2831853f * t);
+    v.at = centre;
+    return v;
+}
+
+MirrorApp::MirrorApp(Scene scene) : scene_(std::move(scene)) {}
+MirrorApp::~MirrorApp() { destroy(); }
+
+bool MirrorApp::fail(const std::string &what, HRESULT hr)
+{
+    error_ = what + " failed (" + hex(hr) + ")";
+    return false;
+}
+
+std::string MirrorApp::renderer() const
+{
+    if (!device_) return "";
+    return std::string(D3DXCompatGetRendererString(device_)) + " | " + D3DXCompatGetVersionString(device_);
+}
+
+bool MirrorApp::create(const std::string &backend, UINT width, UINT height)
+{
+    destroy();
+    error_.clear();
+    if (backend == "osmesa") D3DXCompatSetBackend(D3DX_COMPAT_BACKEND_OSMESA);
+    else if (backend == "egl") D3DXCompatSetBackend(D3DX_COMPAT_BACKEND_EGL);
+    HRESULT hr = OneTimeSceneInit();
+    if (FAILED(hr)) return false;
+    d3d_ = Direct3DCreate8(D3D_SDK_VERSION);
+    if (!d3d_) {
+        error_ = "Direct3DCreate8 failed";
+        return false;
+    }
+    D3DPRESENT_PARAMETERS pp = {};
+    pp.BackBufferWidth = width;
+    pp.BackBufferHeight = height;
+    pp.BackBufferFormat = D3DFMT_X8R8G8B8;
+    pp.BackBufferCount = 1;
+    pp.SwapEffect = D3DSWAPEFFECT_DISCARD;
+    pp.Windowed = TRUE;
+    pp.EnableAutoDepthStencil = TRUE;
+    pp.AutoDepthStencilFormat = D3DFMT_D24S8; // the reference method's stencil mask
+    hr = d3d_->CreateDevice(D3DADAPTER_DEFAULT, D3DDEVTYPE_HAL, nullptr, D3DCREATE_SOFTWARE_VERTEXPROCESSING, &pp,
+                            &device_);
+    if (FAILED(hr)) {
+        error_ = std::string("IDirect3D8::CreateDevice failed: ") + D3DXCompatGetLastError();
+        release(d3d_);
+        return false;
+    }
+    width_ = width;
+    height_ = height;
+    if (FAILED(InitDeviceObjects()) || FAILED(RestoreDeviceObjects())) {
+        const std::string why = error_;
+        destroy();
+        error_ = why;
+        return false;
+    }
+    return true;
+}
+
+void MirrorApp::destroy()
+{
+    if (device_) {
+        InvalidateDeviceObjects();
+        DeleteDeviceObjects();
+    }
+    FinalCleanup();
+    release(device_);
+    release(d3d_);
+}
+
+// ---- the DX8 common framework ----
+
+HRESULT MirrorApp::OneTimeSceneInit()
+{
+    // The scene is plain data (scene.h); the mirror gets its own mesh.
+    if (scene_.mirror.size() < 3) {
+        error_ = "the scene has no mirror polygon";
+        return E_FAIL;
+    }
+    mirror_mesh_ = mirror_mesh(scene_);
+    return S_OK;
+}
+
+HRESULT MirrorApp::InitDeviceObjects()
+{
+    HRESULT hr;
+    // Textures: the scene's procedural ones (managed, full mip chain filled
+    // by hand) and map_Kd files through D3DX.
+    auto find_texture = [this](const std::string &name) -> IDirect3DTexture8 * {
+        for (size_t i = 0; i < scene_.textures.size(); ++i)
+            if (scene_.textures[i].name == name) return textures_[i];
+        return nullptr;
+    };
+    for (const Texture &t : scene_.textures) {
+        IDirect3DTexture8 *tex = nullptr;
+        hr = device_->CreateTexture(t.width, t.height, 0, 0, D3DFMT_A8R8G8B8, D3DPOOL_MANAGED, &tex);
+        if (FAILED(hr)) return fail("CreateTexture(" + t.name + ")", hr), hr;
+        textures_.push_back(tex);
+        std::vector<uint8_t> level = t.rgba;
+        UINT w = t.width, h = t.height;
+        for (DWORD l = 0; l < tex->GetLevelCount(); ++l) {
+            D3DLOCKED_RECT lr;
+            hr = tex->LockRect(l, &lr, nullptr, 0);
+            if (FAILED(hr)) return fail("IDirect3DTexture8::LockRect(" + t.name + ")", hr), hr;
+            for (UINT y = 0; y < h; ++y) {
+                DWORD *row = reinterpret_cast<DWORD *>(static_cast<BYTE *>(lr.pBits) + size_t(y) * lr.Pitch);
+                for (UINT x = 0; x < w; ++x) {
+                    const uint8_t *p = &level[(size_t(y) * w + x) * 4];
+                    row[x] = D3DCOLOR_ARGB(p[3], p[0], p[1], p[2]);
+                }
+            }
+            tex->UnlockRect(l);
+            UINT nw, nh;
+            level = half_level(level, w, h, &nw, &nh);
+            w = nw;
+            h = nh;
+        }
+    }
+    std::vector<std::pair<std::string, IDirect3DTexture8 *>> files;
+    auto file_texture = [&](const std::string &path) -> IDirect3DTexture8 * {
+        for (auto &f : files)
+            if (f.first == path) return f.second;
+        IDirect3DTexture8 *tex = nullptr;
+        HRESULT h2 = D3DXCreateTextureFromFileExA(device_, path.c_str(), D3DX_DEFAULT, D3DX_DEFAULT, D3DX_DEFAULT, 0,
+                                                  D3DFMT_UNKNOWN, D3DPOOL_MANAGED, D3DX_DEFAULT, D3DX_DEFAULT, 0,
+                                                  nullptr, nullptr, &tex);
+        if (FAILED(h2)) return nullptr;
+        textures_.push_back(tex);
+        files.emplace_back(path, tex);
+        return tex;
+    };
+
+    // Vertex and index buffers, one pair per mesh.
+    auto upload = [this](const Mesh &m, GpuMesh *g) -> HRESULT {
+        g->mesh = &m;
+        g->vertex_count = UINT(m.vertices.size());
+        g->triangle_count = UINT(m.indices.size() / 3);
+        if (!g->vertex_count || !g->triangle_count) return S_OK;
+        HRESULT h2 = device_->CreateVertexBuffer(UINT(m.vertices.size() * sizeof(Vertex)), D3DUSAGE_WRITEONLY,
+                                                 kSceneFvf, D3DPOOL_MANAGED, &g->vb);
+        if (FAILED(h2)) return fail("CreateVertexBuffer(" + m.name + ")", h2), h2;
+        BYTE *p = nullptr;
+        if (FAILED(h2 = g->vb->Lock(0, 0, &p, 0))) return fail("IDirect3DVertexBuffer8::Lock", h2), h2;
+        std::memcpy(p, m.vertices.data(), m.vertices.size() * sizeof(Vertex));
+        g->vb->Unlock();
+        h2 = device_->CreateIndexBuffer(UINT(m.indices.size() * sizeof(uint32_t)), D3DUSAGE_WRITEONLY,
+                                        D3DFMT_INDEX32, D3DPOOL_MANAGED, &g->ib);
+        if (FAILED(h2)) return fail("CreateIndexBuffer(" + m.name + ")", h2), h2;
+        if (FAILED(h2 = g->ib->Lock(0, 0, &p, 0))) return fail("IDirect3DIndexBuffer8::Lock", h2), h2;
+        std::memcpy(p, m.indices.data(), m.indices.size() * sizeof(uint32_t));
+        g->ib->Unlock();
+        return S_OK;
+    };
+    meshes_.resize(scene_.meshes.size());
+    for (size_t i = 0; i < scene_.meshes.size(); ++i) {
+        const Mesh &m = scene_.meshes[i];
+        if (!m.material.texture.empty()) {
+            meshes_[i].texture = find_texture(m.material.texture);
+            if (!meshes_[i].texture) meshes_[i].texture = file_texture(m.material.texture);
+            if (!meshes_[i].texture) {
+                error_ = "cannot load texture '" + m.material.texture + "' (material of '" + m.name + "')";
+                return E_FAIL;
+            }
+        }
+        if (FAILED(hr = upload(m, &meshes_[i]))) return hr;
+    }
+    return upload(mirror_mesh_, &mirror_gpu_);
+}
+
+HRESULT MirrorApp::RestoreDeviceObjects()
+{
+    // Render states every pass starts from. The reflection target (step 1) is
+    // created per texture size in EnsureReflectionTarget().
+    HRESULT hr;
+    const struct {
+        D3DRENDERSTATETYPE s;
+        DWORD v;
+    } states[] = {
+        {D3DRS_ZENABLE, D3DZB_TRUE},
+        {D3DRS_ZWRITEENABLE, TRUE},
+        {D3DRS_ZFUNC, D3DCMP_LESSEQUAL},
+        {D3DRS_CULLMODE, D3DCULL_CCW},
+        {D3DRS_LIGHTING, TRUE},
+        {D3DRS_NORMALIZENORMALS, TRUE},
+        {D3DRS_SPECULARENABLE, FALSE},
+        {D3DRS_AMBIENT, D3DCOLOR_COLORVALUE(scene_.ambient.r, scene_.ambient.g, scene_.ambient.b, 1.0f)},
+        {D3DRS_STENCILENABLE, FALSE},
+        {D3DRS_CLIPPLANEENABLE, 0},
+        {D3DRS_COLORWRITEENABLE, 0xF},
+    };
+    for (const auto &s : states)
+        if (FAILED(hr = device_->SetRenderState(s.s, s.v))) return fail("SetRenderState", hr), hr;
+    const struct {
+        D3DTEXTURESTAGESTATETYPE s;
+        DWORD v;
+    } stage0[] = {
+        {D3DTSS_MAGFILTER, D3DTEXF_LINEAR}, {D3DTSS_MINFILTER, D3DTEXF_LINEAR}, {D3DTSS_MIPFILTER, D3DTEXF_LINEAR},
+        {D3DTSS_COLORARG1, D3DTA_TEXTURE},  {D3DTSS_COLORARG2, D3DTA_DIFFUSE},  {D3DTSS_ALPHAOP, D3DTOP_SELECTARG1},
+        {D3DTSS_ALPHAARG1, D3DTA_DIFFUSE},
+    };
+    for (const auto &s : stage0)
+        if (FAILED(hr = device_->SetTextureStageState(0, s.s, s.v))) return fail("SetTextureStageState", hr), hr;
+    if (FAILED(hr = device_->SetTextureStageState(1, D3DTSS_COLOROP, D3DTOP_DISABLE)))
+        return fail("SetTextureStageState", hr), hr;
+    return S_OK;
+}
+
+HRESULT MirrorApp::InvalidateDeviceObjects()
+{
+    // D3DPOOL_DEFAULT objects: the reflection target and its render-to-surface.
+    release(render_to_surface_);
+    release(reflection_surface_);
+    release(reflection_texture_);
+    reflection_size_ = 0;
+    return S_OK;
+}
+
+HRESULT MirrorApp::DeleteDeviceObjects()
+{
+    for (GpuMesh &m : meshes_) {
+        release(m.vb);
+        release(m.ib);
+    }
+    meshes_.clear();
+    release(mirror_gpu_.vb);
+    release(mirror_gpu_.ib);
+    for (IDirect3DTexture8 *&t : textures_) release(t);
+    textures_.clear();
+    return S_OK;
+}
+
+HRESULT MirrorApp::FinalCleanup() { return S_OK; }
+
+HRESULT MirrorApp::FrameMove(const ViewSettings &view)
+{
+    // The real camera, in setup coordinates: the VCP method's default
+    // precision (camera-relative) puts the origin at the eye, so every world
+    // matrix is to_setup_space(world, origin) and the view is built from
+    // eye - origin (docs/mirror-setup.md). The reference method uses world
+    // coordinates as they are.
+    view_ = view;
+    const bool relative = view.method == Method::vcp && view.precision == Precision::camera_relative;
+    origin_ = relative ? to_vec3d(view.eye) : Vec3d{};
+    D3DXMATRIX identity;
+    D3DXMatrixIdentity(&identity);
+    world_ = to_setup_space(identity, origin_);
+    const D3DXVECTOR3 eye = relative ? D3DXVECTOR3(0, 0, 0) : view.eye;
+    const D3DXVECTOR3 at = to_d3dx(Vec3d{double(view.at.x) - origin_.x, double(view.at.y) - origin_.y,
+                                          double(view.at.z) - origin_.z});
+    D3DXMatrixLookAtLH(&real_view_, &eye, &at, &view.up);
+    D3DXMatrixPerspectiveFovLH(&real_projection_, D3DXToRadian(view.fov_y_deg), float(width_) / float(height_), 0.05f,
+                               view.far_plane);
+    // The mirror on screen: culling, --rt-size auto, the per-frame line.
+    std::vector<D3DXVECTOR3> mirror;
+    for (const D3DXVECTOR3 &p : scene_.mirror)
+        mirror.push_back(to_d3dx(Vec3d{p.x - origin_.x, p.y - origin_.y, p.z - origin_.z}));
+    footprint_ = mirror_footprint(mirror, real_view_, real_projection_, width_, height_);
+    stats_ = FrameStats{};
+    stats_.footprint_px = footprint_.pixel_area;
+    return S_OK;
+}
+
+HRESULT MirrorApp::Render() { return view_.method == Method::vcp ? RenderMirror() : RenderReference(); }
+
+// ---- drawing helpers ----
+
+HRESULT MirrorApp::SetupLights(const D3DXMATRIX *reflect)
+{
+    // Lights are world-space D3DLIGHT8s, moved into setup space; the
+    // reference method also reflects them (a reflected object must be lit
+    // as the real one is).
+    HRESULT hr;
+    for (size_t i = 0; i < scene_.lights.size() && i < 8; ++i) {
+        const Light &l = scene_.lights[i];
+        D3DLIGHT8 d = {};
+        d.Type = l.type == LightType::point ? D3DLIGHT_POINT : D3DLIGHT_DIRECTIONAL;
+        d.Diffuse = colour(l.diffuse);
+        d.Ambient = colour(l.ambient);
+        D3DXVECTOR3 pos = to_d3dx(Vec3d{l.position.x - origin_.x, l.position.y - origin_.y, l.position.z - origin_.z});
+        D3DXVECTOR3 dir = l.direction;
+        if (reflect) {
+            D3DXVec3TransformCoord(&pos, &pos, reflect);
+            D3DXVec3TransformNormal(&dir, &dir, reflect);
+        }
+        d.Position = pos;
+        d.Direction = dir;
+        d.Range = l.range;
+        d.Attenuation0 = l.attenuation0;
+        d.Attenuation1 = l.attenuation1;
+        d.Attenuation2 = l.attenuation2;
+        if (FAILED(hr = device_->SetLight(DWORD(i), &d))) return fail("SetLight", hr), hr;
+        if (FAILED(hr = device_->LightEnable(DWORD(i), TRUE))) return fail("LightEnable", hr), hr;
+    }
+    return S_OK;
+}
+
+HRESULT MirrorApp::SetMeshStates(const GpuMesh &g)
+{
+    HRESULT hr;
+    const Material &mat = g.mesh->material;
+    D3DMATERIAL8 m = {};
+    m.Diffuse = colour(mat.diffuse);
+    m.Ambient = colour(mat.ambient);
+    m.Emissive = colour(mat.emissive);
+    if (FAILED(hr = device_->SetMaterial(&m))) return fail("SetMaterial", hr), hr;
+    if (FAILED(hr = device_->SetTexture(0, g.texture))) return fail("SetTexture", hr), hr;
+    device_->SetTextureStageState(0, D3DTSS_COLOROP, g.texture ? D3DTOP_MODULATE : D3DTOP_SELECTARG2);
+    const DWORD address = mat.texture_wraps ? D3DTADDRESS_WRAP : D3DTADDRESS_CLAMP;
+    device_->SetTextureStageState(0, D3DTSS_ADDRESSU, address);
+    device_->SetTextureStageState(0, D3DTSS_ADDRESSV, address);
+    return S_OK;
+}
+
+HRESULT MirrorApp::DrawMesh(const GpuMesh &g)
+{
+    if (!g.vb || !g.ib) return S_OK;
+    HRESULT hr;
+    if (FAILED(hr = device_->SetStreamSource(0, g.vb, sizeof(Vertex)))) return fail("SetStreamSource", hr), hr;
+    if (FAILED(hr = device_->SetIndices(g.ib, 0))) return fail("SetIndices", hr), hr;
+    if (FAILED(hr = device_->DrawIndexedPrimitive(D3DPT_TRIANGLELIST, 0, g.vertex_count, 0, g.triangle_count)))
+        return fail("DrawIndexedPrimitive(" + g.mesh->name + ")", hr), hr;
+    return S_OK;
+}
+
+HRESULT MirrorApp::DrawScene(const D3DXMATRIX &world, const D3DXMATRIX *reflect)
+{
+    HRESULT hr;
+    D3DXMATRIX w = world;
+    if (reflect) D3DXMatrixMultiply(&w, &world, reflect); // world x reflection
+    if (FAILED(hr = device_->SetTransform(D3DTS_WORLD, &w))) return fail("SetTransform(WORLD)", hr), hr;
+    if (FAILED(hr = device_->SetVertexShader(kSceneFvf))) return fail("SetVertexShader(FVF)", hr), hr;
+    if (FAILED(hr = device_->SetRenderState(D3DRS_LIGHTING, TRUE))) return fail("SetRenderState(LIGHTING)", hr), hr;
+    if (FAILED(hr = SetupLights(reflect))) return hr;
+    for (const GpuMesh &g : meshes_) {
+        if (FAILED(hr = SetMeshStates(g))) return hr;
+        if (FAILED(hr = DrawMesh(g))) return hr;
+    }
+    device_->SetTexture(0, nullptr);
+    return S_OK;
+}
+
+HRESULT MirrorApp::DrawMirror(const D3DXMATRIX &world)
+{
+    HRESULT hr;
+    if (FAILED(hr = device_->SetTransform(D3DTS_WORLD, &world))) return fail("SetTransform(WORLD)", hr), hr;
+    if (FAILED(hr = device_->SetVertexShader(kSceneFvf))) return fail("SetVertexShader(FVF)", hr), hr;
+    return DrawMesh(mirror_gpu_);
+}
+
+HRESULT MirrorApp::DrawMirrorBack(const D3DXMATRIX &world)
+{
+    // Seen from behind (or edge-on): the mirror's dark back, unlit, both faces.
+    device_->SetRenderState(D3DRS_LIGHTING, FALSE);
+    device_->SetRenderState(D3DRS_CULLMODE, D3DCULL_NONE);
+    device_->SetRenderState(D3DRS_TEXTUREFACTOR, kMirrorBackColor);
+    device_->SetTexture(0, nullptr);
+    device_->SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_SELECTARG1);
+    device_->SetTextureStageState(0, D3DTSS_COLORARG1, D3DTA_TFACTOR);
+    HRESULT hr = DrawMirror(world);
+    device_->SetTextureStageState(0, D3DTSS_COLORARG1, D3DTA_TEXTURE);
+    device_->SetRenderState(D3DRS_CULLMODE, D3DCULL_CCW);
+    device_->SetRenderState(D3DRS_LIGHTING, TRUE);
+    return hr;
+}
+
+// Step 1: a D3DUSAGE_RENDERTARGET texture and an ID3DXRenderToSurface of its size.
+HRESULT MirrorApp::EnsureReflectionTarget(UINT size)
+{
+    if (reflection_texture_ && reflection_size_ == size) return S_OK;
+    InvalidateDeviceObjects();
+    HRESULT hr = device_->CreateTexture(size, size, 1, D3DUSAGE_RENDERTARGET, D3DFMT_X8R8G8B8, D3DPOOL_DEFAULT,
+                                        &reflection_texture_);
+    if (FAILED(hr)) return fail("CreateTexture(D3DUSAGE_RENDERTARGET)", hr), hr;
+    if (FAILED(hr = reflection_texture_->GetSurfaceLevel(0, &reflection_surface_)))
+        return fail("GetSurfaceLevel", hr), hr;
+    if (FAILED(hr = D3DXCreateRenderToSurface(device_, size, size, D3DFMT_X8R8G8B8, TRUE, D3DFMT_D24S8,
+                                              &render_to_surface_)))
+        return fail("D3DXCreateRenderToSurface", hr), hr;
+    reflection_size_ = size;
+    return S_OK;
+}
+
+// ---- the VCP mirror: the article's steps 1-11, in order ----
+HRESULT MirrorApp::RenderMirror()
+{
+    HRESULT hr;
+    const auto t_frame = std::chrono::steady_clock::now();
+    const TestHooks &hooks = view_.hooks;
+
+    // The mirror in setup coordinates (world - origin, subtracted in double).
+    std::vector<Vec3d> mirror_rel;
+    std::vector<D3DXVECTOR3> mirror;
+    for (const D3DXVECTOR3 &p : scene_.mirror) {
+        mirror_rel.push_back(Vec3d{p.x - origin_.x, p.y - origin_.y, p.z - origin_.z});
+        mirror.push_back(to_d3dx(mirror_rel.back()));
+    }
+    const D3DXVECTOR3 eye = to_d3dx(Vec3d{view_.eye.x - origin_.x, view_.eye.y - origin_.y, view_.eye.z - origin_.z});
+    const D3DXVECTOR3 world_up(0, 1, 0);
+    // The plane: camera-relative keeps it in double from the unrounded
+    // relative vertices; float takes it from the float vertices (the article).
+    const PolygonPlane polygon = polygon_plane(mirror_rel);
+    D3DXPLANE plane = view_.precision == Precision::float32
+                          ? mirror_plane(mirror)
+                          : D3DXPLANE(float(polygon.normal.x), float(polygon.normal.y), float(polygon.normal.z),
+                                      float(polygon.d));
+    const D3DXVECTOR3 normal(plane.a, plane.b, plane.c);
+
+    MirrorCamera camera; // the steps' results, for texture_transform()
+    camera.status = polygon.valid && polygon.planar ? MirrorStatus::ok : MirrorStatus::degenerate_polygon;
+    camera.rotation = view_.rotation;
+    camera.precision = view_.precision;
+    camera.origin = origin_;
+    camera.mirror = mirror;
+    camera.plane = plane;
+
+    bool reflect = camera.status == MirrorStatus::ok && footprint_.visibility != Visibility::off_screen;
+    stats_.mirror = camera.status == MirrorStatus::ok ? "ok" : "skipped: degenerate mirror polygon";
+    if (camera.status == MirrorStatus::ok && footprint_.visibility == Visibility::off_screen)
+        stats_.mirror = "skipped: mirror off screen";
+
+    // Step 1: the render target - a texture of the requested or the
+    // footprint's size (--rt-size auto), with an ID3DXRenderToSurface.
+    const UINT size = view_.rt_size ? view_.rt_size : footprint_.suggested_texture_size;
+
+    // Step 2: the reflection matrix of the mirror plane.
+    camera.reflection = step2_reflection_matrix(plane);
+    // Step 3: the virtual camera position (VCP).
+    camera.vcp = step3_virtual_camera_position(camera.reflection, eye);
+    camera.vcp_world = Vec3d{camera.vcp.x + origin_.x, camera.vcp.y + origin_.y, camera.vcp.z + origin_.z};
+    // Step 4: the camera's distance to the mirror plane; behind it or in it,
+    // steps 5-11 are skipped.
+    camera.distance = step4_camera_distance(eye, mirror[0], normal, float(polygon.size));
+    if (camera.status == MirrorStatus::ok && camera.distance.side != CameraSide::front) {
+        camera.status =
+            camera.distance.side == CameraSide::behind ? MirrorStatus::camera_behind : MirrorStatus::camera_in_plane;
+        stats_.mirror = camera.distance.side == CameraSide::behind ? "skipped: camera behind the mirror"
+                                                                   : "skipped: camera in the mirror plane";
+        reflect = false;
+    }
+    if (reflect) {
+        // Step 5: rotate the mirror parallel to x-y, the virtual camera facing +z
+        // (world up, or the mirror's own up for a horizontal mirror).
+        camera.up = choose_view_up(eye, camera.vcp, world_up, mirror_up_vector(mirror, normal));
+        camera.rotation_step = step5_rotation(view_.rotation, mirror, normal, eye, camera.vcp, camera.up.up);
+        // Step 6: rotate the VCP the same way.
+        camera.rotated_vcp = step6_rotate_vcp(camera.rotation_step.rotation, camera.vcp);
+        // Step 7: translate the rotated mirror by -(rotated VCP): camera space.
+        camera.camera_space_mirror = step7_translate_mirror(mirror, camera.rotation_step.rotation, camera.rotated_vcp);
+        // Step 8: min/max x and y of the mirror in camera space.
+        camera.box = step8_min_max(camera.camera_space_mirror);
+        // Step 9: the off-centre projection, near = the distance of step 4.
+        camera.near_plane = camera.distance.distance;
+        camera.far_plane = view_.far_plane;
+        camera.projection = step9_projection(camera.box, camera.near_plane, camera.far_plane);
+        // Step 10: the view from the VCP toward the real camera, WORLD up.
+        camera.view = step10_view(camera.vcp, eye, camera.up.up);
+        if (!(camera.far_plane > camera.near_plane) || !std::isfinite(camera.projection._11) ||
+            !std::isfinite(camera.view._41)) {
+            camera.status = MirrorStatus::numerical_failure;
+            stats_.mirror = "skipped: no finite virtual camera";
+            reflect = false;
+        }
+    }
+
+    // Step 11: the scene through the virtual camera into the texture, then
+    // the whole scene with the mirror textured by projective texturing.
+    MirrorCamera rendered = camera; // what the reflection pass draws with
+    if (reflect && hooks.shift_projection_centre != 0) { // test-only: the article's Figure 10
+        FrustumBox b = camera.box;
+        const float shift = float(hooks.shift_projection_centre) * (b.max_x - b.min_x);
+        b.min_x += shift;
+        b.max_x += shift;
+        rendered.projection = step9_projection(b, camera.near_plane, camera.far_plane);
+    }
+    if (reflect && hooks.camera_up_in_step10) // test-only: the camera's up instead of world up
+        rendered.view = step10_view(camera.vcp, eye, view_.up);
+
+    if (reflect) {
+        if (FAILED(hr = EnsureReflectionTarget(size))) return hr; // step 1
+        const auto t_reflection = std::chrono::steady_clock::now();
+        D3DVIEWPORT8 vp = {0, 0, size, size, 0.0f, 1.0f};
+        if (FAILED(hr = render_to_surface_->BeginScene(reflection_surface_, &vp)))
+            return fail("ID3DXRenderToSurface::BeginScene", hr), hr;
+        device_->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, kClearColor, 1.0f, 0);
+        device_->SetTransform(D3DTS_VIEW, &rendered.view);
+        device_->SetTransform(D3DTS_PROJECTION, &rendered.projection);
+        hr = DrawScene(world_, nullptr); // no winding flip: an ordinary det +1 camera
+        const HRESULT end = render_to_surface_->EndScene();
+        if (FAILED(hr)) return hr;
+        if (FAILED(end)) return fail("ID3DXRenderToSurface::EndScene", end), end;
+        stats_.reflection_ms = ms_since(t_reflection);
+        stats_.texture_size = size;
+        if (footprint_.pixel_area < 1) stats_.mirror = "ok (mirror smaller than a pixel)";
+        else if (footprint_.visibility == Visibility::partial) stats_.mirror = "ok (mirror partly off screen)";
+    }
+
+    if (FAILED(hr = device_->BeginScene())) return fail("BeginScene", hr), hr;
+    device_->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER | D3DCLEAR_STENCIL, kClearColor, 1.0f, 0);
+    device_->SetTransform(D3DTS_VIEW, &real_view_);
+    device_->SetTransform(D3DTS_PROJECTION, &real_projection_);
+    if (FAILED(hr = DrawScene(world_, nullptr))) return device_->EndScene(), hr;
+    if (reflect) {
+        // The mirror, textured through the virtual camera: camera-space
+        // position x D3DTS_TEXTURE0, divided by w (D3D8 projective texturing).
+        const bool bias = !hooks.no_texel_bias; // the device emulates D3D8 pixel centres (docs/fixed-function.md)
+        const D3DXMATRIX tex = camera_space_texture_transform(camera, real_view_, bias ? size : 0, bias ? size : 0);
+        device_->SetRenderState(D3DRS_LIGHTING, FALSE);
+        device_->SetTexture(0, reflection_texture_);
+        device_->SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_SELECTARG1);
+        device_->SetTextureStageState(0, D3DTSS_ADDRESSU, D3DTADDRESS_CLAMP);
+        device_->SetTextureStageState(0, D3DTSS_ADDRESSV, D3DTADDRESS_CLAMP);
+        device_->SetTextureStageState(0, D3DTSS_MIPFILTER, D3DTEXF_NONE);
+        device_->SetTextureStageState(0, D3DTSS_TEXCOORDINDEX, D3DTSS_TCI_CAMERASPACEPOSITION);
+        device_->SetTextureStageState(0, D3DTSS_TEXTURETRANSFORMFLAGS, D3DTTFF_COUNT4 | D3DTTFF_PROJECTED);
+        device_->SetTransform(D3DTS_TEXTURE0, &tex);
+        hr = DrawMirror(world_);
+        device_->SetTextureStageState(0, D3DTSS_TEXTURETRANSFORMFLAGS, D3DTTFF_DISABLE);
+        device_->SetTextureStageState(0, D3DTSS_TEXCOORDINDEX, 0);
+        device_->SetTextureStageState(0, D3DTSS_MIPFILTER, D3DTEXF_LINEAR);
+        device_->SetTexture(0, nullptr);
+        device_->SetRenderState(D3DRS_LIGHTING, TRUE);
+    } else if (camera.status == MirrorStatus::camera_behind || camera.status == MirrorStatus::camera_in_plane) {
+        hr = DrawMirrorBack(world_);
+    } else {
+        hr = DrawMirrorBack(world_); // degenerate / off screen: a plain frame colour
+    }
+    device_->EndScene();
+    if (FAILED(hr)) return hr;
+    device_->Present(nullptr, nullptr, nullptr, nullptr);
+    stats_.frame_ms = ms_since(t_frame);
+    return S_OK;
+}
+
+// ---- the reference: the classic reflected-world mirror, at screen resolution ----
+HRESULT MirrorApp::RenderReference()
+{
+    HRESULT hr;
+    const auto t_frame = std::chrono::steady_clock::now();
+    const PolygonPlane p = world_mirror_plane(scene_); // double, world space
+    const Vec3d n = p.normal;
+    const double side = n.x * view_.eye.x + n.y * view_.eye.y + n.z * view_.eye.z + p.d;
+    const bool front = p.valid && p.planar && side > kInPlaneEpsilon * p.size;
+    const bool reflect = front && footprint_.visibility != Visibility::off_screen;
+    stats_.mirror = !p.valid || !p.planar ? "skipped: degenerate mirror polygon"
+                    : side < -kInPlaneEpsilon * p.size ? "skipped: camera behind the mirror"
+                    : !front                           ? "skipped: camera in the mirror plane"
+                    : !reflect                         ? "skipped: mirror off screen"
+                                                       : "ok (reference)";
+    D3DXMATRIX identity;
+    D3DXMatrixIdentity(&identity);
+
+    if (FAILED(hr = device_->BeginScene())) return fail("BeginScene", hr), hr;
+    device_->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER | D3DCLEAR_STENCIL, kClearColor, 1.0f, 0);
+    device_->SetTransform(D3DTS_VIEW, &real_view_);
+    device_->SetTransform(D3DTS_PROJECTION, &real_projection_);
+    if (reflect) {
+        const auto t_reflection = std::chrono::steady_clock::now();
+        // 1. The mirror polygon into the stencil buffer (no colour, no depth).
+        device_->SetRenderState(D3DRS_STENCILENABLE, TRUE);
+        device_->SetRenderState(D3DRS_STENCILFUNC, D3DCMP_ALWAYS);
+        device_->SetRenderState(D3DRS_STENCILREF, 1);
+        device_->SetRenderState(D3DRS_STENCILMASK, 0xFFFFFFFF);
+        device_->SetRenderState(D3DRS_STENCILWRITEMASK, 0xFFFFFFFF);
+        device_->SetRenderState(D3DRS_STENCILPASS, D3DSTENCILOP_REPLACE);
+        device_->SetRenderState(D3DRS_STENCILFAIL, D3DSTENCILOP_KEEP);
+        device_->SetRenderState(D3DRS_STENCILZFAIL, D3DSTENCILOP_KEEP);
+        device_->SetRenderState(D3DRS_ZENABLE, D3DZB_FALSE);
+        device_->SetRenderState(D3DRS_COLORWRITEENABLE, 0);
+        device_->SetRenderState(D3DRS_LIGHTING, FALSE);
+        if (FAILED(hr = DrawMirror(identity))) return device_->EndScene(), hr;
+        // 2. The scene reflected (world x D3DXMatrixReflect: det -1, so the
+        //    culling is swapped), clipped at the mirror plane so that nothing
+        //    behind the mirror shows, only where the stencil is 1.
+        D3DXPLANE plane(float(n.x), float(n.y), float(n.z), float(p.d));
+        D3DXMATRIX reflection;
+        D3DXMatrixReflect(&reflection, &plane);
+        const float keep_behind[4] = {-plane.a, -plane.b, -plane.c, -plane.d}; // kept: dot >= 0
+        device_->SetRenderState(D3DRS_COLORWRITEENABLE, 0xF);
+        device_->SetRenderState(D3DRS_ZENABLE, D3DZB_TRUE);
+        device_->SetRenderState(D3DRS_STENCILFUNC, D3DCMP_EQUAL);
+        device_->SetRenderState(D3DRS_STENCILPASS, D3DSTENCILOP_KEEP);
+        device_->SetClipPlane(0, keep_behind);
+        device_->SetRenderState(D3DRS_CLIPPLANEENABLE, D3DCLIPPLANE0);
+        device_->SetRenderState(D3DRS_CULLMODE, D3DCULL_CW);
+        hr = DrawScene(identity, &reflection);
+        device_->SetRenderState(D3DRS_CULLMODE, D3DCULL_CCW);
+        device_->SetRenderState(D3DRS_CLIPPLANEENABLE, 0);
+        device_->SetRenderState(D3DRS_STENCILENABLE, FALSE);
+        if (FAILED(hr)) return device_->EndScene(), hr;
+        // 3. The mirror's depth, so that the real scene behind it stays hidden.
+        device_->Clear(0, nullptr, D3DCLEAR_ZBUFFER, 0, 1.0f, 0);
+        device_->SetRenderState(D3DRS_COLORWRITEENABLE, 0);
+        device_->SetRenderState(D3DRS_LIGHTING, FALSE);
+        hr = DrawMirror(identity);
+        device_->SetRenderState(D3DRS_COLORWRITEENABLE, 0xF);
+        if (FAILED(hr)) return device_->EndScene(), hr;
+        stats_.reflection_ms = ms_since(t_reflection);
+    }
+    // 4. The real scene.
+    if (FAILED(hr = DrawScene(identity, nullptr))) return device_->EndScene(), hr;
+    if (!reflect) hr = DrawMirrorBack(identity);
+    device_->EndScene();
+    if (FAILED(hr)) return hr;
+    device_->Present(nullptr, nullptr, nullptr, nullptr);
+    stats_.frame_ms = ms_since(t_frame);
+    return S_OK;
+}
+
+// ---- frames, masks, read-back ----
+
+bool MirrorApp::render_view(const ViewSettings &view, FrameStats *stats)
+{
+    if (!device_) {
+        error_ = "render_view(): no device";
+        return false;
+    }
+    if (view.width != width_ || view.height != height_) {
+        error_ = "render_view(): the view size differs from the device's";
+        return false;
+    }
+    error_.clear();
+    FrameMove(view);
+    if (FAILED(Render())) return false;
+    if (stats) *stats = stats_;
+    return true;
+}
+
+bool MirrorApp::render_mirror_mask(const ViewSettings &view, Image *mask)
+{
+    // The real scene into depth only, then the mirror in white where it is visible.
+    if (!device_) return false;
+    FrameMove(view);
+    HRESULT hr;
+    if (FAILED(hr = device_->BeginScene())) return fail("BeginScene", hr);
+    device_->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER | D3DCLEAR_STENCIL, 0xFF000000u, 1.0f, 0);
+    device_->SetTransform(D3DTS_VIEW, &real_view_);
+    device_->SetTransform(D3DTS_PROJECTION, &real_projection_);
+    device_->SetRenderState(D3DRS_COLORWRITEENABLE, 0);
+    hr = DrawScene(world_, nullptr);
+    device_->SetRenderState(D3DRS_COLORWRITEENABLE, 0xF);
+    if (SUCCEEDED(hr)) {
+        device_->SetRenderState(D3DRS_LIGHTING, FALSE);
+        device_->SetRenderState(D3DRS_TEXTUREFACTOR, 0xFFFFFFFFu);
+        device_->SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_SELECTARG1);
+        device_->SetTextureStageState(0, D3DTSS_COLORARG1, D3DTA_TFACTOR);
+        hr = DrawMirror(world_);
+        device_->SetTextureStageState(0, D3DTSS_COLORARG1, D3DTA_TEXTURE);
+        device_->SetRenderState(D3DRS_LIGHTING, TRUE);
+    }
+    device_->EndScene();
+    if (FAILED(hr)) return false;
+    return read_back_buffer(mask);
+}
+
+bool MirrorApp::read_back_buffer(Image *out)
+{
+    IDirect3DSurface8 *back = nullptr, *image = nullptr;
+    HRESULT hr = device_->GetBackBuffer(0, D3DBACKBUFFER_TYPE_MONO, &back);
+    if (FAILED(hr)) return fail("GetBackBuffer", hr);
+    hr = device_->CreateImageSurface(width_, height_, D3DFMT_X8R8G8B8, &image);
+    if (SUCCEEDED(hr)) hr = device_->CopyRects(back, nullptr, 0, image, nullptr);
+    D3DLOCKED_RECT lr;
+    if (SUCCEEDED(hr)) hr = image->LockRect(&lr, nullptr, D3DLOCK_READONLY);
+    if (SUCCEEDED(hr)) {
+        out->width = width_;
+        out->height = height_;
+        out->argb.resize(size_t(width_) * height_);
+        for (UINT y = 0; y < height_; ++y)
+            std::memcpy(&out->argb[size_t(y) * width_], static_cast<const BYTE *>(lr.pBits) + size_t(y) * lr.Pitch,
+                        width_ * 4);
+        for (uint32_t &c : out->argb) c |= 0xFF000000u;
+        image->UnlockRect();
+    }
+    release(image);
+    release(back);
+    return SUCCEEDED(hr) || fail("reading the back buffer", hr);
+}
+
+bool MirrorApp::save_back_buffer(const std::string &png_path)
+{
+    IDirect3DSurface8 *back = nullptr;
+    HRESULT hr = device_->GetBackBuffer(0, D3DBACKBUFFER_TYPE_MONO, &back);
+    if (FAILED(hr)) return fail("GetBackBuffer", hr);
+    hr = D3DXSaveSurfaceToFileA(png_path.c_str(), D3DXIFF_PNG, back, nullptr, nullptr);
+    release(back);
+    return SUCCEEDED(hr) || fail("D3DXSaveSurfaceToFileA(" + png_path + ")", hr);
+}
+
+bool MirrorApp::save_image(const Image &image, const std::string &png_path)
+{
+    IDirect3DSurface8 *surface = nullptr;
+    HRESULT hr = device_->CreateImageSurface(image.width, image.height, D3DFMT_X8R8G8B8, &surface);
+    if (FAILED(hr)) return fail("CreateImageSurface", hr);
+    D3DLOCKED_RECT lr;
+    if (SUCCEEDED(hr = surface->LockRect(&lr, nullptr, 0))) {
+        for (UINT y = 0; y < image.height; ++y)
+            std::memcpy(static_cast<BYTE *>(lr.pBits) + size_t(y) * lr.Pitch, &image.argb[size_t(y) * image.width],
+                        image.width * 4);
+        surface->UnlockRect();
+        hr = D3DXSaveSurfaceToFileA(png_path.c_str(), D3DXIFF_PNG, surface, nullptr, nullptr);
+    }
+    release(surface);
+    return SUCCEEDED(hr) || fail("D3DXSaveSurfaceToFileA(" + png_path + ")", hr);
+}
+
+} // namespace vcp

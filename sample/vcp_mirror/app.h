@@ -1,0 +1,164 @@
+// app.h - vcp_mirror's renderer, structured like a DirectX 8 common-framework
+// sample (CD3DApplication's OneTimeSceneInit, InitDeviceObjects,
+// RestoreDeviceObjects, FrameMove, Render, InvalidateDeviceObjects,
+// DeleteDeviceObjects, FinalCleanup), using only the shim's D3D8/D3DX API.
+//
+// STEP BY STEP: MirrorApp::RenderMirror() (app.cpp) is the article's mirror
+// pass, steps 1-11 in order; the pure steps 2-10 come from mirror_camera.h.
+// --method reference draws the same reflection the classic way (reflected
+// world, swapped culling, a clip plane at the mirror, a stencil mask) and
+// shares none of steps 4-10 (RenderReference()).
+//
+// The library vcp_mirror_app is this class plus the command line (options.h)
+// and image helpers (image.h); main.cpp is a thin wrapper, and tests call
+// render_view() directly.
+//
+// DOES NOT: open a window, animate objects, or draw more than one mirror.
+#ifndef VCP_MIRROR_APP_H
+#define VCP_MIRROR_APP_H
+
+#include "image.h"
+#include "mirror_camera.h"
+#include "scene.h"
+
+#include <d3d8.h>
+#include <d3dx8core.h>
+#include <headless.h>
+
+#include <string>
+#include <vector>
+
+namespace vcp {
+
+enum class Method { vcp, reference };
+const char *to_string(Method m);
+
+// Internal, test-only fault injection (never a user flag): the article's own
+// failure modes, so that the verification tests can show they catch them.
+// Both render the reflection with a wrong virtual camera while the mirror's
+// texture coordinates still come from the right one - as the article's
+// fixed-corner texture mapping assumes the fitted frustum.
+struct TestHooks {
+    double shift_projection_centre = 0; // Figure 10: frustum window shifted by this fraction of its width
+    bool camera_up_in_step10 = false;   // step 10 with the camera's up instead of world up
+    bool no_texel_bias = false;         // texture transform without D3D8's half-texel bias
+};
+
+struct ViewSettings {
+    D3DXVECTOR3 eye{0, 1.7f, -3}, at{0, 1.2f, 5}, up{0, 1, 0};
+    float fov_y_deg = 60;
+    UINT width = 640, height = 480;
+    UINT rt_size = 0; // 0 = auto (the mirror's footprint)
+    Method method = Method::vcp;
+    Rotation rotation = Rotation::basis;
+    Precision precision = Precision::camera_relative;
+    float far_plane = 100;
+    TestHooks hooks;
+};
+
+// What one frame did (the per-frame line).
+struct FrameStats {
+    double frame_ms = 0;
+    double reflection_ms = 0;
+    UINT texture_size = 0;      // 0: no reflection texture this frame
+    double footprint_px = 0;    // the mirror's on-screen area
+    std::string mirror;         // "ok", "skipped: camera behind the mirror", ...
+    std::string line() const;   // one line for stdout
+};
+
+class MirrorApp {
+public:
+    explicit MirrorApp(Scene scene);
+    ~MirrorApp();
+    MirrorApp(const MirrorApp &) = delete;
+    MirrorApp &operator=(const MirrorApp &) = delete;
+
+    // Creates the device (backend: "" = default, "osmesa", "egl") and runs
+    // OneTimeSceneInit, InitDeviceObjects, RestoreDeviceObjects. false + error().
+    bool create(const std::string &backend, UINT width, UINT height);
+    void destroy(); // InvalidateDeviceObjects, DeleteDeviceObjects, FinalCleanup; releases the device
+
+    // One frame with these settings (size must match create()); the picture
+    // stays in the back buffer. false + error() on a D3D failure.
+    bool render_view(const ViewSettings &view, FrameStats *stats);
+    // A mask of the mirror's visible pixels for the current view (white = mirror).
+    bool render_mirror_mask(const ViewSettings &view, Image *mask);
+    bool read_back_buffer(Image *out);
+    bool save_back_buffer(const std::string &png_path);
+    bool save_image(const Image &image, const std::string &png_path); // atomic PNG (D3DX)
+
+    const std::string &error() const { return error_; }
+    const Scene &scene() const { return scene_; }
+    IDirect3DDevice8 *device() const { return device_; }
+    std::string renderer() const;
+
+    // ---- the DX8 common framework (CD3DApplication's overridables) ----
+    HRESULT OneTimeSceneInit();
+    HRESULT InitDeviceObjects();
+    HRESULT RestoreDeviceObjects();
+    HRESULT FrameMove(const ViewSettings &view);
+    HRESULT Render();
+    HRESULT InvalidateDeviceObjects();
+    HRESULT DeleteDeviceObjects();
+    HRESULT FinalCleanup();
+
+private:
+    struct GpuMesh {
+        IDirect3DVertexBuffer8 *vb = nullptr;
+        IDirect3DIndexBuffer8 *ib = nullptr;
+        UINT vertex_count = 0, triangle_count = 0;
+        IDirect3DTexture8 *texture = nullptr; // not owned (textures_)
+        const Mesh *mesh = nullptr;
+    };
+
+    // Drawing helpers.
+    HRESULT SetupLights(const D3DXMATRIX *reflect);
+    HRESULT SetMeshStates(const GpuMesh &m);
+    HRESULT DrawMesh(const GpuMesh &m);
+    HRESULT DrawScene(const D3DXMATRIX &world, const D3DXMATRIX *reflect);
+    HRESULT DrawMirror(const D3DXMATRIX &world); // the mirror's mesh with the current states
+
+    // The passes.
+    HRESULT RenderMirror();     // the article's steps 1-11 (the VCP method)
+    HRESULT RenderReference();  // reflected world + clip plane + stencil
+    HRESULT DrawMirrorBack(const D3DXMATRIX &world);
+    HRESULT EnsureReflectionTarget(UINT size); // step 1
+
+    bool fail(const std::string &what, HRESULT hr);
+
+    Scene scene_;
+    Mesh mirror_mesh_;
+    std::string error_;
+    IDirect3D8 *d3d_ = nullptr;
+    IDirect3DDevice8 *device_ = nullptr;
+    UINT width_ = 0, height_ = 0;
+
+    std::vector<IDirect3DTexture8 *> textures_;
+    std::vector<GpuMesh> meshes_;
+    GpuMesh mirror_gpu_;
+
+    // Step 1's objects: a render-target texture and its ID3DXRenderToSurface.
+    IDirect3DTexture8 *reflection_texture_ = nullptr;
+    IDirect3DSurface8 *reflection_surface_ = nullptr;
+    ID3DXRenderToSurface *render_to_surface_ = nullptr;
+    UINT reflection_size_ = 0;
+
+    // Per frame (FrameMove).
+    ViewSettings view_;
+    Vec3d origin_;              // setup-space origin (the eye for camera-relative)
+    D3DXMATRIX world_;          // to_setup_space(identity, origin)
+    D3DXMATRIX real_view_, real_projection_;
+    MirrorFootprint footprint_;
+    FrameStats stats_;
+};
+
+// The mirror's plane in double, world coordinates (for the reference method
+// and the analytic tests; Newell's method via polygon_plane).
+PolygonPlane world_mirror_plane(const Scene &scene);
+
+// A fly-through pose i of n through the article's room (always in front of the mirror).
+ViewSettings fly_through_pose(const Scene &scene, const ViewSettings &base, int i, int n);
+
+} // namespace vcp
+
+#endif // VCP_MIRROR_APP_H

@@ -1,0 +1,162 @@
+#include "options.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+namespace vcp {
+
+namespace {
+
+bool parse_float(const std::string &s, float *out)
+{
+    if (s.empty()) return false;
+    errno = 0;
+    char *end = nullptr;
+    const double v = std::strtod(s.c_str(), &end);
+    if (errno != 0 || end != s.c_str() + s.size() || !std::isfinite(v) || std::fabs(v) > 1e30) return false;
+    *out = float(v);
+    return true;
+}
+
+bool parse_uint(const std::string &s, unsigned long max, unsigned long *out)
+{
+    if (s.empty() || s.size() > 9) return false;
+    for (char c : s)
+        if (c < '0' || c > '9') return false;
+    const unsigned long v = std::strtoul(s.c_str(), nullptr, 10);
+    if (v > max) return false;
+    *out = v;
+    return true;
+}
+
+bool parse_vec3(const std::string &s, D3DXVECTOR3 *out)
+{
+    float v[3];
+    size_t start = 0;
+    for (int i = 0; i < 3; ++i) {
+        const size_t comma = s.find(',', start);
+        if ((i < 2) != (comma != std::string::npos)) return false;
+        if (!parse_float(s.substr(start, i < 2 ? comma - start : std::string::npos), &v[i])) return false;
+        start = comma + 1;
+    }
+    *out = D3DXVECTOR3(v[0], v[1], v[2]);
+    return true;
+}
+
+} // namespace
+
+std::string usage()
+{
+    return "usage: vcp_mirror [options]\n"
+           "  Renders the article's Virtual Camera Position mirror headlessly into PNG files.\n"
+           "  Coordinates are D3D left-handed world coordinates, y up.\n"
+           "  --eye x,y,z           camera position (default: the scene's)\n"
+           "  --at x,y,z            point looked at (default: the scene's)\n"
+           "  --up x,y,z            camera up (default 0,1,0; the reflection always uses world up)\n"
+           "  --fov DEG             vertical field of view in degrees, aspect = W/H (default: the scene's)\n"
+           "  --size WxH            image size (default 640x480)\n"
+           "  --rt-size N|auto      reflection texture size (default auto: the mirror's footprint)\n"
+           "  --method vcp|reference  VCP (the article) or the classic reflected-world + stencil\n"
+           "  --rotation article|basis  step 5 as the article writes it, or an orthonormal basis (default)\n"
+           "  --out FILE.png        one frame (default vcp_mirror.png)\n"
+           "  --frames N --out-dir DIR  N frames of a fly-through into DIR/frame_NNNN.png\n"
+           "  --compare FILE.png    vcp | reference | amplified difference, side by side\n"
+           "  --scene FILE.obj      a Wavefront OBJ (+MTL); the mirror is the object/group 'mirror'\n"
+           "  --backend osmesa|egl  GL backend (default: $D3DX_COMPAT_BACKEND, else osmesa)\n"
+           "  --help                this text\n"
+           "Prints one line per frame: frame time, reflection-pass time, texture size, mirror footprint.\n";
+}
+
+bool parse_options(const std::vector<std::string> &args, Options *o, std::string *error)
+{
+    auto bad = [error](const std::string &why) {
+        *error = why;
+        return false;
+    };
+    bool out_given = false;
+    for (size_t i = 0; i < args.size(); ++i) {
+        const std::string &a = args[i];
+        if (a == "--help" || a == "-h") {
+            o->help = true;
+            continue;
+        }
+        if (a == "--metrics") {
+            o->metrics = true;
+            continue;
+        }
+        static const char *const with_value[] = {"--eye", "--at", "--up", "--fov", "--size", "--rt-size",
+                                                 "--method", "--rotation", "--out", "--frames", "--out-dir",
+                                                 "--compare", "--scene", "--backend"};
+        bool known = false;
+        for (const char *w : with_value) known = known || a == w;
+        if (!known) return bad("unknown option '" + a + "'");
+        if (i + 1 >= args.size()) return bad(a + " needs a value");
+        const std::string &v = args[++i];
+        if (a == "--eye") {
+            if (!parse_vec3(v, &o->view.eye)) return bad("--eye wants x,y,z, got '" + v + "'");
+            o->eye_given = true;
+        } else if (a == "--at") {
+            if (!parse_vec3(v, &o->view.at)) return bad("--at wants x,y,z, got '" + v + "'");
+            o->at_given = true;
+        } else if (a == "--up") {
+            if (!parse_vec3(v, &o->view.up) || D3DXVec3Length(&o->view.up) == 0)
+                return bad("--up wants a non-zero x,y,z, got '" + v + "'");
+        } else if (a == "--fov") {
+            if (!parse_float(v, &o->view.fov_y_deg) || !(o->view.fov_y_deg > 0.5f && o->view.fov_y_deg < 179.5f))
+                return bad("--fov wants degrees in (0.5, 179.5), got '" + v + "'");
+            o->fov_given = true;
+        } else if (a == "--size") {
+            const size_t x = v.find('x');
+            unsigned long w = 0, h = 0;
+            if (x == std::string::npos || !parse_uint(v.substr(0, x), 8192, &w) ||
+                !parse_uint(v.substr(x + 1), 8192, &h) || w < 1 || h < 1)
+                return bad("--size wants WxH (1..8192), got '" + v + "'");
+            o->view.width = UINT(w);
+            o->view.height = UINT(h);
+        } else if (a == "--rt-size") {
+            unsigned long n = 0;
+            if (v == "auto") {
+                o->view.rt_size = 0;
+            } else if (parse_uint(v, 8192, &n) && n >= 1) {
+                o->view.rt_size = UINT(n);
+            } else {
+                return bad("--rt-size wants N (1..8192) or auto, got '" + v + "'");
+            }
+        } else if (a == "--method") {
+            if (v == "vcp") o->view.method = Method::vcp;
+            else if (v == "reference") o->view.method = Method::reference;
+            else return bad("--method wants vcp or reference, got '" + v + "'");
+        } else if (a == "--rotation") {
+            if (!parse_rotation(v, &o->view.rotation)) return bad("--rotation wants article or basis, got '" + v + "'");
+        } else if (a == "--out") {
+            if (v.empty()) return bad("--out wants a file name");
+            o->out = v;
+            out_given = true;
+        } else if (a == "--frames") {
+            unsigned long n = 0;
+            if (!parse_uint(v, 100000, &n) || n < 1) return bad("--frames wants N >= 1, got '" + v + "'");
+            o->frames = int(n);
+        } else if (a == "--out-dir") {
+            if (v.empty()) return bad("--out-dir wants a directory");
+            o->out_dir = v;
+        } else if (a == "--compare") {
+            if (v.empty()) return bad("--compare wants a file name");
+            o->compare = v;
+        } else if (a == "--scene") {
+            if (v.empty()) return bad("--scene wants a file name");
+            o->scene = v;
+        } else if (a == "--backend") {
+            if (v != "osmesa" && v != "egl") return bad("--backend wants osmesa or egl, got '" + v + "'");
+            o->backend = v;
+        }
+    }
+    if (o->frames > 0 && o->out_dir.empty()) return bad("--frames needs --out-dir");
+    if (!o->out_dir.empty() && o->frames == 0) return bad("--out-dir needs --frames");
+    if (o->frames > 0 && (out_given || !o->compare.empty())) return bad("--frames does not combine with --out or --compare");
+    if (!o->compare.empty() && out_given) return bad("--compare writes its own picture; drop --out");
+    return true;
+}
+
+} // namespace vcp

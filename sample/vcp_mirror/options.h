@@ -1,0 +1,32 @@
+// options.h - vcp_mirror's command line (hand-written parser, no GL).
+// Bad arguments -> parse_options() returns false with a one-line reason; main
+// prints it and usage() to stderr and exits with status 2.
+#ifndef VCP_MIRROR_OPTIONS_H
+#define VCP_MIRROR_OPTIONS_H
+
+#include "app.h"
+
+#include <string>
+#include <vector>
+
+namespace vcp {
+
+struct Options {
+    ViewSettings view;
+    bool eye_given = false, at_given = false, fov_given = false; // else the scene's camera
+    std::string out = "vcp_mirror.png"; // --out (one frame)
+    std::string out_dir;                // --out-dir (with --frames)
+    int frames = 0;                     // --frames N: a fly-through
+    std::string compare;                // --compare FILE.png
+    std::string scene;                  // --scene FILE.obj ("" = the built-in room)
+    std::string backend;                // --backend osmesa|egl ("" = default)
+    bool metrics = false;               // --metrics (hidden): VCP vs reference numbers over the mirror
+    bool help = false;
+};
+
+bool parse_options(const std::vector<std::string> &args, Options *out, std::string *error);
+std::string usage();
+
+} // namespace vcp
+
+#endif // VCP_MIRROR_OPTIONS_H
