@@ -13,6 +13,18 @@ using d3dx_compat_test::DeviceTest;
 
 namespace {
 
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kRssIsMeaningful = false; // ASan's quarantine keeps freed memory resident
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kRssIsMeaningful = false;
+#else
+constexpr bool kRssIsMeaningful = true;
+#endif
+#else
+constexpr bool kRssIsMeaningful = true;
+#endif
+
 long rss_kib()
 {
     long pages_total = 0, pages_resident = 0;
@@ -50,7 +62,9 @@ TEST_F(DeviceTest, TenThousandTexturesLeaveGlObjectsAndRssFlat)
     EXPECT_EQ(live_gl_objects_total(), objects);
     const long growth = rss_kib() - rss;
     std::printf("RSS growth over 10,000 textures: %ld KiB\n", growth);
-    EXPECT_LT(growth, 4096) << "RSS grew by " << growth << " KiB";
+    if (kRssIsMeaningful) {
+        EXPECT_LT(growth, 4096) << "RSS grew by " << growth << " KiB";
+    }
 }
 
 TEST_F(DeviceTest, TenThousandRenderToSurfaceObjectsLeaveGlObjectsAndRssFlat)
@@ -76,7 +90,9 @@ TEST_F(DeviceTest, TenThousandRenderToSurfaceObjectsLeaveGlObjectsAndRssFlat)
     EXPECT_EQ(live_gl_objects_total(), objects);
     const long growth = rss_kib() - rss;
     std::printf("RSS growth over 10,000 ID3DXRenderToSurface: %ld KiB\n", growth);
-    EXPECT_LT(growth, 4096) << "RSS grew by " << growth << " KiB";
+    if (kRssIsMeaningful) {
+        EXPECT_LT(growth, 4096) << "RSS grew by " << growth << " KiB";
+    }
     s->Release();
     EXPECT_EQ(t->Release(), 0u);
 }
