@@ -14,11 +14,11 @@ endfunction()
 
 set(FFP_SRC_DIR ${PROJECT_SOURCE_DIR}/d3dx_compat/src/backend)
 set(FFP_SOURCES ${FFP_SRC_DIR}/ffp_key.cpp ${FFP_SRC_DIR}/ffp_uniforms.cpp
-                ${FFP_SRC_DIR}/ffp_shader_gen.cpp ${FFP_SRC_DIR}/ffp_reference.cpp)
+                ${FFP_SRC_DIR}/ffp_shader_gen.cpp ${FFP_SRC_DIR}/ffp_reference.cpp ${FFP_SRC_DIR}/ffp_state.cpp)
 
 # No GL needed: key hashing/equality, canonicalization, FVF layouts, validation.
 ffp_add_gtest(ffp_unit_tests
-  SOURCES ffp_key_test.cpp ${FFP_SOURCES}
+  SOURCES ffp_key_test.cpp ffp_state_test.cpp ${FFP_SOURCES}
   LIBS d3dx_compat_math)
 
 find_package(PkgConfig QUIET)

@@ -204,8 +204,9 @@ TEST(FfpKey, CheckKeyNamesUnsupportedState) {
   EXPECT_EQ(check_key(k), "D3DTSS_COLORARG1[0] = 0x5 is not supported");
   k = default_key();
   k.fvf = kFvfXyzRhw;
-  k.clip_plane_mask = 1;
-  EXPECT_EQ(check_key(k), "D3DRS_CLIPPLANEENABLE with D3DFVF_XYZRHW vertices is not supported");
+  k.clip_plane_mask = 1;  // accepted: D3D does not clip pre-transformed vertices by user planes
+  EXPECT_EQ(check_key(k), "");
+  EXPECT_EQ(canonical_key(k).clip_plane_mask, 0);
   k = default_key();
   k.clip_plane_mask = 0x40;
   EXPECT_EQ(check_key(k), "D3DRS_CLIPPLANEENABLE = 0x40: only planes 0..5 are supported");

@@ -195,8 +195,6 @@ std::string check_key(const FfpKey& k) {
   if (!fvf_error.empty()) return fvf_error;
   const bool rhw = (k.fvf & kFvfPositionMask) == kFvfXyzRhw;
   const int tex_sets = static_cast<int>((k.fvf & kFvfTexCountMask) >> kFvfTexCountShift);
-  if (rhw && (k.clip_plane_mask & ((1u << kMaxClipPlanes) - 1u)))
-    return "D3DRS_CLIPPLANEENABLE with D3DFVF_XYZRHW vertices is not supported";
   if (k.clip_plane_mask & ~((1u << kMaxClipPlanes) - 1u))
     return fmt("D3DRS_CLIPPLANEENABLE = 0x%x: only planes 0..5 are supported", k.clip_plane_mask);
   if (k.vertex_fog > kVertexFogSpecularAlpha) return fmt("vertex fog mode %u is not supported", k.vertex_fog);

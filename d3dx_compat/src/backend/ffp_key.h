@@ -137,8 +137,10 @@ FfpKey default_key();
 
 // Zeroes every field that cannot change the generated code and resolves
 // D3D8's substitutions, so equal outputs give equal keys:
-// - XYZRHW: no lighting, no clip planes, no camera-space texgen (refused by
-//   check_key); any vertex fog takes the factor from specular alpha.
+// - XYZRHW: no lighting and no user clip planes (D3D applies neither to
+//   pre-transformed vertices; Wine's transformed path likewise), no
+//   camera-space texgen (refused by check_key); any vertex fog takes the
+//   factor from specular alpha.
 // - LIGHTING off: lights, normalize, local viewer, material sources zeroed.
 // - COLORVERTEX off, or no DIFFUSE in the FVF: every source = MATERIAL (Wine's
 //   rule); COLOR2 without SPECULAR reads the default specular colour 0.
