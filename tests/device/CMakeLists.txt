@@ -6,3 +6,8 @@ d3dx_compat_add_gtest(d3dx_compat_device_tests LABELS device
   LIBS d3dx_compat::d3dx_compat)
 target_include_directories(d3dx_compat_device_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                            ${D3DX_COMPAT_GL_PRIVATE_INCLUDE_DIR})
+
+# The whole suite once more on EGL (surfaceless Mesa here, an EGL device on GPU
+# machines). Device fixtures skip with the reason where EGL gives no context.
+add_test(NAME device.all_on_egl COMMAND d3dx_compat_device_tests --gtest_brief=1)
+set_tests_properties(device.all_on_egl PROPERTIES LABELS "device;gl" ENVIRONMENT D3DX_COMPAT_BACKEND=egl)

@@ -118,3 +118,37 @@ TEST(DeviceLifetime, ReleasingADeviceFreesAllItsGlObjects)
     EXPECT_EQ(d3dx_compat::live_gl_objects_total(), before);
     EXPECT_EQ(d3d->Release(), 0u);
 }
+
+TEST(DeviceLifetime, TwoDevicesKeepTheirOwnContexts)
+{
+    IDirect3D8 *d3d = Direct3DCreate8(D3D_SDK_VERSION);
+    ASSERT_NE(d3d, nullptr);
+    IDirect3DDevice8 *devices[2] = {};
+    for (IDirect3DDevice8 *&device : devices) {
+        D3DPRESENT_PARAMETERS pp = d3dx_compat_test::default_present_parameters(8, 8, false);
+        if (FAILED(d3d->CreateDevice(0, D3DDEVTYPE_HAL, nullptr, D3DCREATE_SOFTWARE_VERTEXPROCESSING, &pp, &device))) {
+            for (IDirect3DDevice8 *d : devices)
+                if (d) d->Release();
+            d3d->Release();
+            GTEST_SKIP() << D3DXCompatGetLastError();
+        }
+    }
+    // Interleave work on both: every call makes its own context current.
+    IDirect3DSurface8 *images[2] = {}, *bbs[2] = {};
+    const DWORD colors[2] = {0xff102030, 0xff405060};
+    for (int i = 0; i < 2; ++i) ASSERT_EQ(devices[i]->CreateImageSurface(8, 8, D3DFMT_X8R8G8B8, &images[i]), D3D_OK);
+    for (int i = 0; i < 2; ++i) ASSERT_EQ(devices[i]->Clear(0, nullptr, D3DCLEAR_TARGET, colors[i], 1.0f, 0), D3D_OK);
+    for (int i = 0; i < 2; ++i) ASSERT_EQ(devices[i]->GetBackBuffer(0, D3DBACKBUFFER_TYPE_MONO, &bbs[i]), D3D_OK);
+    for (int i = 1; i >= 0; --i) ASSERT_EQ(devices[i]->CopyRects(bbs[i], nullptr, 0, images[i], nullptr), D3D_OK);
+    for (int i = 0; i < 2; ++i) {
+        D3DLOCKED_RECT lr;
+        ASSERT_EQ(images[i]->LockRect(&lr, nullptr, D3DLOCK_READONLY), D3D_OK);
+        EXPECT_EQ(static_cast<const DWORD *>(lr.pBits)[3] | 0xff000000u, colors[i]) << "device " << i;
+        images[i]->UnlockRect();
+        images[i]->Release();
+        bbs[i]->Release();
+    }
+    EXPECT_EQ(devices[0]->Release(), 0u);
+    EXPECT_EQ(devices[1]->Release(), 0u);
+    EXPECT_EQ(d3d->Release(), 0u);
+}

@@ -384,3 +384,27 @@ TEST_F(DeviceTest, PrivateData)
     EXPECT_EQ(t->GetLOD(), 0u) << "clamped to the last level of a 1-level texture";
     EXPECT_EQ(t->Release(), 0u);
 }
+
+TEST_F(DeviceTest, LockableBackBuffer)
+{
+    IDirect3DSurface8 *bb = nullptr;
+    D3DLOCKED_RECT lr;
+    ASSERT_EQ(device_->GetBackBuffer(0, D3DBACKBUFFER_TYPE_MONO, &bb), D3D_OK);
+    EXPECT_EQ(bb->LockRect(&lr, nullptr, 0), D3DERR_INVALIDCALL) << "no D3DPRESENTFLAG_LOCKABLE_BACKBUFFER";
+    bb->Release();
+    device_->Release();
+    device_ = nullptr;
+    d3d_->Release();
+    d3d_ = nullptr;
+    D3DPRESENT_PARAMETERS pp = d3dx_compat_test::default_present_parameters(16, 16, false);
+    pp.Flags = D3DPRESENTFLAG_LOCKABLE_BACKBUFFER;
+    create(pp);
+    ASSERT_EQ(device_->Clear(0, nullptr, D3DCLEAR_TARGET, 0xff0a0b0c, 1.0f, 0), D3D_OK);
+    ASSERT_EQ(device_->GetBackBuffer(0, D3DBACKBUFFER_TYPE_MONO, &bb), D3D_OK);
+    ASSERT_EQ(bb->LockRect(&lr, nullptr, 0), D3D_OK);
+    EXPECT_EQ(static_cast<DWORD *>(lr.pBits)[17] & 0xffffffu, 0x0a0b0cu);
+    static_cast<DWORD *>(lr.pBits)[0] = 0xff00ff00;
+    ASSERT_EQ(bb->UnlockRect(), D3D_OK);
+    EXPECT_EQ(read_pixel(bb, 0, 0) & 0xffffffu, 0x00ff00u) << "UnlockRect wrote back";
+    bb->Release();
+}
