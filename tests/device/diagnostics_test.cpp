@@ -62,7 +62,6 @@ TEST_F(DeviceTest, EveryMethodOutsideTheSubsetFails)
     EXPECT_EQ(device_->CreateIndexBuffer(64, 0, D3DFMT_INDEX16, D3DPOOL_MANAGED, &ib), bad);
     EXPECT_EQ(device_->CreateAdditionalSwapChain(&pp, &sc), bad);
     EXPECT_EQ(device_->Reset(&pp), bad);
-    EXPECT_EQ(device_->UpdateTexture(nullptr, nullptr), bad);
     EXPECT_EQ(device_->SetTransform(D3DTS_WORLD, &m), bad);
     EXPECT_EQ(device_->GetTransform(D3DTS_WORLD, &m), bad);
     EXPECT_EQ(device_->MultiplyTransform(D3DTS_WORLD, &m), bad);

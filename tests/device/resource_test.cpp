@@ -408,3 +408,33 @@ TEST_F(DeviceTest, LockableBackBuffer)
     EXPECT_EQ(read_pixel(bb, 0, 0) & 0xffffffu, 0x00ff00u) << "UnlockRect wrote back";
     bb->Release();
 }
+
+TEST_F(DeviceTest, UpdateTextureFromSystemMemory)
+{
+    IDirect3DTexture8 *sys = nullptr, *def = nullptr, *managed = nullptr, *small = nullptr;
+    ASSERT_EQ(device_->CreateTexture(4, 4, 0, 0, D3DFMT_A8R8G8B8, D3DPOOL_SYSTEMMEM, &sys), D3D_OK);
+    ASSERT_EQ(device_->CreateTexture(4, 4, 2, 0, D3DFMT_A8R8G8B8, D3DPOOL_DEFAULT, &def), D3D_OK);
+    ASSERT_EQ(device_->CreateTexture(4, 4, 1, 0, D3DFMT_A8R8G8B8, D3DPOOL_MANAGED, &managed), D3D_OK);
+    ASSERT_EQ(device_->CreateTexture(2, 2, 1, 0, D3DFMT_A8R8G8B8, D3DPOOL_DEFAULT, &small), D3D_OK);
+    for (UINT level = 0; level < 2; ++level) {
+        D3DLOCKED_RECT lr;
+        ASSERT_EQ(sys->LockRect(level, &lr, nullptr, 0), D3D_OK);
+        static_cast<DWORD *>(lr.pBits)[0] = 0xff000000u | (level + 1);
+        sys->UnlockRect(level);
+    }
+    EXPECT_EQ(device_->UpdateTexture(nullptr, def), D3DERR_INVALIDCALL);
+    EXPECT_EQ(device_->UpdateTexture(managed, def), D3DERR_INVALIDCALL) << "source must be SYSTEMMEM";
+    EXPECT_EQ(device_->UpdateTexture(sys, managed), D3DERR_INVALIDCALL) << "destination must be DEFAULT";
+    EXPECT_EQ(device_->UpdateTexture(sys, small), D3DERR_INVALIDCALL) << "sizes differ";
+    ASSERT_EQ(device_->UpdateTexture(sys, def), D3D_OK);
+    for (UINT level = 0; level < 2; ++level) {
+        D3DLOCKED_RECT lr;
+        ASSERT_EQ(def->LockRect(level, &lr, nullptr, D3DLOCK_READONLY), D3D_OK);
+        EXPECT_EQ(static_cast<const DWORD *>(lr.pBits)[0], 0xff000000u | (level + 1));
+        def->UnlockRect(level);
+    }
+    EXPECT_EQ(sys->Release(), 0u);
+    EXPECT_EQ(def->Release(), 0u);
+    EXPECT_EQ(managed->Release(), 0u);
+    EXPECT_EQ(small->Release(), 0u);
+}

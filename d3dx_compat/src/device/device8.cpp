@@ -449,6 +449,32 @@ HRESULT STDMETHODCALLTYPE Device8::CopyRects(IDirect3DSurface8 *pSourceSurface, 
     return D3D_OK;
 }
 
+HRESULT STDMETHODCALLTYPE Device8::UpdateTexture(IDirect3DBaseTexture8 *pSourceTexture,
+                                                 IDirect3DBaseTexture8 *pDestinationTexture)
+{
+    static const char *const fn = "IDirect3DDevice8::UpdateTexture";
+    if (!pSourceTexture || !pDestinationTexture) return report_invalid_call(fn, "NULL texture");
+    if (pSourceTexture->GetType() != D3DRTYPE_TEXTURE || pDestinationTexture->GetType() != D3DRTYPE_TEXTURE)
+        return report_unsupported(fn, "cube and volume textures");
+    Texture8 *src = static_cast<Texture8 *>(pSourceTexture), *dst = static_cast<Texture8 *>(pDestinationTexture);
+    // D3D8: system memory to default pool, same format, same top-level size,
+    // the source having at least as many levels; levels copied one to one.
+    if (src->pool() != D3DPOOL_SYSTEMMEM || dst->pool() != D3DPOOL_DEFAULT)
+        return report_invalid_call(fn, "the source must be D3DPOOL_SYSTEMMEM and the destination D3DPOOL_DEFAULT");
+    if (src->format() != dst->format()) return report_invalid_call(fn, "the formats differ");
+    const D3DSURFACE_DESC &s0 = src->level(0)->desc(), &d0 = dst->level(0)->desc();
+    if (s0.Width != d0.Width || s0.Height != d0.Height) return report_invalid_call(fn, "the sizes differ");
+    if (src->GetLevelCount() < dst->GetLevelCount())
+        return report_invalid_call(fn, "the source has fewer levels than the destination");
+    for (DWORD i = 0; i < dst->GetLevelCount(); ++i) {
+        Surface8 *from = src->level(i), *to = dst->level(i);
+        if (from->is_locked() || to->is_locked()) return report_invalid_call(fn, "a level is locked");
+        const RECT r = {0, 0, static_cast<LONG>(from->desc().Width), static_cast<LONG>(from->desc().Height)};
+        Surface8::copy_rect(*from, r, *to, POINT{0, 0});
+    }
+    return D3D_OK;
+}
+
 // ---------------------------------------------------------------- render targets
 
 HRESULT STDMETHODCALLTYPE Device8::SetRenderTarget(IDirect3DSurface8 *pRenderTarget, IDirect3DSurface8 *pNewZStencil)

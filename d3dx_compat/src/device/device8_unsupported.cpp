@@ -17,7 +17,6 @@ HRESULT STDMETHODCALLTYPE Device8::CreateVolumeTexture(UINT, UINT, UINT, UINT, D
 HRESULT STDMETHODCALLTYPE Device8::CreateCubeTexture(UINT, UINT, DWORD, D3DFORMAT, D3DPOOL, IDirect3DCubeTexture8 **) { return D3DX_COMPAT_UNSUPPORTED(CreateCubeTexture, "cube textures"); }
 HRESULT STDMETHODCALLTYPE Device8::CreateVertexBuffer(UINT, DWORD, DWORD, D3DPOOL, IDirect3DVertexBuffer8 **) { return D3DX_COMPAT_UNSUPPORTED(CreateVertexBuffer, "vertex buffers (fixed-function drawing, issue 4)"); }
 HRESULT STDMETHODCALLTYPE Device8::CreateIndexBuffer(UINT, DWORD, D3DFORMAT, D3DPOOL, IDirect3DIndexBuffer8 **) { return D3DX_COMPAT_UNSUPPORTED(CreateIndexBuffer, "index buffers (fixed-function drawing, issue 4)"); }
-HRESULT STDMETHODCALLTYPE Device8::UpdateTexture(IDirect3DBaseTexture8 *, IDirect3DBaseTexture8 *) { return D3DX_COMPAT_UNSUPPORTED(UpdateTexture, "UpdateTexture"); }
 HRESULT STDMETHODCALLTYPE Device8::SetTransform(D3DTRANSFORMSTATETYPE, CONST D3DMATRIX *) { return D3DX_COMPAT_UNSUPPORTED(SetTransform, "transforms (fixed-function drawing, issue 4)"); }
 HRESULT STDMETHODCALLTYPE Device8::GetTransform(D3DTRANSFORMSTATETYPE, D3DMATRIX *) { return D3DX_COMPAT_UNSUPPORTED(GetTransform, "transforms (fixed-function drawing, issue 4)"); }
 HRESULT STDMETHODCALLTYPE Device8::MultiplyTransform(D3DTRANSFORMSTATETYPE, CONST D3DMATRIX *) { return D3DX_COMPAT_UNSUPPORTED(MultiplyTransform, "transforms (fixed-function drawing, issue 4)"); }
