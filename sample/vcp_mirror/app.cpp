@@ -548,7 +548,7 @@ HRESULT MirrorApp::RenderMirror()
         camera.box = step8_min_max(camera.camera_space_mirror);
         // Step 9: the off-centre projection, near = the distance of step 4.
         camera.near_plane = camera.distance.distance;
-        camera.far_plane = view_.far_plane;
+        camera.far_plane = camera.near_plane + view_.far_plane; // as deep as the real view reaches
         camera.projection = step9_projection(camera.box, camera.near_plane, camera.far_plane);
         // Step 10: the view from the VCP toward the real camera, WORLD up.
         camera.view = step10_view(camera.vcp, eye, camera.up.up);

@@ -55,7 +55,7 @@ int run_vcp_mirror(const std::vector<std::string> &args)
     Scene scene;
     if (o.scene.empty()) {
         scene = default_scene();
-    } else {
+    } else if (!builtin_scene(o.scene, &scene)) {
         SceneLoad load = load_obj_scene(o.scene);
         if (!load.ok) {
             std::cerr << "vcp_mirror: " << load.error << "\n";

@@ -64,6 +64,7 @@ std::string usage()
            "  --frames N --out-dir DIR  N frames of a fly-through into DIR/frame_NNNN.png\n"
            "  --compare FILE.png    vcp | reference | amplified difference, side by side\n"
            "  --scene FILE.obj      a Wavefront OBJ (+MTL); the mirror is the object/group 'mirror'\n"
+           "  --scene :room|:floor-mirror|:tilted-mirror  a built-in scene (default :room)\n"
            "  --backend osmesa|egl  GL backend (default: $D3DX_COMPAT_BACKEND, else osmesa)\n"
            "  --help                this text\n"
            "Prints one line per frame: frame time, reflection-pass time, texture size, mirror footprint.\n";

@@ -491,6 +491,62 @@ SceneLoad load_obj_scene_impl(const std::string &path)
 
 } // namespace
 
+namespace {
+// The hole in the back wall, closed (for the scenes whose mirror is elsewhere).
+void close_the_hole(Scene *s)
+{
+    Mesh back = make_mesh("hole_back", Color3{0.70f, 0.66f, 0.60f});
+    add_grid(&back, D3DXVECTOR3(-1.5f, 0, 5.2f), 2.5f * D3DXVECTOR3(0, 1, 0), 3.0f * D3DXVECTOR3(1, 0, 0), 1, 1,
+             face_uv);
+    s->meshes.push_back(back);
+}
+} // namespace
+
+Scene floor_mirror_scene()
+{
+    Scene s = default_scene();
+    close_the_hole(&s);
+    // 2 x 2 m, 2 mm above the tiles, facing +y; the blue pyramid stands on it.
+    const float y = 0.002f;
+    s.mirror = {D3DXVECTOR3(1, y, 0.6f), D3DXVECTOR3(-1, y, 0.6f), D3DXVECTOR3(-1, y, 2.6f), D3DXVECTOR3(1, y, 2.6f)};
+    s.eye = D3DXVECTOR3(0.6f, 1.7f, -2.2f);
+    s.at = D3DXVECTOR3(0, 0.3f, 2.2f);
+    return s;
+}
+
+Scene tilted_mirror_scene()
+{
+    Scene s = default_scene();
+    close_the_hole(&s);
+    // 1.2 x 1.6 m, centred at (2.6, 1.0, 2.6), yawed 35 degrees toward the
+    // room's centre and pitched 15 degrees to face slightly upward.
+    D3DXMATRIX pitch, yaw, r;
+    D3DXMatrixRotationX(&pitch, D3DXToRadian(15.0f));
+    D3DXMatrixRotationY(&yaw, D3DXToRadian(35.0f));
+    D3DXMatrixMultiply(&r, &pitch, &yaw);
+    const D3DXVECTOR3 centre(2.6f, 1.0f, 2.6f);
+    const D3DXVECTOR3 local[4] = {D3DXVECTOR3(0.6f, -0.8f, 0), D3DXVECTOR3(-0.6f, -0.8f, 0),
+                                  D3DXVECTOR3(-0.6f, 0.8f, 0), D3DXVECTOR3(0.6f, 0.8f, 0)};
+    s.mirror.clear();
+    for (const D3DXVECTOR3 &l : local) {
+        D3DXVECTOR3 p;
+        D3DXVec3TransformCoord(&p, &l, &r);
+        s.mirror.push_back(p + centre);
+    }
+    s.eye = D3DXVECTOR3(-1.0f, 1.6f, -1.5f);
+    s.at = centre;
+    return s;
+}
+
+bool builtin_scene(const std::string &name, Scene *out)
+{
+    if (name == ":room") *out = default_scene();
+    else if (name == ":floor-mirror") *out = floor_mirror_scene();
+    else if (name == ":tilted-mirror") *out = tilted_mirror_scene();
+    else return false;
+    return true;
+}
+
 SceneLoad load_obj_scene(const std::string &path)
 {
     try {

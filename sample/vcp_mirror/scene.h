@@ -86,6 +86,14 @@ Texture make_floor_tile_texture(uint32_t size = 256);
 // the mirror, a point light under the ceiling.
 Scene default_scene();
 
+// Variants of the room (the hole in the back wall closed): a 2 x 2 m floor
+// mirror (horizontal: the world-up fallback of steps 5 and 10) under the blue
+// pyramid, and a free-standing mirror yawed 35 and pitched 15 degrees.
+Scene floor_mirror_scene();
+Scene tilted_mirror_scene();
+// ":room", ":floor-mirror", ":tilted-mirror" -> the scenes above (--scene NAME).
+bool builtin_scene(const std::string &name, Scene *out);
+
 // The mirror as a drawable mesh (fan-triangulated; uv from the polygon's bounding
 // rectangle in its own plane; the renderer replaces uv by projective texturing).
 Mesh mirror_mesh(const Scene &scene);

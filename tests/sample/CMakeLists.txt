@@ -17,3 +17,22 @@ add_test(NAME stability_study_writes
          COMMAND sh -c "d=$(mktemp -d) && \"$1\" --out \"$d/s.md\" && grep -q '^# Numerical stability' \"$d/s.md\" && test ! -e \"$d/s.md.tmp\"; r=$?; rm -rf \"$d\"; exit $r"
                  sh $<TARGET_FILE:stability_study>)
 set_tests_properties(stability_study_check stability_study_bad_args stability_study_writes PROPERTIES LABELS sample)
+
+# The vcp_mirror renderer on the real device (issue 5's verification): VCP vs
+# the reference method, the analytic marker, mutations, the floor edge, golden
+# images, edge cases. Skips itself when the device cannot draw.
+if(TARGET d3dx_compat_gl)
+  d3dx_compat_add_gtest(vcp_mirror_render_test
+    LABELS sample
+    SOURCES test_render.cpp
+    LIBS vcp_mirror_app)
+  target_compile_definitions(vcp_mirror_render_test PRIVATE VCP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+
+  # The command line (exit 2 + usage for bad arguments, exit 1 + no file for scene errors, outputs).
+  foreach(case help bad_args missing_scene no_mirror bent_mirror one_frame reference obj_scene frames compare
+               floor_mirror behind)
+    add_test(NAME vcp_mirror_cli_${case}
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_cli_test.sh $<TARGET_FILE:vcp_mirror> ${case})
+    set_tests_properties(vcp_mirror_cli_${case} PROPERTIES LABELS sample SKIP_RETURN_CODE 77)
+  endforeach()
+endif()

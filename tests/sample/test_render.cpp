@@ -1,0 +1,592 @@
+// vcp_mirror's verification tests (issue 5), on the real device: the VCP
+// mirror against the independent reference method, an analytic marker, the
+// article's own failure modes (mutations), the floor tiles across the mirror's
+// bottom edge, golden images, and the edge cases. Skipped with the reason when
+// there is no GL device or the device cannot draw yet.
+#include "app.h"
+#include "image.h"
+
+#include <d3dx8tex.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <sstream>
+
+using vcp::FrameStats;
+using vcp::Image;
+using vcp::ImageDifference;
+using vcp::MirrorApp;
+using vcp::ViewSettings;
+
+namespace {
+
+const UINT kW = 320, kH = 240;
+
+enum class SceneKind { room, floor, tilted };
+
+vcp::Scene make_scene(SceneKind k)
+{
+    switch (k) {
+    case SceneKind::floor: return vcp::floor_mirror_scene();
+    case SceneKind::tilted: return vcp::tilted_mirror_scene();
+    default: return vcp::default_scene();
+    }
+}
+
+// Whether this machine's device can draw (fixed-function drawing, issue 4).
+std::string drawing_unavailable_reason()
+{
+    static std::string reason = [] {
+        IDirect3D8 *d3d = Direct3DCreate8(D3D_SDK_VERSION);
+        if (!d3d) return std::string("Direct3DCreate8 failed");
+        D3DPRESENT_PARAMETERS pp = {};
+        pp.BackBufferWidth = pp.BackBufferHeight = 16;
+        pp.BackBufferFormat = D3DFMT_X8R8G8B8;
+        pp.BackBufferCount = 1;
+        pp.SwapEffect = D3DSWAPEFFECT_DISCARD;
+        pp.Windowed = TRUE;
+        pp.EnableAutoDepthStencil = TRUE;
+        pp.AutoDepthStencilFormat = D3DFMT_D24S8;
+        IDirect3DDevice8 *dev = nullptr;
+        std::string why;
+        if (FAILED(d3d->CreateDevice(D3DADAPTER_DEFAULT, D3DDEVTYPE_HAL, nullptr, D3DCREATE_SOFTWARE_VERTEXPROCESSING,
+                                     &pp, &dev))) {
+            why = std::string("no D3D8 device: ") + D3DXCompatGetLastError();
+        } else {
+            if (FAILED(dev->SetRenderState(D3DRS_LIGHTING, TRUE)) || FAILED(dev->SetVertexShader(D3DFVF_XYZ)))
+                why = "the device cannot draw yet (fixed-function drawing, issue 4)";
+            dev->Release();
+        }
+        d3d->Release();
+        return why;
+    }();
+    return reason;
+}
+
+MirrorApp *app_for(SceneKind kind, std::string *why, UINT w = kW, UINT h = kH)
+{
+    static std::map<std::tuple<int, UINT, UINT>, std::unique_ptr<MirrorApp>> apps;
+    *why = drawing_unavailable_reason();
+    if (!why->empty()) return nullptr;
+    auto key = std::make_tuple(int(kind), w, h);
+    auto it = apps.find(key);
+    if (it != apps.end()) return it->second.get();
+    std::unique_ptr<MirrorApp> app(new MirrorApp(make_scene(kind)));
+    if (!app->create("", w, h)) {
+        ADD_FAILURE() << "MirrorApp::create: " << app->error();
+        *why = app->error();
+        return nullptr;
+    }
+    MirrorApp *p = app.get();
+    apps[key] = std::move(app);
+    return p;
+}
+
+#define APP_OR_SKIP(var, kind)                                                                                         \
+    std::string why_##var;                                                                                             \
+    MirrorApp *var = app_for(kind, &why_##var);                                                                        \
+    if (!var) GTEST_SKIP() << why_##var
+
+ViewSettings view(SceneKind kind, D3DXVECTOR3 eye, D3DXVECTOR3 at, D3DXVECTOR3 up = D3DXVECTOR3(0, 1, 0))
+{
+    ViewSettings v;
+    v.eye = eye;
+    v.at = at;
+    v.up = up;
+    v.fov_y_deg = make_scene(kind).fov_y_deg;
+    v.width = kW;
+    v.height = kH;
+    v.rt_size = 0; // --rt-size auto
+    return v;
+}
+
+struct Pose {
+    const char *name;
+    SceneKind scene;
+    ViewSettings v;
+};
+
+const D3DXVECTOR3 kMirrorCentre(0, 1.25f, 5.2f);
+
+std::vector<Pose> poses()
+{
+    const float r80 = 0.8f; // grazing: 80 degrees from the normal at the mirror's centre
+    std::vector<Pose> p = {
+        {"figure11", SceneKind::room, view(SceneKind::room, D3DXVECTOR3(0.8f, 1.7f, -2.5f), D3DXVECTOR3(0, 1.2f, 5))},
+        {"figure12_floor", SceneKind::room,
+         view(SceneKind::room, D3DXVECTOR3(-1.0f, 1.2f, 1.0f), D3DXVECTOR3(0.2f, 0.6f, 5))},
+        {"elevated", SceneKind::room, view(SceneKind::room, D3DXVECTOR3(0.5f, 2.9f, -1), D3DXVECTOR3(0, 0.8f, 5))},
+        {"close", SceneKind::room, view(SceneKind::room, D3DXVECTOR3(0.3f, 1.3f, 4.2f), D3DXVECTOR3(0, 1.2f, 5.2f))},
+        {"far", SceneKind::room, view(SceneKind::room, D3DXVECTOR3(-0.5f, 1.6f, -4.8f), D3DXVECTOR3(0, 1.2f, 5))},
+        {"grazing80", SceneKind::room,
+         view(SceneKind::room, D3DXVECTOR3(r80 * 5.67f, 1.5f, 5.2f - r80), kMirrorCentre)},
+        {"rolled25", SceneKind::room,
+         view(SceneKind::room, D3DXVECTOR3(0.8f, 1.7f, -2.5f), D3DXVECTOR3(0, 1.2f, 5),
+              D3DXVECTOR3(std::sin(0.436f), std::cos(0.436f), 0))},
+        {"tilted_mirror", SceneKind::tilted,
+         view(SceneKind::tilted, D3DXVECTOR3(-1.0f, 1.6f, -1.5f), D3DXVECTOR3(2.6f, 1.0f, 2.6f))},
+        {"floor_mirror", SceneKind::floor,
+         view(SceneKind::floor, D3DXVECTOR3(0.6f, 1.7f, -2.2f), D3DXVECTOR3(0, 0.3f, 2.2f))},
+    };
+    return p;
+}
+
+struct PoseResult {
+    ImageDifference d;
+    FrameStats vcp, reference;
+    Image vcp_image, reference_image, mask;
+};
+
+bool run_pose(MirrorApp *app, ViewSettings v, PoseResult *r)
+{
+    v.method = vcp::Method::reference;
+    if (!app->render_view(v, &r->reference) || !app->read_back_buffer(&r->reference_image)) return false;
+    v.method = vcp::Method::vcp;
+    if (!app->render_view(v, &r->vcp) || !app->read_back_buffer(&r->vcp_image)) return false;
+    if (!app->render_mirror_mask(v, &r->mask)) return false;
+    r->d = compare_images(r->vcp_image, r->reference_image, r->mask);
+    return true;
+}
+
+std::string describe(const char *name, const PoseResult &r)
+{
+    char b[256];
+    std::snprintf(b, sizeof b, "%-16s mirror %6zu px, texture %4u: MAE %.3f/255, within 16/255 %.4f, max %d", name,
+                  r.d.pixels, r.vcp.texture_size, r.d.mae, r.d.within16, r.d.max_difference);
+    return b;
+}
+
+bool passes(const ImageDifference &d) { return d.pixels > 0 && d.mae <= 2.0 && d.within16 >= 0.99; }
+
+// ---- independent double-precision camera (test 2) ----
+struct V3 {
+    double x, y, z;
+};
+V3 sub(V3 a, V3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+double dot(V3 a, V3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+V3 cross(V3 a, V3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
+V3 unit(V3 a)
+{
+    const double l = std::sqrt(dot(a, a));
+    return {a.x / l, a.y / l, a.z / l};
+}
+V3 v3(const D3DXVECTOR3 &v) { return {v.x, v.y, v.z}; }
+
+// A left-handed look-at camera with a vertical fov; D3D pixel coordinates
+// (pixel centres at integers, y down).
+struct Camera {
+    V3 eye, x, y, z;
+    double f, aspect;
+    double px(V3 p, double *sy) const
+    {
+        const V3 d = sub(p, eye);
+        const double cz = dot(d, z);
+        const double nx = dot(d, x) * f / aspect / cz, ny = dot(d, y) * f / cz;
+        *sy = (1 - ny) * 0.5 * kH;
+        return (nx + 1) * 0.5 * kW;
+    }
+};
+Camera camera_of(const ViewSettings &v)
+{
+    Camera c;
+    c.eye = v3(v.eye);
+    c.z = unit(sub(v3(v.at), c.eye));
+    c.x = unit(cross(v3(v.up), c.z));
+    c.y = cross(c.z, c.x);
+    c.f = 1 / std::tan(v.fov_y_deg * 3.14159265358979323846 / 360);
+    c.aspect = double(kW) / kH;
+    return c;
+}
+
+// Centroid of the convex hull of projected points (the silhouette of a convex marker).
+void hull_centroid(std::vector<std::pair<double, double>> pts, double *cx, double *cy)
+{
+    std::sort(pts.begin(), pts.end());
+    std::vector<std::pair<double, double>> h(2 * pts.size());
+    size_t k = 0;
+    auto turn = [](std::pair<double, double> o, std::pair<double, double> a, std::pair<double, double> b) {
+        return (a.first - o.first) * (b.second - o.second) - (a.second - o.second) * (b.first - o.first);
+    };
+    for (size_t i = 0; i < pts.size(); ++i) {
+        while (k >= 2 && turn(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
+        h[k++] = pts[i];
+    }
+    for (size_t i = pts.size() - 1, t = k + 1; i > 0; --i) {
+        while (k >= t && turn(h[k - 2], h[k - 1], pts[i - 1]) <= 0) --k;
+        h[k++] = pts[i - 1];
+    }
+    h.resize(k - 1);
+    double a = 0, x = 0, y = 0;
+    for (size_t i = 0; i < h.size(); ++i) {
+        const auto &p = h[i], &q = h[(i + 1) % h.size()];
+        const double c = p.first * q.second - q.first * p.second;
+        a += c;
+        x += (p.first + q.first) * c;
+        y += (p.second + q.second) * c;
+    }
+    *cx = x / (3 * a);
+    *cy = y / (3 * a);
+}
+
+bool is_marker(uint32_t c) { return vcp::red(c) > 180 && vcp::green(c) > 150 && vcp::blue(c) < 100; }
+
+// The marker's image inside the mirror vs its reflection projected in double.
+struct MarkerCheck {
+    double expected_x = 0, expected_y = 0, found_x = 0, found_y = 0;
+    size_t pixels = 0;
+    double error() const { return std::hypot(found_x - expected_x, found_y - expected_y); }
+};
+
+const ViewSettings kMarkerView =
+    view(SceneKind::room, D3DXVECTOR3(1.0f, 1.6f, 0.5f), kMirrorCentre);
+
+bool check_marker(MirrorApp *app, ViewSettings v, MarkerCheck *out)
+{
+    v.method = vcp::Method::vcp;
+    FrameStats stats;
+    Image image, mask;
+    if (!app->render_view(v, &stats) || !app->read_back_buffer(&image) || !app->render_mirror_mask(v, &mask))
+        return false;
+    // The marker: the emissive mesh named "marker" (a box); its 8 corners reflected
+    // about the mirror plane (double), projected, hull centroid.
+    const vcp::Scene &scene = app->scene();
+    const vcp::PolygonPlane plane = vcp::world_mirror_plane(scene);
+    const V3 n{plane.normal.x, plane.normal.y, plane.normal.z};
+    std::vector<std::pair<double, double>> projected;
+    const Camera cam = camera_of(v);
+    for (const vcp::Mesh &m : scene.meshes) {
+        if (m.name != "marker") continue;
+        for (const vcp::Vertex &vert : m.vertices) {
+            V3 p = v3(vert.position);
+            const double s = 2 * (dot(n, p) + plane.d);
+            p = {p.x - s * n.x, p.y - s * n.y, p.z - s * n.z};
+            double y;
+            const double x = cam.px(p, &y);
+            projected.emplace_back(x, y);
+        }
+    }
+    if (projected.size() < 3) return false;
+    hull_centroid(projected, &out->expected_x, &out->expected_y);
+    double sx = 0, sy = 0;
+    for (uint32_t y = 0; y < image.height; ++y)
+        for (uint32_t x = 0; x < image.width; ++x)
+            if ((mask.at(x, y) & 0xFFFFFF) && is_marker(image.at(x, y))) {
+                sx += x;
+                sy += y;
+                ++out->pixels;
+            }
+    if (out->pixels) {
+        out->found_x = sx / double(out->pixels);
+        out->found_y = sy / double(out->pixels);
+    }
+    return true;
+}
+
+} // namespace
+
+// ---- 1. VCP against the reference at >= 8 poses ----
+TEST(VcpMirrorVerification, VcpMatchesReferenceAtNinePoses)
+{
+    int checked = 0;
+    for (const Pose &p : poses()) {
+        std::string why;
+        MirrorApp *app = app_for(p.scene, &why);
+        if (!app) GTEST_SKIP() << why;
+        PoseResult r;
+        ASSERT_TRUE(run_pose(app, p.v, &r)) << p.name << ": " << app->error();
+        std::printf("[pose] %s\n", describe(p.name, r).c_str());
+        EXPECT_EQ(r.vcp.mirror.compare(0, 2, "ok"), 0) << p.name << ": " << r.vcp.mirror;
+        EXPECT_GT(r.d.pixels, 300u) << p.name << ": the mirror should cover a good part of the view";
+        EXPECT_LE(r.d.mae, 2.0) << describe(p.name, r);
+        EXPECT_GE(r.d.within16, 0.99) << describe(p.name, r);
+        ++checked;
+    }
+    EXPECT_GE(checked, 8);
+}
+
+// ---- 2. analytic: the marker's reflection ----
+TEST(VcpMirrorVerification, MarkerReflectionLandsWithinOnePixel)
+{
+    APP_OR_SKIP(app, SceneKind::room);
+    MarkerCheck m;
+    ASSERT_TRUE(check_marker(app, kMarkerView, &m)) << app->error();
+    std::printf("[marker] expected (%.2f, %.2f), found (%.2f, %.2f) over %zu px: error %.3f px\n", m.expected_x,
+                m.expected_y, m.found_x, m.found_y, m.pixels, m.error());
+    ASSERT_GT(m.pixels, 4u) << "the marker's reflection is not visible in the mirror";
+    EXPECT_LE(m.error(), 1.0);
+}
+
+// ---- 3. the article's failure modes are caught ----
+TEST(VcpMirrorVerification, MutationsAreCaught)
+{
+    APP_OR_SKIP(app, SceneKind::room);
+    struct Mutation {
+        const char *name;
+        vcp::TestHooks hooks;
+    };
+    vcp::TestHooks shifted, camera_up;
+    shifted.shift_projection_centre = 0.1; // Figure 10: the centre of projection off
+    camera_up.camera_up_in_step10 = true;  // the camera's up instead of world up
+    const D3DXVECTOR3 rolled_up(std::sin(0.436f), std::cos(0.436f), 0);
+    for (const Mutation &mu : {Mutation{"figure10_shifted_centre", shifted}, Mutation{"camera_up", camera_up}}) {
+        // Test 1 at two poses (rolled: the camera's up differs from world up).
+        for (const Pose &p : poses()) {
+            if (std::string(p.name) != "figure11" && std::string(p.name) != "rolled25") continue;
+            ViewSettings v = p.v;
+            v.hooks = mu.hooks;
+            if (mu.hooks.camera_up_in_step10) v.up = rolled_up;
+            PoseResult r;
+            ASSERT_TRUE(run_pose(app, v, &r)) << app->error();
+            std::printf("[mutation %s] %s\n", mu.name, describe(p.name, r).c_str());
+            EXPECT_FALSE(passes(r.d)) << mu.name << " should fail test 1 at " << p.name;
+        }
+        // Test 2.
+        ViewSettings v = kMarkerView;
+        v.hooks = mu.hooks;
+        if (mu.hooks.camera_up_in_step10) v.up = rolled_up;
+        MarkerCheck m;
+        ASSERT_TRUE(check_marker(app, v, &m)) << app->error();
+        std::printf("[mutation %s] marker error %.2f px (%zu px found)\n", mu.name, m.error(), m.pixels);
+        EXPECT_TRUE(m.pixels == 0 || m.error() > 1.0) << mu.name << " should fail test 2";
+    }
+    // And the correct pipeline with a rolled camera passes the marker test.
+    ViewSettings v = kMarkerView;
+    v.up = rolled_up;
+    MarkerCheck m;
+    ASSERT_TRUE(check_marker(app, v, &m));
+    std::printf("[marker rolled camera] error %.3f px\n", m.error());
+    EXPECT_LE(m.error(), 1.0);
+}
+
+// ---- 4. the floor's tiles continue across the mirror's bottom edge (Figure 8's tell) ----
+TEST(VcpMirrorVerification, FloorTilesContinueAcrossTheMirrorsBottomEdge)
+{
+    APP_OR_SKIP(app, SceneKind::room);
+    ViewSettings v = view(SceneKind::room, D3DXVECTOR3(-0.6f, 1.3f, 3.0f), D3DXVECTOR3(0, 0.4f, 5.2f));
+    PoseResult r;
+    ASSERT_TRUE(run_pose(app, v, &r)) << app->error();
+    // The bottom edge on screen, projected in double.
+    const Camera cam = camera_of(v);
+    double ya, yb;
+    const double xa = cam.px(V3{1.5, 0, 5.2}, &ya), xb = cam.px(V3{-1.5, 0, 5.2}, &yb);
+    size_t columns = 0, continuous = 0;
+    const int k_max = 3;
+    Image band_mask = r.mask;
+    std::fill(band_mask.argb.begin(), band_mask.argb.end(), 0u);
+    for (int x = int(std::ceil(std::min(xa, xb))) + 2; x <= int(std::floor(std::max(xa, xb))) - 2; ++x) {
+        if (x < 0 || x >= int(kW)) continue;
+        const double t = (x - xa) / (xb - xa);
+        const int edge = int(std::lround(ya + t * (yb - ya)));
+        if (edge - k_max - 2 < 0 || edge + k_max + 2 >= int(kH)) continue;
+        bool inside = true;
+        for (int k = 2; k <= k_max + 1; ++k) inside = inside && (r.mask.at(x, edge - k) & 0xFFFFFF);
+        if (!inside) continue;
+        ++columns;
+        int worst = 0;
+        for (int k = 2; k <= k_max + 1; ++k) {
+            const uint32_t above = r.vcp_image.at(x, edge - k), below = r.vcp_image.at(x, edge + k);
+            worst = std::max({worst, std::abs(vcp::red(above) - vcp::red(below)),
+                              std::abs(vcp::green(above) - vcp::green(below)),
+                              std::abs(vcp::blue(above) - vcp::blue(below))});
+        }
+        continuous += worst <= 40 ? 1 : 0;
+        for (int y = std::max(0, edge - 10); y < edge; ++y)
+            band_mask.argb[size_t(y) * kW + x] = r.mask.at(x, y);
+    }
+    const ImageDifference band = compare_images(r.vcp_image, r.reference_image, band_mask);
+    const double fraction = columns ? double(continuous) / double(columns) : 0;
+    std::printf("[floor edge] %zu columns, %.3f continuous (rows +-2..4 px); band vs reference: MAE %.3f, within16 "
+                "%.4f\n",
+                columns, fraction, band.mae, band.within16);
+    ASSERT_GT(columns, 50u);
+    EXPECT_GE(fraction, 0.85);
+    EXPECT_LE(band.mae, 3.0);
+}
+
+// ---- 5. golden images ----
+#ifndef VCP_GOLDEN_DIR
+#error "VCP_GOLDEN_DIR must name tests/sample/golden"
+#endif
+namespace {
+bool load_png(IDirect3DDevice8 *dev, const std::string &path, Image *out)
+{
+    D3DXIMAGE_INFO info;
+    if (FAILED(D3DXGetImageInfoFromFileA(path.c_str(), &info))) return false;
+    IDirect3DTexture8 *tex = nullptr;
+    if (FAILED(D3DXCreateTextureFromFileExA(dev, path.c_str(), info.Width, info.Height, 1, 0, D3DFMT_A8R8G8B8,
+                                            D3DPOOL_MANAGED, D3DX_FILTER_NONE, D3DX_FILTER_NONE, 0, nullptr, nullptr,
+                                            &tex)))
+        return false;
+    D3DSURFACE_DESC d;
+    tex->GetLevelDesc(0, &d);
+    D3DLOCKED_RECT lr;
+    bool ok = d.Width == info.Width && d.Height == info.Height && SUCCEEDED(tex->LockRect(0, &lr, nullptr, D3DLOCK_READONLY));
+    if (ok) {
+        out->width = d.Width;
+        out->height = d.Height;
+        out->argb.resize(size_t(d.Width) * d.Height);
+        for (UINT y = 0; y < d.Height; ++y)
+            for (UINT x = 0; x < d.Width; ++x)
+                out->argb[size_t(y) * d.Width + x] =
+                    reinterpret_cast<const uint32_t *>(static_cast<const BYTE *>(lr.pBits) + size_t(y) * lr.Pitch)[x] |
+                    0xFF000000u;
+        tex->UnlockRect(0);
+    }
+    tex->Release();
+    return ok;
+}
+std::string read_text(const std::string &path)
+{
+    std::ifstream f(path);
+    std::stringstream s;
+    s << f.rdbuf();
+    std::string t = s.str();
+    while (!t.empty() && (t.back() == '\n' || t.back() == '\r')) t.pop_back();
+    return t;
+}
+} // namespace
+
+TEST(VcpMirrorVerification, GoldenImages)
+{
+    const bool update = std::getenv("VCP_MIRROR_UPDATE_GOLDEN") != nullptr;
+    const std::string dir = VCP_GOLDEN_DIR;
+    struct Golden {
+        const char *file, *pose;
+    };
+    const Golden goldens[] = {{"room_figure11.png", "figure11"}, {"floor_mirror.png", "floor_mirror"},
+                              {"grazing80.png", "grazing80"}};
+    std::string renderer;
+    for (const Golden &g : goldens) {
+        for (const Pose &p : poses()) {
+            if (std::string(p.name) != g.pose) continue;
+            std::string why;
+            MirrorApp *app = app_for(p.scene, &why);
+            if (!app) GTEST_SKIP() << why;
+            renderer = app->renderer();
+            FrameStats stats;
+            ASSERT_TRUE(app->render_view(p.v, &stats)) << app->error();
+            const std::string path = dir + "/" + g.file;
+            if (update) {
+                ASSERT_TRUE(app->save_back_buffer(path)) << app->error();
+                std::printf("[golden] wrote %s\n", path.c_str());
+                continue;
+            }
+            Image now, golden;
+            ASSERT_TRUE(app->read_back_buffer(&now));
+            ASSERT_TRUE(load_png(app->device(), path, &golden)) << "cannot read " << path
+                                                                 << " (VCP_MIRROR_UPDATE_GOLDEN=1 writes it)";
+            const std::string stored = read_text(dir + "/renderer.txt");
+            const ImageDifference d = compare_images(now, golden, Image{});
+            const bool exact = stored == renderer;
+            std::printf("[golden] %s: %s, MAE %.4f, max %d\n", g.file,
+                        exact ? "reference renderer: exact" : "other renderer: tolerance", d.mae, d.max_difference);
+            if (exact) {
+                EXPECT_EQ(d.max_difference, 0) << g.file << " differs on the reference renderer " << renderer;
+            } else {
+                EXPECT_LE(d.mae, 2.0) << g.file << " on " << renderer << " (golden from " << stored << ")";
+                EXPECT_GE(d.within16, 0.98) << g.file;
+            }
+        }
+    }
+    if (update) {
+        std::ofstream(dir + "/renderer.txt") << renderer << "\n";
+    }
+}
+
+// ---- the edges: defined behaviour, the per-frame line says what happened ----
+TEST(VcpMirrorEdges, CameraBehindTheMirrorSkipsTheReflection)
+{
+    APP_OR_SKIP(app, SceneKind::room);
+    for (vcp::Method m : {vcp::Method::vcp, vcp::Method::reference}) {
+        ViewSettings v = view(SceneKind::room, D3DXVECTOR3(0.2f, 1.5f, 7.0f), kMirrorCentre);
+        v.method = m;
+        FrameStats s;
+        ASSERT_TRUE(app->render_view(v, &s)) << app->error();
+        EXPECT_EQ(s.mirror, "skipped: camera behind the mirror") << to_string(m);
+        EXPECT_EQ(s.texture_size, 0u);
+        Image img;
+        ASSERT_TRUE(app->read_back_buffer(&img));
+        // The mirror's dark back fills the view's centre.
+        const uint32_t c = img.at(kW / 2, kH / 2);
+        EXPECT_EQ(c & 0xFFFFFF, 0x2E2620u) << std::hex << c;
+    }
+}
+
+TEST(VcpMirrorEdges, CameraInThePlaneSkipsTheReflection)
+{
+    APP_OR_SKIP(app, SceneKind::room);
+    ViewSettings v = view(SceneKind::room, D3DXVECTOR3(3.0f, 1.25f, 5.2f), D3DXVECTOR3(0, 1.25f, 5.2f));
+    FrameStats s;
+    ASSERT_TRUE(app->render_view(v, &s)) << app->error();
+    EXPECT_EQ(s.mirror, "skipped: camera in the mirror plane");
+    EXPECT_TRUE(std::isfinite(s.footprint_px));
+}
+
+TEST(VcpMirrorEdges, MirrorOffScreenSkipsTheReflectionPass)
+{
+    APP_OR_SKIP(app, SceneKind::room);
+    ViewSettings v = view(SceneKind::room, D3DXVECTOR3(0, 1.5f, 0), D3DXVECTOR3(0, 1.5f, -5)); // looking away
+    FrameStats s;
+    ASSERT_TRUE(app->render_view(v, &s)) << app->error();
+    EXPECT_EQ(s.mirror, "skipped: mirror off screen");
+    EXPECT_EQ(s.texture_size, 0u);
+    EXPECT_EQ(s.footprint_px, 0.0);
+    std::printf("[edge] %s\n", s.line().c_str());
+}
+
+TEST(VcpMirrorEdges, MirrorSmallerThanAPixelGetsAMinimalTexture)
+{
+    APP_OR_SKIP(app, SceneKind::room);
+    ViewSettings v = view(SceneKind::room, D3DXVECTOR3(0, 1.25f, -3000.0f), kMirrorCentre);
+    v.far_plane = 10000;
+    FrameStats s;
+    ASSERT_TRUE(app->render_view(v, &s)) << app->error();
+    std::printf("[edge] %s\n", s.line().c_str());
+    EXPECT_LT(s.footprint_px, 1.0);
+    EXPECT_LE(s.texture_size, 2u);
+    EXPECT_EQ(s.mirror, "ok (mirror smaller than a pixel)");
+}
+
+TEST(VcpMirrorEdges, MirrorPartlyOffScreenIsStillRight)
+{
+    APP_OR_SKIP(app, SceneKind::room);
+    PoseResult r;
+    ViewSettings v = view(SceneKind::room, D3DXVECTOR3(1.5f, 1.6f, 2.0f), D3DXVECTOR3(3.0f, 1.3f, 5.2f));
+    ASSERT_TRUE(run_pose(app, v, &r)) << app->error();
+    std::printf("[pose] %s\n", describe("partial", r).c_str());
+    EXPECT_EQ(r.vcp.mirror, "ok (mirror partly off screen)");
+    EXPECT_LE(r.d.mae, 2.0);
+    EXPECT_GE(r.d.within16, 0.99);
+}
+
+TEST(VcpMirrorEdges, ArticleRotationMatchesTheReferenceForTheUprightMirror)
+{
+    APP_OR_SKIP(app, SceneKind::room);
+    ViewSettings v = poses()[0].v;
+    v.rotation = vcp::Rotation::article;
+    PoseResult r;
+    ASSERT_TRUE(run_pose(app, v, &r)) << app->error();
+    std::printf("[pose] %s\n", describe("article_rotation", r).c_str());
+    EXPECT_TRUE(passes(r.d));
+}
+
+TEST(VcpMirrorEdges, FixedTextureSizesAreReported)
+{
+    APP_OR_SKIP(app, SceneKind::room);
+    for (UINT n : {64u, 256u, 1024u}) {
+        ViewSettings v = poses()[0].v;
+        v.rt_size = n;
+        PoseResult r;
+        ASSERT_TRUE(run_pose(app, v, &r)) << app->error();
+        EXPECT_EQ(r.vcp.texture_size, n);
+        char name[32];
+        std::snprintf(name, sizeof name, "rt-size %u", n);
+        std::printf("[rt] %s\n", describe(name, r).c_str());
+    }
+}
