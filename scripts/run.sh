@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# The main job: installs missing packages, builds, and runs the demo, writing
-# its pictures under out/. Extra arguments go to the program.
+# The main job: installs missing packages, builds, and renders the VCP mirror
+# sample's pictures into out/: the article's room (default view), a floor
+# mirror, and a --compare picture (vcp | reference | amplified difference).
+# Extra arguments go to the default-view run (e.g. --eye 1,1.7,-2 --size 1024x768).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/deps.sh
@@ -8,8 +10,16 @@ cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release -DD3DX_COMPAT_BU
       -DD3DX_COMPAT_BUILD_BENCH=OFF >/dev/null
 cmake --build build/release -j "$(nproc)"
 mkdir -p out
-if [[ -x build/release/sample/vcp_mirror/vcp_mirror ]]; then
-  exec build/release/sample/vcp_mirror/vcp_mirror --out out/vcp_mirror.png "$@"
-else
+exe=build/release/sample/vcp_mirror/vcp_mirror
+if [[ ! -x $exe ]]; then
   exec build/release/sample/math_demo/math_demo "$@"
 fi
+"$exe" --out out/vcp_mirror.png "$@"
+"$exe" --scene :floor-mirror --out out/vcp_mirror_floor.png
+"$exe" --compare out/vcp_mirror_compare.png
+echo
+echo "Pictures in $(pwd)/out/:"
+echo "  out/vcp_mirror.png          the article's room, VCP mirror (default view)"
+echo "  out/vcp_mirror_floor.png    a floor mirror (horizontal: the world-up fallback)"
+echo "  out/vcp_mirror_compare.png  vcp | reference (reflected world + stencil) | |difference| x 8"
+echo "More: $exe --help"
