@@ -421,8 +421,8 @@ TEST_F(FfpRender, NoNormalAndEightLights) {
 
 // Non-uniform world scale: NORMALIZENORMALS off keeps the inverse-transpose
 // normal's length (D3D does not renormalize), on renormalizes.
-// Mutation caught: the generator normalizing unconditionally, or using the
-// world matrix itself for normals.
+// Then a D3DXMatrixReflect world. Mutation caught: the generator normalizing
+// unconditionally, or using the world matrix itself for normals.
 TEST_F(FfpRender, NormalMatrixAndNormalizeNormals) {
   lit_setup(rs, kFvfXyz | kFvfNormal);
   D3DXMATRIX s;
@@ -444,6 +444,20 @@ TEST_F(FfpRender, NormalMatrixAndNormalizeNormals) {
   check_points(vs, 1, "normalize off");
   rs.key.normalize_normals = 1;
   check_points(vs, 1, "normalize on");
+  // A mirror's world (D3DXMatrixReflect, det -1): normals reflect with the geometry.
+  D3DXMATRIX r;
+  const D3DXPLANE plane(0.3f, 1.0f, 0.2f, -1.0f);
+  D3DXMatrixReflect(&r, &plane);
+  rs.world = to_d3d(r);
+  std::vector<RefVertex> rv;
+  for (int i = 0; i < 5; ++i) {
+    RefVertex v = at_pixel(8 + 11 * i, 50 - 8 * i, 5.0f);
+    v.normal[0] = 0.5f - 0.2f * i;
+    v.normal[1] = -0.7f;
+    v.normal[2] = 0.5f;
+    rv.push_back(v);
+  }
+  check_points(rv, 1, "reflected world");
 }
 
 // Every op with every argument (TEXTURE, DIFFUSE, CURRENT, TFACTOR, SPECULAR,
