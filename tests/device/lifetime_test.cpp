@@ -119,20 +119,26 @@ TEST(DeviceLifetime, ReleasingADeviceFreesAllItsGlObjects)
     EXPECT_EQ(d3d->Release(), 0u);
 }
 
-TEST(DeviceLifetime, TwoDevicesKeepTheirOwnContexts)
+// Two devices used alternately (same backend, or OSMesa next to EGL): every
+// call makes its own context current.
+static void two_devices_interleaved(D3DX_COMPAT_BACKEND first, D3DX_COMPAT_BACKEND second)
 {
     IDirect3D8 *d3d = Direct3DCreate8(D3D_SDK_VERSION);
     ASSERT_NE(d3d, nullptr);
     IDirect3DDevice8 *devices[2] = {};
+    const D3DX_COMPAT_BACKEND backends[2] = {first, second};
     for (IDirect3DDevice8 *&device : devices) {
+        D3DXCompatSetBackend(backends[&device - devices]);
         D3DPRESENT_PARAMETERS pp = d3dx_compat_test::default_present_parameters(8, 8, false);
         if (FAILED(d3d->CreateDevice(0, D3DDEVTYPE_HAL, nullptr, D3DCREATE_SOFTWARE_VERTEXPROCESSING, &pp, &device))) {
             for (IDirect3DDevice8 *d : devices)
                 if (d) d->Release();
             d3d->Release();
+            D3DXCompatSetBackend(D3DX_COMPAT_BACKEND_DEFAULT);
             GTEST_SKIP() << D3DXCompatGetLastError();
         }
     }
+    D3DXCompatSetBackend(D3DX_COMPAT_BACKEND_DEFAULT);
     // Interleave work on both: every call makes its own context current.
     IDirect3DSurface8 *images[2] = {}, *bbs[2] = {};
     const DWORD colors[2] = {0xff102030, 0xff405060};
@@ -151,4 +157,14 @@ TEST(DeviceLifetime, TwoDevicesKeepTheirOwnContexts)
     EXPECT_EQ(devices[0]->Release(), 0u);
     EXPECT_EQ(devices[1]->Release(), 0u);
     EXPECT_EQ(d3d->Release(), 0u);
+}
+
+TEST(DeviceLifetime, TwoDevicesKeepTheirOwnContexts)
+{
+    two_devices_interleaved(D3DX_COMPAT_BACKEND_DEFAULT, D3DX_COMPAT_BACKEND_DEFAULT);
+}
+
+TEST(DeviceLifetime, OsmesaAndEglDevicesInterleave)
+{
+    two_devices_interleaved(D3DX_COMPAT_BACKEND_OSMESA, D3DX_COMPAT_BACKEND_EGL);
 }

@@ -16,17 +16,18 @@ public:
     EglContext(EGLDisplay dpy, EGLContext ctx) : dpy_(dpy), ctx_(ctx) {}
     ~EglContext() override
     {
+        forget_current();
         if (eglGetCurrentContext() == ctx_) eglMakeCurrent(dpy_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
         eglDestroyContext(dpy_, ctx_);
         // The display is shared by every context of the process (eglInitialize is
         // reference-counted per display in Mesa only with EGL_KHR_display_reference),
         // so it is left initialised.
     }
-    bool make_current() override
+    bool do_make_current() override
     {
-        if (eglGetCurrentContext() == ctx_) return true;
         return eglMakeCurrent(dpy_, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx_) == EGL_TRUE;
     }
+    void do_release_current() override { eglMakeCurrent(dpy_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT); }
     GlProc get_proc_address(const char *name) override { return reinterpret_cast<GlProc>(eglGetProcAddress(name)); }
     BackendKind kind() const override { return BackendKind::egl; }
 

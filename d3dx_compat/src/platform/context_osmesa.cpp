@@ -13,14 +13,15 @@ public:
     explicit OsmesaContext(OSMesaContext ctx) : ctx_(ctx) {}
     ~OsmesaContext() override
     {
+        forget_current();
         if (OSMesaGetCurrentContext() == ctx_) OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
         OSMesaDestroyContext(ctx_);
     }
-    bool make_current() override
+    bool do_make_current() override
     {
-        if (OSMesaGetCurrentContext() == ctx_) return true;
         return OSMesaMakeCurrent(ctx_, pixel_, GL_UNSIGNED_BYTE, 1, 1) == GL_TRUE;
     }
+    void do_release_current() override { OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0); }
     GlProc get_proc_address(const char *name) override
     {
         return reinterpret_cast<GlProc>(OSMesaGetProcAddress(name));

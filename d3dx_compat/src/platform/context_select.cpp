@@ -11,6 +11,27 @@ namespace {
 D3DX_COMPAT_BACKEND g_requested = D3DX_COMPAT_BACKEND_DEFAULT;
 }
 
+namespace {
+thread_local GlContext *t_current = nullptr;
+}
+
+GlContext::~GlContext() = default;
+
+bool GlContext::make_current()
+{
+    if (t_current == this) return true;
+    if (t_current) t_current->do_release_current();
+    t_current = nullptr;
+    if (!do_make_current()) return false;
+    t_current = this;
+    return true;
+}
+
+void GlContext::forget_current()
+{
+    if (t_current == this) t_current = nullptr;
+}
+
 const char *backend_name(BackendKind kind) { return kind == BackendKind::egl ? "egl" : "osmesa"; }
 
 bool selected_backend(BackendKind *kind, std::string *error)

@@ -18,13 +18,24 @@ const char *backend_name(BackendKind kind);
 // everything renders into FBOs.
 class GlContext {
 public:
-    virtual ~GlContext() = default;
+    virtual ~GlContext();
     // Makes the context current on this thread; cheap when it already is.
-    virtual bool make_current() = 0;
+    // Tracks the last context made current by any backend on this thread, so
+    // that an OSMesa and an EGL device used alternately never share dispatch.
+    bool make_current();
     // Never trust a non-NULL result on OSMesa (it returns one for any name):
     // callers check the GL version instead.
     virtual GlProc get_proc_address(const char *name) = 0;
     virtual BackendKind kind() const = 0;
+
+protected:
+    virtual bool do_make_current() = 0;
+    // Un-makes this context current. OSMesa and EGL share Mesa's GL dispatch,
+    // and each skips a MakeCurrent it believes is a no-op, so the previous
+    // context is released before another is made current.
+    virtual void do_release_current() = 0;
+    // Called by derived destructors before they destroy the native context.
+    void forget_current();
 };
 
 // Each returns nullptr and sets *error (one line naming the cause) on failure.
