@@ -11,3 +11,12 @@ target_include_directories(d3dx_compat_device_tests PRIVATE ${CMAKE_CURRENT_SOUR
 # machines). Device fixtures skip with the reason where EGL gives no context.
 add_test(NAME device.all_on_egl COMMAND d3dx_compat_device_tests --gtest_brief=1)
 set_tests_properties(device.all_on_egl PROPERTIES LABELS "device;gl" ENVIRONMENT D3DX_COMPAT_BACKEND=egl)
+
+# Public headers: C++11, -Wall -Wextra -Wshadow -Werror (not -Wpedantic: the SDK layout of
+# D3DMATRIX needs anonymous structs), every header in legacy include order.
+add_executable(d3dx_compat_public_headers_cxx11 public_headers_cxx11.cpp)
+target_link_libraries(d3dx_compat_public_headers_cxx11 PRIVATE d3dx_compat::d3dx_compat)
+set_target_properties(d3dx_compat_public_headers_cxx11 PROPERTIES CXX_STANDARD 11 CXX_EXTENSIONS OFF)
+target_compile_options(d3dx_compat_public_headers_cxx11 PRIVATE -Wall -Wextra -Wshadow -Werror)
+add_test(NAME device.public_headers_cxx11 COMMAND d3dx_compat_public_headers_cxx11)
+set_tests_properties(device.public_headers_cxx11 PROPERTIES LABELS device)
