@@ -67,9 +67,11 @@ const char *to_string(Method m) { return m == Method::vcp ? "vcp" : "reference";
 
 std::string FrameStats::line() const
 {
+    char texture[32] = "none";
+    if (texture_size) std::snprintf(texture, sizeof texture, "%ux%u", texture_size, texture_size);
     char b[256];
-    std::snprintf(b, sizeof b, "frame %.2f ms, reflection %.2f ms, texture %ux%u, mirror %.0f px, %s", frame_ms,
-                  reflection_ms, texture_size, texture_size, footprint_px, mirror.c_str());
+    std::snprintf(b, sizeof b, "frame %.2f ms, reflection %.2f ms, texture %s, mirror %.*f px, %s", frame_ms,
+                  reflection_ms, texture, footprint_px < 10 ? 2 : 0, footprint_px, mirror.c_str());
     return b;
 }
 
@@ -608,6 +610,9 @@ HRESULT MirrorApp::RenderMirror()
         device_->SetTextureStageState(0, D3DTSS_ADDRESSU, D3DTADDRESS_CLAMP);
         device_->SetTextureStageState(0, D3DTSS_ADDRESSV, D3DTADDRESS_CLAMP);
         device_->SetTextureStageState(0, D3DTSS_MIPFILTER, D3DTEXF_NONE);
+        const DWORD filter = view_.reflection_bilinear ? D3DTEXF_LINEAR : D3DTEXF_POINT;
+        device_->SetTextureStageState(0, D3DTSS_MINFILTER, filter);
+        device_->SetTextureStageState(0, D3DTSS_MAGFILTER, filter);
         device_->SetTextureStageState(0, D3DTSS_TEXCOORDINDEX, D3DTSS_TCI_CAMERASPACEPOSITION);
         device_->SetTextureStageState(0, D3DTSS_TEXTURETRANSFORMFLAGS, D3DTTFF_COUNT4 | D3DTTFF_PROJECTED);
         device_->SetTransform(D3DTS_TEXTURE0, &tex);
@@ -615,6 +620,8 @@ HRESULT MirrorApp::RenderMirror()
         device_->SetTextureStageState(0, D3DTSS_TEXTURETRANSFORMFLAGS, D3DTTFF_DISABLE);
         device_->SetTextureStageState(0, D3DTSS_TEXCOORDINDEX, 0);
         device_->SetTextureStageState(0, D3DTSS_MIPFILTER, D3DTEXF_LINEAR);
+        device_->SetTextureStageState(0, D3DTSS_MINFILTER, D3DTEXF_LINEAR);
+        device_->SetTextureStageState(0, D3DTSS_MAGFILTER, D3DTEXF_LINEAR);
         device_->SetTexture(0, nullptr);
         device_->SetRenderState(D3DRS_LIGHTING, TRUE);
     } else if (camera.status == MirrorStatus::camera_behind || camera.status == MirrorStatus::camera_in_plane) {

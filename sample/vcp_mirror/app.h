@@ -53,6 +53,7 @@ struct ViewSettings {
     Rotation rotation = Rotation::basis;
     Precision precision = Precision::camera_relative;
     float far_plane = 100;
+    bool reflection_bilinear = true; // the reflection texture's MIN/MAGFILTER: LINEAR, else POINT
     TestHooks hooks;
 };
 

@@ -40,7 +40,7 @@ one_frame)
   "$exe" --size 160x120 --out "$d/one.png" >"$d/out" 2>"$d/err"; rc=$?
   skip_if_no_drawing; [ $rc -eq 0 ] || fail "exit $rc"
   [ -s "$d/one.png" ] || fail "no PNG"; [ "$(ls "$d" | grep -c tmp)" -eq 0 ] || fail "temp file left"
-  grep -q "frame .* ms, reflection .* ms, texture [0-9]*x[0-9]*, mirror [0-9]* px, ok" "$d/out" || fail "per-frame line" ;;
+  grep -q "frame .* ms, reflection .* ms, texture [0-9]*x[0-9]*, mirror [0-9.]* px, ok" "$d/out" || fail "per-frame line" ;;
 reference)
   "$exe" --size 160x120 --method reference --rt-size 128 --out "$d/r.png" >"$d/out" 2>"$d/err"; rc=$?
   skip_if_no_drawing; [ $rc -eq 0 ] || fail "exit $rc"; [ -s "$d/r.png" ] || fail "no PNG" ;;
