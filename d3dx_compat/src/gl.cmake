@@ -33,6 +33,11 @@ d3dx_compat_project_options(d3dx_compat_gl)
 # PRIVATE on a static library exports $<LINK_ONLY:PkgConfig::osmesa> etc.; the
 # installed d3dx_compatGLDependencies.cmake recreates those imported targets.
 target_link_libraries(d3dx_compat_gl PUBLIC d3dx_compat_math PRIVATE PkgConfig::osmesa PkgConfig::egl)
+# A sanitized static library needs the sanitizer runtime in whatever links it
+# (the installed package of a -DD3DX_COMPAT_SANITIZE build included).
+if(D3DX_COMPAT_SANITIZE)
+  target_link_options(d3dx_compat_gl INTERFACE -fsanitize=${D3DX_COMPAT_SANITIZE})
+endif()
 list(APPEND D3DX_COMPAT_EXPORTED_TARGETS d3dx_compat_gl)
 
 # Internal headers for white-box tests (tests/device, tests/gl).
