@@ -43,49 +43,18 @@ TEST_F(DeviceTest, InvalidCallMessageNamesTheFunctionAndTheReason)
 
 TEST_F(DeviceTest, EveryMethodOutsideTheSubsetFails)
 {
-    D3DMATRIX m = {};
+    // (The fixed-function methods, issue 4, are supported: tests/device/draw_api_test.cpp.)
     DWORD dw = 0;
     UINT u = 0;
-    float plane[4] = {};
-    D3DMATERIAL8 mat = {};
-    D3DLIGHT8 light = {};
-    BOOL b = FALSE;
-    IDirect3DBaseTexture8 *bt = nullptr;
-    IDirect3DVertexBuffer8 *vb = nullptr;
-    IDirect3DIndexBuffer8 *ib = nullptr;
     IDirect3DVolumeTexture8 *vt = nullptr;
     IDirect3DSwapChain8 *sc = nullptr;
     D3DPRESENT_PARAMETERS pp = d3dx_compat_test::default_present_parameters();
     const HRESULT bad = D3DERR_INVALIDCALL;
     EXPECT_EQ(device_->CreateVolumeTexture(4, 4, 4, 1, 0, D3DFMT_A8R8G8B8, D3DPOOL_MANAGED, &vt), bad);
-    EXPECT_EQ(device_->CreateVertexBuffer(64, 0, D3DFVF_XYZ, D3DPOOL_MANAGED, &vb), bad);
-    EXPECT_EQ(device_->CreateIndexBuffer(64, 0, D3DFMT_INDEX16, D3DPOOL_MANAGED, &ib), bad);
     EXPECT_EQ(device_->CreateAdditionalSwapChain(&pp, &sc), bad);
     EXPECT_EQ(device_->Reset(&pp), bad);
-    EXPECT_EQ(device_->SetTransform(D3DTS_WORLD, &m), bad);
-    EXPECT_EQ(device_->GetTransform(D3DTS_WORLD, &m), bad);
-    EXPECT_EQ(device_->MultiplyTransform(D3DTS_WORLD, &m), bad);
-    EXPECT_EQ(device_->SetMaterial(&mat), bad);
-    EXPECT_EQ(device_->GetMaterial(&mat), bad);
-    EXPECT_EQ(device_->SetLight(0, &light), bad);
-    EXPECT_EQ(device_->GetLight(0, &light), bad);
-    EXPECT_EQ(device_->LightEnable(0, TRUE), bad);
-    EXPECT_EQ(device_->GetLightEnable(0, &b), bad);
-    EXPECT_EQ(device_->SetClipPlane(0, plane), bad);
-    EXPECT_EQ(device_->GetClipPlane(0, plane), bad);
-    EXPECT_EQ(device_->SetRenderState(D3DRS_ZENABLE, 1), bad);
-    EXPECT_EQ(device_->GetRenderState(D3DRS_ZENABLE, &dw), bad);
     EXPECT_EQ(device_->BeginStateBlock(), bad);
     EXPECT_EQ(device_->CreateStateBlock(D3DSBT_ALL, &dw), bad);
-    EXPECT_EQ(device_->SetTexture(0, bt), bad);
-    EXPECT_EQ(device_->GetTexture(0, &bt), bad);
-    EXPECT_EQ(device_->SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_MODULATE), bad);
-    EXPECT_EQ(device_->ValidateDevice(&dw), bad);
-    EXPECT_EQ(device_->DrawPrimitive(D3DPT_TRIANGLELIST, 0, 1), bad);
-    EXPECT_EQ(device_->DrawPrimitiveUP(D3DPT_TRIANGLELIST, 1, plane, 12), bad);
-    EXPECT_EQ(device_->SetVertexShader(D3DFVF_XYZ), bad);
-    EXPECT_EQ(device_->SetStreamSource(0, vb, 12), bad);
-    EXPECT_EQ(device_->SetIndices(ib, 0), bad);
     EXPECT_EQ(device_->CreatePixelShader(&dw, &dw), bad);
     EXPECT_EQ(device_->SetCurrentTexturePalette(0), bad);
     EXPECT_EQ(device_->GetCurrentTexturePalette(&u), bad);

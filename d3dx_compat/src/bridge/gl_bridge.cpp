@@ -72,3 +72,133 @@ void gl_clip_offset_from_d3d_pixel_centers(UINT viewport_width, UINT viewport_he
 }
 
 } // namespace d3dx_compat
+
+namespace d3dx_compat {
+
+bool gl_compare_func_from_d3d(DWORD d3d_cmp, GLenum *out)
+{
+    static const GLenum table[] = {GL_NEVER, GL_LESS, GL_EQUAL, GL_LEQUAL, GL_GREATER, GL_NOTEQUAL, GL_GEQUAL, GL_ALWAYS};
+    if (d3d_cmp < D3DCMP_NEVER || d3d_cmp > D3DCMP_ALWAYS) return false;
+    *out = table[d3d_cmp - D3DCMP_NEVER];
+    return true;
+}
+
+bool gl_blend_factor_from_d3d(DWORD d3d_blend, GLenum *out)
+{
+    static const GLenum table[] = {GL_ZERO,      GL_ONE,           GL_SRC_COLOR,         GL_ONE_MINUS_SRC_COLOR,
+                                   GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_DST_ALPHA,   GL_ONE_MINUS_DST_ALPHA,
+                                   GL_DST_COLOR, GL_ONE_MINUS_DST_COLOR, GL_SRC_ALPHA_SATURATE};
+    if (d3d_blend < D3DBLEND_ZERO || d3d_blend > D3DBLEND_SRCALPHASAT) return false;
+    *out = table[d3d_blend - D3DBLEND_ZERO];
+    return true;
+}
+
+bool gl_blend_factors_from_d3d(DWORD d3d_src, DWORD d3d_dst, GLenum *src, GLenum *dst)
+{
+    // D3D8: SRCBLEND BOTHSRCALPHA = (SRCALPHA, INVSRCALPHA), BOTHINVSRCALPHA =
+    // (INVSRCALPHA, SRCALPHA), overriding DESTBLEND.
+    if (d3d_src == D3DBLEND_BOTHSRCALPHA || d3d_src == D3DBLEND_BOTHINVSRCALPHA) {
+        const bool inv = d3d_src == D3DBLEND_BOTHINVSRCALPHA;
+        *src = inv ? GL_ONE_MINUS_SRC_ALPHA : GL_SRC_ALPHA;
+        *dst = inv ? GL_SRC_ALPHA : GL_ONE_MINUS_SRC_ALPHA;
+        return true;
+    }
+    GLenum s, d;
+    if (!gl_blend_factor_from_d3d(d3d_src, &s)) return false;
+    // SRCALPHASAT is a source-only factor in GL.
+    if (d3d_dst == D3DBLEND_SRCALPHASAT || !gl_blend_factor_from_d3d(d3d_dst, &d)) return false;
+    *src = s;
+    *dst = d;
+    return true;
+}
+
+bool gl_blend_equation_from_d3d(DWORD d3d_blend_op, GLenum *out)
+{
+    static const GLenum table[] = {GL_FUNC_ADD, GL_FUNC_SUBTRACT, GL_FUNC_REVERSE_SUBTRACT, GL_MIN, GL_MAX};
+    if (d3d_blend_op < D3DBLENDOP_ADD || d3d_blend_op > D3DBLENDOP_MAX) return false;
+    *out = table[d3d_blend_op - D3DBLENDOP_ADD];
+    return true;
+}
+
+bool gl_stencil_op_from_d3d(DWORD d3d_op, GLenum *out)
+{
+    static const GLenum table[] = {GL_KEEP, GL_ZERO, GL_REPLACE, GL_INCR, GL_DECR, GL_INVERT, GL_INCR_WRAP, GL_DECR_WRAP};
+    if (d3d_op < D3DSTENCILOP_KEEP || d3d_op > D3DSTENCILOP_DECR) return false;
+    *out = table[d3d_op - D3DSTENCILOP_KEEP];
+    return true;
+}
+
+bool gl_wrap_from_d3d_address(DWORD d3d_address, GLenum *out)
+{
+    static const GLenum table[] = {GL_REPEAT, GL_MIRRORED_REPEAT, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_BORDER,
+                                   GL_MIRROR_CLAMP_TO_EDGE};
+    if (d3d_address < D3DTADDRESS_WRAP || d3d_address > D3DTADDRESS_MIRRORONCE) return false;
+    *out = table[d3d_address - D3DTADDRESS_WRAP];
+    return true;
+}
+
+bool gl_mag_filter_from_d3d(DWORD d3d_mag, GLenum *out)
+{
+    if (d3d_mag == D3DTEXF_POINT) *out = GL_NEAREST;
+    else if (d3d_mag == D3DTEXF_LINEAR || d3d_mag == D3DTEXF_ANISOTROPIC) *out = GL_LINEAR;
+    else return false;
+    return true;
+}
+
+bool gl_min_filter_from_d3d(DWORD d3d_min, DWORD d3d_mip, GLenum *out)
+{
+    if (d3d_min != D3DTEXF_POINT && d3d_min != D3DTEXF_LINEAR && d3d_min != D3DTEXF_ANISOTROPIC) return false;
+    const bool linear = d3d_min != D3DTEXF_POINT;
+    switch (d3d_mip) {
+    case D3DTEXF_NONE: *out = linear ? GL_LINEAR : GL_NEAREST; return true;
+    case D3DTEXF_POINT: *out = linear ? GL_LINEAR_MIPMAP_NEAREST : GL_NEAREST_MIPMAP_NEAREST; return true;
+    case D3DTEXF_LINEAR: *out = linear ? GL_LINEAR_MIPMAP_LINEAR : GL_NEAREST_MIPMAP_LINEAR; return true;
+    default: return false;
+    }
+}
+
+bool gl_polygon_mode_from_d3d_fill(DWORD d3d_fill, GLenum *out)
+{
+    static const GLenum table[] = {GL_POINT, GL_LINE, GL_FILL};
+    if (d3d_fill < D3DFILL_POINT || d3d_fill > D3DFILL_SOLID) return false;
+    *out = table[d3d_fill - D3DFILL_POINT];
+    return true;
+}
+
+bool gl_cull_from_d3d(DWORD d3d_cull, bool *enable, GLenum *face)
+{
+    static_assert(gl_front_face_from_d3d() == GL_CW, "the cull mapping assumes GL front = D3D clockwise");
+    switch (d3d_cull) {
+    case D3DCULL_NONE: *enable = false; *face = GL_BACK; return true;
+    case D3DCULL_CW: *enable = true; *face = GL_FRONT; return true;
+    case D3DCULL_CCW: *enable = true; *face = GL_BACK; return true;
+    default: return false;
+    }
+}
+
+bool gl_primitive_from_d3d(DWORD d3d_type, UINT primitive_count, GLenum *mode, UINT *vertex_count)
+{
+    const uint64_t n = primitive_count;
+    uint64_t v = 0;
+    switch (d3d_type) {
+    case D3DPT_POINTLIST: *mode = GL_POINTS; v = n; break;
+    case D3DPT_LINELIST: *mode = GL_LINES; v = 2 * n; break;
+    case D3DPT_LINESTRIP: *mode = GL_LINE_STRIP; v = n + 1; break;
+    case D3DPT_TRIANGLELIST: *mode = GL_TRIANGLES; v = 3 * n; break;
+    case D3DPT_TRIANGLESTRIP: *mode = GL_TRIANGLE_STRIP; v = n + 2; break;
+    case D3DPT_TRIANGLEFAN: *mode = GL_TRIANGLE_FAN; v = n + 2; break;
+    default: return false;
+    }
+    if (v > 0xffffffffu) return false;
+    *vertex_count = static_cast<UINT>(v);
+    return true;
+}
+
+bool gl_index_type_from_d3d(D3DFORMAT format, GLenum *type, UINT *bytes)
+{
+    if (format == D3DFMT_INDEX16) { *type = GL_UNSIGNED_SHORT; *bytes = 2; return true; }
+    if (format == D3DFMT_INDEX32) { *type = GL_UNSIGNED_INT; *bytes = 4; return true; }
+    return false;
+}
+
+} // namespace d3dx_compat

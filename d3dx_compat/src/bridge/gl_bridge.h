@@ -63,4 +63,35 @@ GlRect gl_scissor_from_d3d_rect(const D3DRECT &rect);
 // gives D3D's top-left fill rule for edges on integer coordinates.
 void gl_clip_offset_from_d3d_pixel_centers(UINT viewport_width, UINT viewport_height, float offset[2]);
 
+// ---- fixed-function draw state (issue 4). Each returns false for a D3D value
+// outside the supported subset and leaves *out untouched.
+
+// D3DCMPFUNC (ZFUNC, STENCILFUNC; ALPHAFUNC is done in the shader).
+bool gl_compare_func_from_d3d(DWORD d3d_cmp, GLenum *out);
+// D3DBLEND for SRCBLEND / DESTBLEND. BOTHSRCALPHA / BOTHINVSRCALPHA (which set
+// both factors) are resolved by gl_blend_factors_from_d3d.
+bool gl_blend_factor_from_d3d(DWORD d3d_blend, GLenum *out);
+// SRCBLEND + DESTBLEND -> GL (src, dst), D3D8's BOTH* rule included.
+bool gl_blend_factors_from_d3d(DWORD d3d_src, DWORD d3d_dst, GLenum *src, GLenum *dst);
+// D3DBLENDOP -> glBlendEquation.
+bool gl_blend_equation_from_d3d(DWORD d3d_blend_op, GLenum *out);
+// D3DSTENCILOP: INCRSAT/DECRSAT clamp (GL_INCR/GL_DECR), INCR/DECR wrap (GL_*_WRAP).
+bool gl_stencil_op_from_d3d(DWORD d3d_op, GLenum *out);
+// D3DTEXTUREADDRESS -> GL_TEXTURE_WRAP_S/T value.
+bool gl_wrap_from_d3d_address(DWORD d3d_address, GLenum *out);
+// D3DTEXF_* MAGFILTER: POINT -> NEAREST, LINEAR and ANISOTROPIC -> LINEAR.
+bool gl_mag_filter_from_d3d(DWORD d3d_mag, GLenum *out);
+// MINFILTER x MIPFILTER (NONE: no mip levels are read).
+bool gl_min_filter_from_d3d(DWORD d3d_min, DWORD d3d_mip, GLenum *out);
+// D3DFILLMODE -> glPolygonMode.
+bool gl_polygon_mode_from_d3d_fill(DWORD d3d_fill, GLenum *out);
+// D3DCULL with the front face of gl_front_face_from_d3d() (GL_CW): CCW culls
+// GL_BACK, CW culls GL_FRONT, NONE disables culling (*enable = false).
+bool gl_cull_from_d3d(DWORD d3d_cull, bool *enable, GLenum *face);
+// D3DPRIMITIVETYPE + PrimitiveCount -> GL mode and the number of vertices
+// (indices) D3D reads: list n, 2n, 3n; strips n+1, n+2; fan n+2.
+bool gl_primitive_from_d3d(DWORD d3d_type, UINT primitive_count, GLenum *mode, UINT *vertex_count);
+// D3DFMT_INDEX16 / INDEX32 -> GL_UNSIGNED_SHORT / INT and the index size.
+bool gl_index_type_from_d3d(D3DFORMAT format, GLenum *type, UINT *bytes);
+
 } // namespace d3dx_compat

@@ -98,6 +98,7 @@ HRESULT Device8::initialise(Direct3D8 *d3d, UINT adapter, D3DDEVTYPE type, HWND 
     d3d_->AddRef();
     creation_ = {adapter, type, focus, flags};
     present_parameters_ = pp;
+    init_draw_state();
     const GlFunctions &g = gl();
     g.ClipControl(gl_clip_origin_for_d3d(), gl_clip_depth_for_d3d());
     g.FrontFace(gl_front_face_from_d3d());
@@ -141,8 +142,9 @@ Device8::~Device8()
 {
     if (backend_) {
         make_current();
-        // Binding references may be the last ones on app surfaces (their GL
-        // objects go while the context still exists).
+        // Binding references may be the last ones on app surfaces, textures
+        // and buffers (their GL objects go while the context still exists).
+        release_draw_state();
         bind_surfaces(nullptr, nullptr);
         if (back_buffer_) back_buffer_->destroy_owned();
         if (auto_depth_stencil_) auto_depth_stencil_->destroy_owned();

@@ -15,7 +15,11 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <string>
 
+#include "backend/ffp_key.h"
+#include "backend/ffp_program_cache.h"
+#include "backend/ffp_uniforms.h"
 #include "backend/gl_backend.h"
 #include "device/com_object.h"
 
@@ -24,6 +28,8 @@ namespace d3dx_compat {
 class Direct3D8;
 class Surface8;
 class Texture8;
+class VertexBuffer8;
+class IndexBuffer8;
 
 // Bits of GL state that D3D-level code changed behind the draw path's back, or
 // D3D state waiting to be sent to GL.
@@ -31,6 +37,19 @@ enum DirtyBits : uint32_t {
     dirty_framebuffer = 1u << 0,
     dirty_viewport = 1u << 1,
     dirty_scissor_and_masks = 1u << 2, // Clear enabled scissor and forced write masks
+    // fixed-function drawing (device8_state.cpp records, device8_draw.cpp flushes)
+    dirty_depth = 1u << 3,        // ZENABLE, ZFUNC (ZWRITEENABLE: dirty_write_masks)
+    dirty_stencil = 1u << 4,      // STENCILENABLE/FUNC/REF/MASK/FAIL/ZFAIL/PASS
+    dirty_blend = 1u << 5,        // ALPHABLENDENABLE, SRCBLEND, DESTBLEND, BLENDOP
+    dirty_raster = 1u << 6,       // CULLMODE, FILLMODE
+    dirty_write_masks = 1u << 7,  // ZWRITEENABLE, COLORWRITEENABLE, STENCILWRITEMASK
+    dirty_ffp_key = 1u << 8,      // anything build_key() reads: program choice
+    dirty_uniforms = 1u << 9,     // FfpUniforms changed on the CPU side
+    dirty_derived = 1u << 10,     // WORLD or VIEW changed: world_view, normal matrix
+    dirty_lights = 1u << 11,      // SetLight / LightEnable: repack the enabled lights
+    dirty_textures = 1u << 12,    // SetTexture or the render target changed
+    dirty_samplers = 1u << 13,    // ADDRESS*, *FILTER, BORDERCOLOR, MAXANISOTROPY ...
+    dirty_fixed_gl = 1u << 14,    // provoking vertex, UBO binding, dither: set once
     dirty_all = 0xffffffffu,
 };
 
@@ -203,6 +222,17 @@ public:
     };
     InternalDrawResources &internal_draw_resources() { return internal_draw_; }
 
+    // D3D8 limits of the fixed-function subset.
+    static constexpr int kRenderStateCount = 256;  // D3DRENDERSTATETYPE < 256
+    static constexpr int kStageCount = 8;          // D3D8 texture stages (0..1 may be enabled)
+    static constexpr int kStageStateCount = 32;    // D3DTEXTURESTAGESTATETYPE < 32
+    static constexpr int kTextureStages = ffp::kMaxStages;
+    static constexpr int kClipPlanes = ffp::kMaxClipPlanes;
+
+    // Lifetime hooks of the drawing state (device8_state.cpp).
+    void init_draw_state();
+    void release_draw_state();
+
 protected:
     bool implements(REFIID riid) const override { return riid == IID_IDirect3DDevice8; }
 
@@ -219,6 +249,51 @@ private:
         Surface8 *depth_stencil = nullptr;
         D3DVIEWPORT8 viewport = {};
     };
+    // The fixed-function state exactly as the application set it (D3D values
+    // verbatim; CONVENTIONS point 3). Bound objects hold internal references.
+    struct LightSlot {
+        D3DLIGHT8 light;
+        bool enabled;
+    };
+    struct DrawState {
+        DWORD fvf = 0; // SetVertexShader; 0 = none yet
+        D3DMATRIX world, view, projection, texture[kTextureStages];
+        DWORD render_states[kRenderStateCount];
+        DWORD stage_states[kStageCount][kStageStateCount];
+        Texture8 *textures[kTextureStages] = {};
+        D3DMATERIAL8 material = {};
+        std::map<DWORD, LightSlot> lights;
+        float clip_planes[kClipPlanes][4] = {};
+        VertexBuffer8 *stream0 = nullptr;
+        UINT stream0_stride = 0;
+        IndexBuffer8 *indices = nullptr;
+        UINT base_vertex_index = 0;
+    };
+    // GL objects and derived values of the draw path (device8_draw.cpp).
+    struct DrawResources {
+        FfpProgramCache programs;
+        GLuint ubo = 0, up_vbo = 0, up_ibo = 0;
+        GLuint samplers[kTextureStages] = {};
+        std::map<DWORD, GLuint> vaos; // per FVF, attribute formats set once
+        ffp::FfpUniforms uniforms;
+        ffp::FfpKey key = {};
+        GLuint program = 0;
+        std::string key_error; // non-empty: the current state cannot be drawn
+        uint8_t clip_mask = 0;  // GL_CLIP_DISTANCEi enabled
+        D3DVIEWPORT8 uniform_viewport = {}; // the viewport FfpUniforms holds
+        bool rt_texture_unbound[kTextureStages] = {};
+    };
+    HRESULT set_render_state_checked(const char *fn, D3DRENDERSTATETYPE state, DWORD value);
+    HRESULT begin_draw(const char *fn, DWORD primitive_type, UINT primitive_count, GLenum *mode, UINT *count);
+    HRESULT flush_draw_state(const char *fn);
+    // build_key() over draw_ ("" or the refusal); textures bound to the current
+    // render target count as unbound (see device8_draw.cpp).
+    std::string build_current_key(ffp::FfpKey *out);
+    void flush_samplers();
+    void flush_textures(const char *fn);
+    GLuint vertex_array_for_fvf(DWORD fvf);
+    void set_stream0(VertexBuffer8 *vb, UINT stride);
+    void set_indices(IndexBuffer8 *ib, UINT base);
     struct Attachments {
         uint64_t color = 0, depth = 0; // Surface8 serials
     };
@@ -239,6 +314,8 @@ private:
     GLuint bound_fbo_ = 0;
     std::map<GLuint, Attachments> attachments_;
     InternalDrawResources internal_draw_;
+    DrawState draw_;
+    DrawResources draw_gl_;
 };
 
 } // namespace d3dx_compat

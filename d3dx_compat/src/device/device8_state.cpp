@@ -1,0 +1,846 @@
+// IDirect3DDevice8: the fixed-function state methods (issue 4). Setters
+// validate and record the D3D values verbatim in draw_ and mark what changed
+// in dirty_; device8_draw.cpp translates to GL at draw time (CONVENTIONS 3).
+// Values outside the supported subset are refused here with one line naming
+// the state; docs/coverage.md lists them.
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "backend/ffp_key.h"
+#include "bridge/gl_bridge.h"
+#include "device/device8.h"
+#include "device/diagnostics.h"
+#include "device/index_buffer8.h"
+#include "device/surface8.h"
+#include "device/texture8.h"
+#include "device/vertex_buffer8.h"
+
+namespace d3dx_compat {
+namespace {
+
+DWORD float_bits(float f)
+{
+    DWORD d;
+    std::memcpy(&d, &f, sizeof d);
+    return d;
+}
+
+float bits_float(DWORD d)
+{
+    float f;
+    std::memcpy(&f, &d, sizeof f);
+    return f;
+}
+
+const D3DMATRIX kIdentity = {{{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}}};
+
+// How SetRenderState treats a state.
+enum class Rs {
+    unknown,      // not a D3D8 render state
+    any,          // any value (stored; meaning handled where it is read, or harmless)
+    boolean,      // stored verbatim (non-zero = TRUE, as D3D)
+    cmp,          // D3DCMPFUNC
+    blend,        // D3DBLEND
+    blend_op,     // D3DBLENDOP
+    stencil_op,   // D3DSTENCILOP
+    cull,         // D3DCULL
+    fill,         // D3DFILLMODE
+    shade,        // FLAT, GOURAUD
+    zenable,      // FALSE, TRUE (not USEW)
+    mcs,          // D3DMATERIALCOLORSOURCE
+    fog_vertex,   // NONE, LINEAR
+    clip_planes,  // bits 0..5
+    color_write,  // bits 0..3
+    only_default, // unsupported feature: only its default value (or an equivalent) is accepted
+};
+
+struct RsInfo {
+    const char *name;
+    Rs kind;
+    DWORD dirty;
+};
+
+RsInfo rs_info(DWORD state)
+{
+    switch (state) {
+#define RS(name, kind, dirty) \
+    case name: return {#name, Rs::kind, dirty};
+        RS(D3DRS_ZENABLE, zenable, dirty_depth)
+        RS(D3DRS_FILLMODE, fill, dirty_raster)
+        RS(D3DRS_SHADEMODE, shade, dirty_ffp_key)
+        RS(D3DRS_LINEPATTERN, only_default, 0)
+        RS(D3DRS_ZWRITEENABLE, boolean, dirty_write_masks)
+        RS(D3DRS_ALPHATESTENABLE, boolean, dirty_ffp_key)
+        RS(D3DRS_LASTPIXEL, any, 0)
+        RS(D3DRS_SRCBLEND, blend, dirty_blend)
+        RS(D3DRS_DESTBLEND, blend, dirty_blend)
+        RS(D3DRS_CULLMODE, cull, dirty_raster)
+        RS(D3DRS_ZFUNC, cmp, dirty_depth)
+        RS(D3DRS_ALPHAREF, any, dirty_uniforms)
+        RS(D3DRS_ALPHAFUNC, cmp, dirty_ffp_key)
+        RS(D3DRS_DITHERENABLE, boolean, 0)
+        RS(D3DRS_ALPHABLENDENABLE, boolean, dirty_blend)
+        RS(D3DRS_FOGENABLE, boolean, dirty_ffp_key)
+        RS(D3DRS_SPECULARENABLE, boolean, dirty_ffp_key)
+        RS(D3DRS_ZVISIBLE, only_default, 0)
+        RS(D3DRS_FOGCOLOR, any, dirty_uniforms)
+        RS(D3DRS_FOGTABLEMODE, only_default, dirty_ffp_key)
+        RS(D3DRS_FOGSTART, any, dirty_uniforms)
+        RS(D3DRS_FOGEND, any, dirty_uniforms)
+        RS(D3DRS_FOGDENSITY, any, 0)
+        RS(D3DRS_EDGEANTIALIAS, only_default, 0)
+        RS(D3DRS_ZBIAS, only_default, 0)
+        RS(D3DRS_RANGEFOGENABLE, only_default, dirty_ffp_key)
+        RS(D3DRS_STENCILENABLE, boolean, dirty_stencil)
+        RS(D3DRS_STENCILFAIL, stencil_op, dirty_stencil)
+        RS(D3DRS_STENCILZFAIL, stencil_op, dirty_stencil)
+        RS(D3DRS_STENCILPASS, stencil_op, dirty_stencil)
+        RS(D3DRS_STENCILFUNC, cmp, dirty_stencil)
+        RS(D3DRS_STENCILREF, any, dirty_stencil)
+        RS(D3DRS_STENCILMASK, any, dirty_stencil)
+        RS(D3DRS_STENCILWRITEMASK, any, dirty_write_masks)
+        RS(D3DRS_TEXTUREFACTOR, any, dirty_uniforms)
+        RS(D3DRS_WRAP0, only_default, 0)
+        RS(D3DRS_WRAP1, only_default, 0)
+        RS(D3DRS_WRAP2, only_default, 0)
+        RS(D3DRS_WRAP3, only_default, 0)
+        RS(D3DRS_WRAP4, only_default, 0)
+        RS(D3DRS_WRAP5, only_default, 0)
+        RS(D3DRS_WRAP6, only_default, 0)
+        RS(D3DRS_WRAP7, only_default, 0)
+        RS(D3DRS_CLIPPING, boolean, dirty_ffp_key)
+        RS(D3DRS_LIGHTING, boolean, dirty_ffp_key)
+        RS(D3DRS_AMBIENT, any, dirty_uniforms)
+        RS(D3DRS_FOGVERTEXMODE, fog_vertex, dirty_ffp_key)
+        RS(D3DRS_COLORVERTEX, boolean, dirty_ffp_key)
+        RS(D3DRS_LOCALVIEWER, boolean, dirty_ffp_key)
+        RS(D3DRS_NORMALIZENORMALS, boolean, dirty_ffp_key)
+        RS(D3DRS_DIFFUSEMATERIALSOURCE, mcs, dirty_ffp_key)
+        RS(D3DRS_SPECULARMATERIALSOURCE, mcs, dirty_ffp_key)
+        RS(D3DRS_AMBIENTMATERIALSOURCE, mcs, dirty_ffp_key)
+        RS(D3DRS_EMISSIVEMATERIALSOURCE, mcs, dirty_ffp_key)
+        RS(D3DRS_VERTEXBLEND, only_default, dirty_ffp_key)
+        RS(D3DRS_CLIPPLANEENABLE, clip_planes, dirty_ffp_key)
+        RS(D3DRS_SOFTWAREVERTEXPROCESSING, boolean, 0)
+        RS(D3DRS_POINTSIZE, only_default, 0)
+        RS(D3DRS_POINTSIZE_MIN, any, 0)
+        RS(D3DRS_POINTSPRITEENABLE, only_default, 0)
+        RS(D3DRS_POINTSCALEENABLE, only_default, 0)
+        RS(D3DRS_POINTSCALE_A, any, 0)
+        RS(D3DRS_POINTSCALE_B, any, 0)
+        RS(D3DRS_POINTSCALE_C, any, 0)
+        RS(D3DRS_MULTISAMPLEANTIALIAS, boolean, 0)
+        RS(D3DRS_MULTISAMPLEMASK, any, 0)
+        RS(D3DRS_PATCHEDGESTYLE, only_default, 0)
+        RS(D3DRS_PATCHSEGMENTS, any, 0)
+        RS(D3DRS_DEBUGMONITORTOKEN, any, 0)
+        RS(D3DRS_POINTSIZE_MAX, any, 0)
+        RS(D3DRS_INDEXEDVERTEXBLENDENABLE, only_default, 0)
+        RS(D3DRS_COLORWRITEENABLE, color_write, dirty_write_masks)
+        RS(D3DRS_TWEENFACTOR, any, 0)
+        RS(D3DRS_BLENDOP, blend_op, dirty_blend)
+        RS(D3DRS_POSITIONORDER, any, 0)
+        RS(D3DRS_NORMALORDER, any, 0)
+#undef RS
+    default: return {nullptr, Rs::unknown, 0};
+    }
+}
+
+// D3D8's CreateDevice defaults (DirectX 8.1 SDK, "Render States"; Wine's
+// state init). ZENABLE depends on the auto depth-stencil.
+void default_render_states(DWORD rs[Device8::kRenderStateCount], bool auto_depth)
+{
+    for (int i = 0; i < Device8::kRenderStateCount; ++i) rs[i] = 0;
+    rs[D3DRS_ZENABLE] = auto_depth ? D3DZB_TRUE : D3DZB_FALSE;
+    rs[D3DRS_FILLMODE] = D3DFILL_SOLID;
+    rs[D3DRS_SHADEMODE] = D3DSHADE_GOURAUD;
+    rs[D3DRS_ZWRITEENABLE] = TRUE;
+    rs[D3DRS_LASTPIXEL] = TRUE;
+    rs[D3DRS_SRCBLEND] = D3DBLEND_ONE;
+    rs[D3DRS_DESTBLEND] = D3DBLEND_ZERO;
+    rs[D3DRS_CULLMODE] = D3DCULL_CCW;
+    rs[D3DRS_ZFUNC] = D3DCMP_LESSEQUAL;
+    rs[D3DRS_ALPHAFUNC] = D3DCMP_ALWAYS;
+    rs[D3DRS_FOGSTART] = float_bits(0.0f);
+    rs[D3DRS_FOGEND] = float_bits(1.0f);
+    rs[D3DRS_FOGDENSITY] = float_bits(1.0f);
+    rs[D3DRS_STENCILFAIL] = D3DSTENCILOP_KEEP;
+    rs[D3DRS_STENCILZFAIL] = D3DSTENCILOP_KEEP;
+    rs[D3DRS_STENCILPASS] = D3DSTENCILOP_KEEP;
+    rs[D3DRS_STENCILFUNC] = D3DCMP_ALWAYS;
+    rs[D3DRS_STENCILMASK] = 0xffffffffu;
+    rs[D3DRS_STENCILWRITEMASK] = 0xffffffffu;
+    rs[D3DRS_TEXTUREFACTOR] = 0xffffffffu;
+    rs[D3DRS_CLIPPING] = TRUE;
+    rs[D3DRS_LIGHTING] = TRUE;
+    rs[D3DRS_FOGVERTEXMODE] = D3DFOG_NONE;
+    rs[D3DRS_COLORVERTEX] = TRUE;
+    rs[D3DRS_LOCALVIEWER] = TRUE;
+    rs[D3DRS_DIFFUSEMATERIALSOURCE] = D3DMCS_COLOR1;
+    rs[D3DRS_SPECULARMATERIALSOURCE] = D3DMCS_COLOR2;
+    rs[D3DRS_AMBIENTMATERIALSOURCE] = D3DMCS_MATERIAL;
+    rs[D3DRS_EMISSIVEMATERIALSOURCE] = D3DMCS_MATERIAL;
+    rs[D3DRS_VERTEXBLEND] = D3DVBF_DISABLE;
+    rs[D3DRS_POINTSIZE] = float_bits(1.0f);
+    rs[D3DRS_POINTSIZE_MIN] = float_bits(0.0f);
+    rs[D3DRS_POINTSCALE_A] = float_bits(1.0f);
+    rs[D3DRS_POINTSCALE_B] = float_bits(0.0f);
+    rs[D3DRS_POINTSCALE_C] = float_bits(0.0f);
+    rs[D3DRS_MULTISAMPLEANTIALIAS] = TRUE;
+    rs[D3DRS_MULTISAMPLEMASK] = 0xffffffffu;
+    rs[D3DRS_PATCHEDGESTYLE] = D3DPATCHEDGE_DISCRETE;
+    rs[D3DRS_PATCHSEGMENTS] = float_bits(1.0f);
+    rs[D3DRS_DEBUGMONITORTOKEN] = D3DDMT_ENABLE;
+    rs[D3DRS_POINTSIZE_MAX] = float_bits(64.0f);
+    rs[D3DRS_COLORWRITEENABLE] = 0xf;
+    rs[D3DRS_TWEENFACTOR] = float_bits(0.0f);
+    rs[D3DRS_BLENDOP] = D3DBLENDOP_ADD;
+    rs[D3DRS_POSITIONORDER] = D3DORDER_CUBIC;
+    rs[D3DRS_NORMALORDER] = D3DORDER_LINEAR;
+}
+
+void default_stage_states(DWORD ts[Device8::kStageStateCount], DWORD stage)
+{
+    for (int i = 0; i < Device8::kStageStateCount; ++i) ts[i] = 0;
+    ts[D3DTSS_COLOROP] = stage == 0 ? D3DTOP_MODULATE : D3DTOP_DISABLE;
+    ts[D3DTSS_COLORARG1] = D3DTA_TEXTURE;
+    ts[D3DTSS_COLORARG2] = D3DTA_CURRENT;
+    ts[D3DTSS_ALPHAOP] = stage == 0 ? D3DTOP_SELECTARG1 : D3DTOP_DISABLE;
+    ts[D3DTSS_ALPHAARG1] = D3DTA_TEXTURE;
+    ts[D3DTSS_ALPHAARG2] = D3DTA_CURRENT;
+    ts[D3DTSS_TEXCOORDINDEX] = stage;
+    ts[D3DTSS_ADDRESSU] = D3DTADDRESS_WRAP;
+    ts[D3DTSS_ADDRESSV] = D3DTADDRESS_WRAP;
+    ts[D3DTSS_ADDRESSW] = D3DTADDRESS_WRAP;
+    ts[D3DTSS_MAGFILTER] = D3DTEXF_POINT;
+    ts[D3DTSS_MINFILTER] = D3DTEXF_POINT;
+    ts[D3DTSS_MIPFILTER] = D3DTEXF_NONE;
+    ts[D3DTSS_MAXANISOTROPY] = 1;
+    ts[D3DTSS_TEXTURETRANSFORMFLAGS] = D3DTTFF_DISABLE;
+    ts[D3DTSS_COLORARG0] = D3DTA_CURRENT;
+    ts[D3DTSS_ALPHAARG0] = D3DTA_CURRENT;
+    ts[D3DTSS_RESULTARG] = D3DTA_CURRENT;
+}
+
+// The value an unsupported ("only_default") state may keep; equivalents included.
+bool is_default_value(DWORD state, DWORD value)
+{
+    DWORD rs[Device8::kRenderStateCount];
+    default_render_states(rs, false);
+    return rs[state] == value;
+}
+
+std::string state_message(const char *name, DWORD value, const char *what)
+{
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "%s = %u (0x%x): %s", name, static_cast<unsigned>(value),
+                  static_cast<unsigned>(value), what);
+    return buf;
+}
+
+bool valid_texture_arg(DWORD arg)
+{
+    const DWORD select = arg & D3DTA_SELECTMASK;
+    return (arg & ~static_cast<DWORD>(D3DTA_SELECTMASK | D3DTA_COMPLEMENT | D3DTA_ALPHAREPLICATE)) == 0 &&
+           select <= D3DTA_SPECULAR;
+}
+
+bool valid_texture_op(DWORD op) { return op >= D3DTOP_DISABLE && op <= D3DTOP_ADD; }
+
+const char *stage_state_name(DWORD type)
+{
+    switch (type) {
+#define TSS(n) \
+    case n: return #n;
+        TSS(D3DTSS_COLOROP) TSS(D3DTSS_COLORARG1) TSS(D3DTSS_COLORARG2) TSS(D3DTSS_ALPHAOP)
+        TSS(D3DTSS_ALPHAARG1) TSS(D3DTSS_ALPHAARG2) TSS(D3DTSS_BUMPENVMAT00) TSS(D3DTSS_BUMPENVMAT01)
+        TSS(D3DTSS_BUMPENVMAT10) TSS(D3DTSS_BUMPENVMAT11) TSS(D3DTSS_TEXCOORDINDEX) TSS(D3DTSS_ADDRESSU)
+        TSS(D3DTSS_ADDRESSV) TSS(D3DTSS_BORDERCOLOR) TSS(D3DTSS_MAGFILTER) TSS(D3DTSS_MINFILTER)
+        TSS(D3DTSS_MIPFILTER) TSS(D3DTSS_MIPMAPLODBIAS) TSS(D3DTSS_MAXMIPLEVEL) TSS(D3DTSS_MAXANISOTROPY)
+        TSS(D3DTSS_BUMPENVLSCALE) TSS(D3DTSS_BUMPENVLOFFSET) TSS(D3DTSS_TEXTURETRANSFORMFLAGS)
+        TSS(D3DTSS_ADDRESSW) TSS(D3DTSS_COLORARG0) TSS(D3DTSS_ALPHAARG0) TSS(D3DTSS_RESULTARG)
+#undef TSS
+    default: return nullptr;
+    }
+}
+
+// Index into draw_.texture for D3DTS_TEXTURE0..1, -1 otherwise.
+int texture_transform_index(D3DTRANSFORMSTATETYPE state)
+{
+    if (state == D3DTS_TEXTURE0) return 0;
+    if (state == D3DTS_TEXTURE1) return 1;
+    return -1;
+}
+
+void multiply(const D3DMATRIX &a, const D3DMATRIX &b, D3DMATRIX *out)
+{
+    D3DMATRIX r;
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) {
+            float s = 0.0f;
+            for (int k = 0; k < 4; ++k) s += a.m[i][k] * b.m[k][j];
+            r.m[i][j] = s;
+        }
+    *out = r;
+}
+
+} // namespace
+
+// ---------------------------------------------------------------- lifetime
+
+void Device8::init_draw_state()
+{
+    draw_ = DrawState();
+    draw_.world = draw_.view = draw_.projection = kIdentity;
+    for (D3DMATRIX &t : draw_.texture) t = kIdentity;
+    default_render_states(draw_.render_states, present_parameters_.EnableAutoDepthStencil != FALSE);
+    for (DWORD s = 0; s < kStageCount; ++s) default_stage_states(draw_.stage_states[s], s);
+    ffp::init_uniforms(draw_gl_.uniforms);
+    draw_gl_.key_error.clear();
+    dirty_ = dirty_all;
+}
+
+void Device8::release_draw_state()
+{
+    for (Texture8 *&t : draw_.textures) {
+        Texture8 *old = t;
+        t = nullptr;
+        if (old) old->release_internal_ref();
+    }
+    set_stream0(nullptr, 0);
+    set_indices(nullptr, 0);
+    draw_gl_.programs.clear(*backend_);
+    for (auto &v : draw_gl_.vaos) backend_->delete_object(GlObjectKind::vertex_array, v.second);
+    draw_gl_.vaos.clear();
+    backend_->delete_object(GlObjectKind::buffer, draw_gl_.ubo);
+    backend_->delete_object(GlObjectKind::buffer, draw_gl_.up_vbo);
+    backend_->delete_object(GlObjectKind::buffer, draw_gl_.up_ibo);
+    for (GLuint &s : draw_gl_.samplers) backend_->delete_object(GlObjectKind::sampler, s);
+    draw_gl_.ubo = draw_gl_.up_vbo = draw_gl_.up_ibo = 0;
+    for (GLuint &s : draw_gl_.samplers) s = 0;
+}
+
+// ---------------------------------------------------------------- transforms
+
+HRESULT STDMETHODCALLTYPE Device8::SetTransform(D3DTRANSFORMSTATETYPE State, CONST D3DMATRIX *pMatrix)
+{
+    static const char *const fn = "IDirect3DDevice8::SetTransform";
+    if (!pMatrix) return report_invalid_call(fn, "NULL pMatrix");
+    ffp::FfpUniforms &u = draw_gl_.uniforms;
+    const int t = texture_transform_index(State);
+    if (State == D3DTS_WORLD) {
+        draw_.world = *pMatrix;
+        ffp::set_matrix(u.world, *pMatrix);
+        dirty_ |= dirty_uniforms | dirty_derived;
+    } else if (State == D3DTS_VIEW) {
+        draw_.view = *pMatrix;
+        ffp::set_matrix(u.view, *pMatrix);
+        dirty_ |= dirty_uniforms | dirty_derived;
+    } else if (State == D3DTS_PROJECTION) {
+        draw_.projection = *pMatrix;
+        ffp::set_matrix(u.projection, *pMatrix);
+        dirty_ |= dirty_uniforms;
+    } else if (t >= 0) {
+        draw_.texture[t] = *pMatrix;
+        ffp::set_matrix(u.texture_matrix[t], *pMatrix);
+        dirty_ |= dirty_uniforms;
+    } else {
+        return report_unsupported(fn, "this transform state (supported: WORLD, VIEW, PROJECTION, TEXTURE0..1)");
+    }
+    return D3D_OK;
+}
+
+HRESULT STDMETHODCALLTYPE Device8::GetTransform(D3DTRANSFORMSTATETYPE State, D3DMATRIX *pMatrix)
+{
+    static const char *const fn = "IDirect3DDevice8::GetTransform";
+    if (!pMatrix) return report_invalid_call(fn, "NULL pMatrix");
+    const int t = texture_transform_index(State);
+    if (State == D3DTS_WORLD) *pMatrix = draw_.world;
+    else if (State == D3DTS_VIEW) *pMatrix = draw_.view;
+    else if (State == D3DTS_PROJECTION) *pMatrix = draw_.projection;
+    else if (t >= 0) *pMatrix = draw_.texture[t];
+    else return report_unsupported(fn, "this transform state (supported: WORLD, VIEW, PROJECTION, TEXTURE0..1)");
+    return D3D_OK;
+}
+
+HRESULT STDMETHODCALLTYPE Device8::MultiplyTransform(D3DTRANSFORMSTATETYPE State, CONST D3DMATRIX *pMatrix)
+{
+    static const char *const fn = "IDirect3DDevice8::MultiplyTransform";
+    if (!pMatrix) return report_invalid_call(fn, "NULL pMatrix");
+    D3DMATRIX current;
+    const HRESULT hr = GetTransform(State, &current);
+    if (FAILED(hr)) return hr;
+    // D3D8: the new matrix is pMatrix * current (the SDK: "multiplies ... by the
+    // specified matrix": M' = M_in * M_current in row-vector order).
+    D3DMATRIX r;
+    multiply(*pMatrix, current, &r);
+    return SetTransform(State, &r);
+}
+
+// ---------------------------------------------------------------- render states
+
+HRESULT Device8::set_render_state_checked(const char *fn, D3DRENDERSTATETYPE State, DWORD Value)
+{
+    const DWORD index = static_cast<DWORD>(State);
+    const RsInfo info = index < kRenderStateCount ? rs_info(index) : RsInfo{nullptr, Rs::unknown, 0};
+    if (info.kind == Rs::unknown) {
+        char buf[80];
+        std::snprintf(buf, sizeof buf, "render state %u is not a D3D8 render state", static_cast<unsigned>(index));
+        return report_invalid_call(fn, buf);
+    }
+    GLenum e;
+    bool ok = true;
+    const char *allowed = "";
+    switch (info.kind) {
+    case Rs::unknown:
+    case Rs::any:
+    case Rs::boolean: break;
+    case Rs::cmp: ok = gl_compare_func_from_d3d(Value, &e); allowed = "not a D3DCMPFUNC"; break;
+    case Rs::blend:
+        ok = gl_blend_factor_from_d3d(Value, &e) || Value == D3DBLEND_BOTHSRCALPHA || Value == D3DBLEND_BOTHINVSRCALPHA;
+        if (ok && State == D3DRS_DESTBLEND && Value == D3DBLEND_SRCALPHASAT) ok = false;
+        allowed = "not a supported D3DBLEND";
+        break;
+    case Rs::blend_op: ok = gl_blend_equation_from_d3d(Value, &e); allowed = "not a D3DBLENDOP"; break;
+    case Rs::stencil_op: ok = gl_stencil_op_from_d3d(Value, &e); allowed = "not a D3DSTENCILOP"; break;
+    case Rs::cull: ok = Value >= D3DCULL_NONE && Value <= D3DCULL_CCW; allowed = "not a D3DCULL"; break;
+    case Rs::fill: ok = gl_polygon_mode_from_d3d_fill(Value, &e); allowed = "not a D3DFILLMODE"; break;
+    case Rs::shade:
+        ok = Value == D3DSHADE_FLAT || Value == D3DSHADE_GOURAUD;
+        allowed = "is not supported (FLAT, GOURAUD)";
+        break;
+    case Rs::zenable:
+        ok = Value == D3DZB_FALSE || Value == D3DZB_TRUE;
+        allowed = "is not supported (FALSE, TRUE; no w-buffer)";
+        break;
+    case Rs::mcs: ok = Value <= D3DMCS_COLOR2; allowed = "not a D3DMATERIALCOLORSOURCE"; break;
+    case Rs::fog_vertex:
+        ok = Value == D3DFOG_NONE || Value == D3DFOG_LINEAR;
+        allowed = "is not supported (NONE, LINEAR)";
+        break;
+    case Rs::clip_planes:
+        ok = (Value & ~((1u << kClipPlanes) - 1u)) == 0;
+        allowed = "is not supported (clip planes 0..5)";
+        break;
+    case Rs::color_write: ok = (Value & ~0xfu) == 0; allowed = "has bits other than RED|GREEN|BLUE|ALPHA"; break;
+    case Rs::only_default: ok = is_default_value(index, Value); allowed = "is not supported (only the default)"; break;
+    }
+    if (!ok) return report_unsupported(fn, state_message(info.name, Value, allowed).c_str());
+    if (draw_.render_states[index] == Value) return D3D_OK;
+    draw_.render_states[index] = Value;
+    dirty_ |= info.dirty;
+    ffp::FfpUniforms &u = draw_gl_.uniforms;
+    switch (State) {
+    case D3DRS_ALPHAREF: u.alpha_ref = static_cast<float>(Value & 0xffu); break;
+    case D3DRS_AMBIENT: ffp::color_from_argb(u.global_ambient, Value); break;
+    case D3DRS_TEXTUREFACTOR: ffp::color_from_argb(u.texture_factor, Value); break;
+    case D3DRS_FOGCOLOR:
+    case D3DRS_FOGSTART:
+    case D3DRS_FOGEND:
+        ffp::set_fog(u, bits_float(draw_.render_states[D3DRS_FOGSTART]), bits_float(draw_.render_states[D3DRS_FOGEND]),
+                     draw_.render_states[D3DRS_FOGCOLOR]);
+        break;
+    case D3DRS_ZENABLE: dirty_ |= dirty_write_masks; break;
+    default: break;
+    }
+    return D3D_OK;
+}
+
+HRESULT STDMETHODCALLTYPE Device8::SetRenderState(D3DRENDERSTATETYPE State, DWORD Value)
+{
+    return set_render_state_checked("IDirect3DDevice8::SetRenderState", State, Value);
+}
+
+HRESULT STDMETHODCALLTYPE Device8::GetRenderState(D3DRENDERSTATETYPE State, DWORD *pValue)
+{
+    static const char *const fn = "IDirect3DDevice8::GetRenderState";
+    if (!pValue) return report_invalid_call(fn, "NULL pValue");
+    const DWORD index = static_cast<DWORD>(State);
+    if (index >= kRenderStateCount || rs_info(index).kind == Rs::unknown)
+        return report_invalid_call(fn, "not a D3D8 render state");
+    *pValue = draw_.render_states[index];
+    return D3D_OK;
+}
+
+// ---------------------------------------------------------------- material, lights, clip planes
+
+HRESULT STDMETHODCALLTYPE Device8::SetMaterial(CONST D3DMATERIAL8 *pMaterial)
+{
+    if (!pMaterial) return report_invalid_call("IDirect3DDevice8::SetMaterial", "NULL pMaterial");
+    draw_.material = *pMaterial;
+    ffp::set_material(draw_gl_.uniforms.material, *pMaterial);
+    dirty_ |= dirty_uniforms;
+    return D3D_OK;
+}
+
+HRESULT STDMETHODCALLTYPE Device8::GetMaterial(D3DMATERIAL8 *pMaterial)
+{
+    if (!pMaterial) return report_invalid_call("IDirect3DDevice8::GetMaterial", "NULL pMaterial");
+    *pMaterial = draw_.material;
+    return D3D_OK;
+}
+
+HRESULT STDMETHODCALLTYPE Device8::SetLight(DWORD Index, CONST D3DLIGHT8 *pLight)
+{
+    static const char *const fn = "IDirect3DDevice8::SetLight";
+    if (!pLight) return report_invalid_call(fn, "NULL pLight");
+    if (pLight->Type < D3DLIGHT_POINT || pLight->Type > D3DLIGHT_DIRECTIONAL)
+        return report_invalid_call(fn, "Type is not a D3DLIGHTTYPE");
+    // D3D8 (as Wine's d3d8 tests pin): a negative Range is invalid for point and spot lights.
+    if (pLight->Type != D3DLIGHT_DIRECTIONAL && pLight->Range < 0.0f)
+        return report_invalid_call(fn, "Range < 0 for a point or spot light");
+    if (pLight->Type == D3DLIGHT_SPOT &&
+        (pLight->Theta < 0.0f || pLight->Phi < 0.0f || pLight->Theta > pLight->Phi ||
+         pLight->Phi > 3.14159265358979f + 1e-6f))
+        return report_invalid_call(fn, "spot light needs 0 <= Theta <= Phi <= pi");
+    auto it = draw_.lights.find(Index);
+    if (it == draw_.lights.end())
+        draw_.lights.emplace(Index, LightSlot{*pLight, false});
+    else
+        it->second.light = *pLight;
+    dirty_ |= dirty_lights;
+    return D3D_OK;
+}
+
+HRESULT STDMETHODCALLTYPE Device8::GetLight(DWORD Index, D3DLIGHT8 *pLight)
+{
+    static const char *const fn = "IDirect3DDevice8::GetLight";
+    if (!pLight) return report_invalid_call(fn, "NULL pLight");
+    auto it = draw_.lights.find(Index);
+    if (it == draw_.lights.end()) return report_invalid_call(fn, "no light was set at this Index");
+    *pLight = it->second.light;
+    return D3D_OK;
+}
+
+HRESULT STDMETHODCALLTYPE Device8::LightEnable(DWORD Index, BOOL Enable)
+{
+    static const char *const fn = "IDirect3DDevice8::LightEnable";
+    auto it = draw_.lights.find(Index);
+    if (it == draw_.lights.end()) {
+        // D3D8: enabling an unset light creates the default one: a white
+        // directional light along +z.
+        D3DLIGHT8 l = {};
+        l.Type = D3DLIGHT_DIRECTIONAL;
+        l.Diffuse.r = l.Diffuse.g = l.Diffuse.b = 1.0f;
+        l.Direction.z = 1.0f;
+        it = draw_.lights.emplace(Index, LightSlot{l, false}).first;
+    }
+    const bool enable = Enable != FALSE;
+    if (enable && !it->second.enabled) {
+        int n = 0;
+        for (const auto &l : draw_.lights) n += l.second.enabled ? 1 : 0;
+        if (n >= ffp::kMaxLights) return report_unsupported(fn, "more than 8 enabled lights (MaxActiveLights = 8)");
+    }
+    if (it->second.enabled != enable) {
+        it->second.enabled = enable;
+        dirty_ |= dirty_lights;
+    }
+    return D3D_OK;
+}
+
+HRESULT STDMETHODCALLTYPE Device8::GetLightEnable(DWORD Index, BOOL *pEnable)
+{
+    static const char *const fn = "IDirect3DDevice8::GetLightEnable";
+    if (!pEnable) return report_invalid_call(fn, "NULL pEnable");
+    auto it = draw_.lights.find(Index);
+    if (it == draw_.lights.end()) return report_invalid_call(fn, "no light was set at this Index");
+    // D3D8 reports TRUE as 128 (Wine's d3d8 tests pin the non-1 value); TRUE/FALSE is enough here.
+    *pEnable = it->second.enabled ? TRUE : FALSE;
+    return D3D_OK;
+}
+
+HRESULT STDMETHODCALLTYPE Device8::SetClipPlane(DWORD Index, CONST float *pPlane)
+{
+    static const char *const fn = "IDirect3DDevice8::SetClipPlane";
+    if (!pPlane) return report_invalid_call(fn, "NULL pPlane");
+    if (Index >= static_cast<DWORD>(kClipPlanes)) return report_invalid_call(fn, "Index >= MaxUserClipPlanes (6)");
+    for (int i = 0; i < 4; ++i) {
+        draw_.clip_planes[Index][i] = pPlane[i];
+        draw_gl_.uniforms.clip_planes[Index][i] = pPlane[i];
+    }
+    dirty_ |= dirty_uniforms;
+    return D3D_OK;
+}
+
+HRESULT STDMETHODCALLTYPE Device8::GetClipPlane(DWORD Index, float *pPlane)
+{
+    static const char *const fn = "IDirect3DDevice8::GetClipPlane";
+    if (!pPlane) return report_invalid_call(fn, "NULL pPlane");
+    if (Index >= static_cast<DWORD>(kClipPlanes)) return report_invalid_call(fn, "Index >= MaxUserClipPlanes (6)");
+    for (int i = 0; i < 4; ++i) pPlane[i] = draw_.clip_planes[Index][i];
+    return D3D_OK;
+}
+
+// ---------------------------------------------------------------- textures and stages
+
+HRESULT STDMETHODCALLTYPE Device8::SetTexture(DWORD Stage, IDirect3DBaseTexture8 *pTexture)
+{
+    static const char *const fn = "IDirect3DDevice8::SetTexture";
+    if (Stage >= static_cast<DWORD>(kStageCount)) return report_invalid_call(fn, "Stage >= 8");
+    if (Stage >= static_cast<DWORD>(kTextureStages)) {
+        if (pTexture) return report_unsupported(fn, "a texture on stage 2..7 (MaxSimultaneousTextures = 2)");
+        return D3D_OK;
+    }
+    Texture8 *t = nullptr;
+    if (pTexture) {
+        if (pTexture->GetType() != D3DRTYPE_TEXTURE) return report_unsupported(fn, "cube and volume textures");
+        t = static_cast<Texture8 *>(pTexture);
+        if (t->device() != this) return report_invalid_call(fn, "the texture belongs to another device");
+        if (t->pool() == D3DPOOL_SYSTEMMEM)
+            return report_invalid_call(fn, "a D3DPOOL_SYSTEMMEM texture cannot be used for drawing");
+    }
+    Texture8 *old = draw_.textures[Stage];
+    if (old == t) return D3D_OK;
+    // D3D8 keeps bound textures alive without a public reference (as the
+    // render-target binding does).
+    if (t) t->add_internal_ref();
+    draw_.textures[Stage] = t;
+    dirty_ |= dirty_textures | dirty_ffp_key | dirty_samplers;
+    if (old) old->release_internal_ref();
+    return D3D_OK;
+}
+
+HRESULT STDMETHODCALLTYPE Device8::GetTexture(DWORD Stage, IDirect3DBaseTexture8 **ppTexture)
+{
+    static const char *const fn = "IDirect3DDevice8::GetTexture";
+    if (!ppTexture) return report_invalid_call(fn, "NULL ppTexture");
+    if (Stage >= static_cast<DWORD>(kStageCount)) {
+        *ppTexture = nullptr;
+        return report_invalid_call(fn, "Stage >= 8");
+    }
+    Texture8 *t = Stage < static_cast<DWORD>(kTextureStages) ? draw_.textures[Stage] : nullptr;
+    if (t) t->AddRef();
+    *ppTexture = t;
+    return D3D_OK;
+}
+
+HRESULT STDMETHODCALLTYPE Device8::SetTextureStageState(DWORD Stage, D3DTEXTURESTAGESTATETYPE Type, DWORD Value)
+{
+    static const char *const fn = "IDirect3DDevice8::SetTextureStageState";
+    if (Stage >= static_cast<DWORD>(kStageCount)) return report_invalid_call(fn, "Stage >= 8");
+    const char *name = static_cast<DWORD>(Type) < kStageStateCount ? stage_state_name(Type) : nullptr;
+    if (!name) return report_invalid_call(fn, "not a D3D8 texture stage state");
+    char label[64];
+    std::snprintf(label, sizeof label, "%s[%u]", name, static_cast<unsigned>(Stage));
+    DWORD dirty = 0;
+    bool ok = true;
+    const char *allowed = "";
+    GLenum e;
+    std::string err;
+    ffp::FfpStageKey scratch = {};
+    switch (Type) {
+    case D3DTSS_COLOROP:
+    case D3DTSS_ALPHAOP:
+        ok = valid_texture_op(Value);
+        allowed = "is not supported (DISABLE, SELECTARG1/2, MODULATE, MODULATE2X/4X, ADD)";
+        dirty = dirty_ffp_key;
+        break;
+    case D3DTSS_COLORARG1:
+    case D3DTSS_COLORARG2:
+    case D3DTSS_ALPHAARG1:
+    case D3DTSS_ALPHAARG2:
+        ok = valid_texture_arg(Value);
+        allowed = "is not supported (DIFFUSE, CURRENT, TEXTURE, TFACTOR, SPECULAR [| COMPLEMENT | ALPHAREPLICATE])";
+        dirty = dirty_ffp_key;
+        break;
+    case D3DTSS_TEXCOORDINDEX:
+        ok = ffp::set_texcoord_index(scratch, Value, &err);
+        dirty = dirty_ffp_key;
+        break;
+    case D3DTSS_TEXTURETRANSFORMFLAGS:
+        ok = ffp::set_texture_transform_flags(scratch, Value, &err);
+        dirty = dirty_ffp_key;
+        break;
+    case D3DTSS_RESULTARG:
+        ok = Value == D3DTA_CURRENT;
+        allowed = "is not supported (CURRENT only)";
+        dirty = dirty_ffp_key;
+        break;
+    case D3DTSS_ADDRESSU:
+    case D3DTSS_ADDRESSV:
+        ok = gl_wrap_from_d3d_address(Value, &e);
+        allowed = "not a D3DTEXTUREADDRESS";
+        dirty = dirty_samplers;
+        break;
+    case D3DTSS_MAGFILTER:
+    case D3DTSS_MINFILTER:
+        ok = gl_mag_filter_from_d3d(Value, &e);
+        allowed = "is not supported (POINT, LINEAR, ANISOTROPIC)";
+        dirty = dirty_samplers;
+        break;
+    case D3DTSS_MIPFILTER:
+        ok = Value == D3DTEXF_NONE || Value == D3DTEXF_POINT || Value == D3DTEXF_LINEAR;
+        allowed = "is not supported (NONE, POINT, LINEAR)";
+        dirty = dirty_samplers;
+        break;
+    case D3DTSS_BORDERCOLOR:
+    case D3DTSS_MAXANISOTROPY:
+    case D3DTSS_MIPMAPLODBIAS:
+    case D3DTSS_MAXMIPLEVEL: dirty = dirty_samplers; break;
+    default: break; // bump-mapping values, ADDRESSW, ARG0s: stored, not read by the supported ops
+    }
+    if (!ok) {
+        if (!err.empty()) return report_unsupported(fn, err.c_str());
+        return report_unsupported(fn, state_message(label, Value, allowed).c_str());
+    }
+    DWORD &slot = draw_.stage_states[Stage][Type];
+    if (slot == Value) return D3D_OK;
+    slot = Value;
+    dirty_ |= dirty;
+    return D3D_OK;
+}
+
+HRESULT STDMETHODCALLTYPE Device8::GetTextureStageState(DWORD Stage, D3DTEXTURESTAGESTATETYPE Type, DWORD *pValue)
+{
+    static const char *const fn = "IDirect3DDevice8::GetTextureStageState";
+    if (!pValue) return report_invalid_call(fn, "NULL pValue");
+    if (Stage >= static_cast<DWORD>(kStageCount)) return report_invalid_call(fn, "Stage >= 8");
+    if (static_cast<DWORD>(Type) >= kStageStateCount || !stage_state_name(Type))
+        return report_invalid_call(fn, "not a D3D8 texture stage state");
+    *pValue = draw_.stage_states[Stage][Type];
+    return D3D_OK;
+}
+
+// ---------------------------------------------------------------- vertex format, streams, buffers
+
+HRESULT STDMETHODCALLTYPE Device8::SetVertexShader(DWORD Handle)
+{
+    static const char *const fn = "IDirect3DDevice8::SetVertexShader";
+    // D3D8: values above 0xF0000000... are CreateVertexShader handles; none exist here.
+    if (Handle == 0 || Handle > 0xffffu)
+        return report_invalid_call(fn, "not an FVF (programmable vertex shaders are not supported)");
+    const std::string err = ffp::validate_fvf(Handle);
+    if (!err.empty()) return report_unsupported(fn, err.c_str());
+    if (draw_.fvf != Handle) {
+        draw_.fvf = Handle;
+        dirty_ |= dirty_ffp_key;
+    }
+    return D3D_OK;
+}
+
+HRESULT STDMETHODCALLTYPE Device8::GetVertexShader(DWORD *pHandle)
+{
+    if (!pHandle) return report_invalid_call("IDirect3DDevice8::GetVertexShader", "NULL pHandle");
+    *pHandle = draw_.fvf;
+    return D3D_OK;
+}
+
+void Device8::set_stream0(VertexBuffer8 *vb, UINT stride)
+{
+    VertexBuffer8 *old = draw_.stream0;
+    if (vb) vb->add_internal_ref();
+    draw_.stream0 = vb;
+    draw_.stream0_stride = stride;
+    if (old) old->release_internal_ref();
+}
+
+void Device8::set_indices(IndexBuffer8 *ib, UINT base)
+{
+    IndexBuffer8 *old = draw_.indices;
+    if (ib) ib->add_internal_ref();
+    draw_.indices = ib;
+    draw_.base_vertex_index = base;
+    if (old) old->release_internal_ref();
+}
+
+HRESULT STDMETHODCALLTYPE Device8::SetStreamSource(UINT StreamNumber, IDirect3DVertexBuffer8 *pStreamData, UINT Stride)
+{
+    static const char *const fn = "IDirect3DDevice8::SetStreamSource";
+    if (StreamNumber >= 16) return report_invalid_call(fn, "StreamNumber >= 16");
+    if (StreamNumber != 0) return report_unsupported(fn, "streams other than 0 (MaxStreams = 1)");
+    VertexBuffer8 *vb = static_cast<VertexBuffer8 *>(pStreamData);
+    if (vb && vb->device() != this) return report_invalid_call(fn, "the vertex buffer belongs to another device");
+    set_stream0(vb, Stride);
+    return D3D_OK;
+}
+
+HRESULT STDMETHODCALLTYPE Device8::GetStreamSource(UINT StreamNumber, IDirect3DVertexBuffer8 **ppStreamData,
+                                                   UINT *pStride)
+{
+    static const char *const fn = "IDirect3DDevice8::GetStreamSource";
+    if (!ppStreamData || !pStride) return report_invalid_call(fn, "NULL ppStreamData or pStride");
+    if (StreamNumber >= 16) return report_invalid_call(fn, "StreamNumber >= 16");
+    VertexBuffer8 *vb = StreamNumber == 0 ? draw_.stream0 : nullptr;
+    if (vb) vb->AddRef();
+    *ppStreamData = vb;
+    *pStride = StreamNumber == 0 ? draw_.stream0_stride : 0;
+    return D3D_OK;
+}
+
+HRESULT STDMETHODCALLTYPE Device8::SetIndices(IDirect3DIndexBuffer8 *pIndexData, UINT BaseVertexIndex)
+{
+    static const char *const fn = "IDirect3DDevice8::SetIndices";
+    IndexBuffer8 *ib = static_cast<IndexBuffer8 *>(pIndexData);
+    if (ib && ib->device() != this) return report_invalid_call(fn, "the index buffer belongs to another device");
+    set_indices(ib, BaseVertexIndex);
+    return D3D_OK;
+}
+
+HRESULT STDMETHODCALLTYPE Device8::GetIndices(IDirect3DIndexBuffer8 **ppIndexData, UINT *pBaseVertexIndex)
+{
+    static const char *const fn = "IDirect3DDevice8::GetIndices";
+    if (!ppIndexData || !pBaseVertexIndex) return report_invalid_call(fn, "NULL ppIndexData or pBaseVertexIndex");
+    if (draw_.indices) draw_.indices->AddRef();
+    *ppIndexData = draw_.indices;
+    *pBaseVertexIndex = draw_.base_vertex_index;
+    return D3D_OK;
+}
+
+HRESULT STDMETHODCALLTYPE Device8::CreateVertexBuffer(UINT Length, DWORD Usage, DWORD FVF, D3DPOOL Pool,
+                                                      IDirect3DVertexBuffer8 **ppVertexBuffer)
+{
+    static const char *const fn = "IDirect3DDevice8::CreateVertexBuffer";
+    if (!ppVertexBuffer) return report_invalid_call(fn, "NULL ppVertexBuffer");
+    *ppVertexBuffer = nullptr;
+    if (Length == 0) return report_invalid_call(fn, "Length is 0");
+    if (Pool != D3DPOOL_DEFAULT && Pool != D3DPOOL_MANAGED && Pool != D3DPOOL_SYSTEMMEM)
+        return report_invalid_call(fn, "Pool is not DEFAULT, MANAGED or SYSTEMMEM");
+    const DWORD known = D3DUSAGE_WRITEONLY | D3DUSAGE_DYNAMIC | D3DUSAGE_SOFTWAREPROCESSING | D3DUSAGE_DONOTCLIP |
+                        D3DUSAGE_POINTS | D3DUSAGE_RTPATCHES | D3DUSAGE_NPATCHES;
+    if (Usage & ~known) return report_invalid_call(fn, "Usage has flags a vertex buffer cannot have");
+    // D3D8: the FVF only describes the buffer (ProcessVertices); 0 is valid.
+    if (FVF) {
+        const std::string err = ffp::validate_fvf(FVF);
+        if (!err.empty()) return report_unsupported(fn, err.c_str());
+    }
+    make_current();
+    VertexBuffer8 *vb = VertexBuffer8::create(this, Length, Usage, FVF, Pool);
+    if (!vb) return D3DERR_OUTOFVIDEOMEMORY;
+    *ppVertexBuffer = vb;
+    return D3D_OK;
+}
+
+HRESULT STDMETHODCALLTYPE Device8::CreateIndexBuffer(UINT Length, DWORD Usage, D3DFORMAT Format, D3DPOOL Pool,
+                                                     IDirect3DIndexBuffer8 **ppIndexBuffer)
+{
+    static const char *const fn = "IDirect3DDevice8::CreateIndexBuffer";
+    if (!ppIndexBuffer) return report_invalid_call(fn, "NULL ppIndexBuffer");
+    *ppIndexBuffer = nullptr;
+    if (Length == 0) return report_invalid_call(fn, "Length is 0");
+    if (Format != D3DFMT_INDEX16 && Format != D3DFMT_INDEX32)
+        return report_invalid_call(fn, "Format is not D3DFMT_INDEX16 or D3DFMT_INDEX32");
+    if (Pool != D3DPOOL_DEFAULT && Pool != D3DPOOL_MANAGED && Pool != D3DPOOL_SYSTEMMEM)
+        return report_invalid_call(fn, "Pool is not DEFAULT, MANAGED or SYSTEMMEM");
+    const DWORD known = D3DUSAGE_WRITEONLY | D3DUSAGE_DYNAMIC | D3DUSAGE_SOFTWAREPROCESSING | D3DUSAGE_DONOTCLIP |
+                        D3DUSAGE_POINTS | D3DUSAGE_RTPATCHES | D3DUSAGE_NPATCHES;
+    if (Usage & ~known) return report_invalid_call(fn, "Usage has flags an index buffer cannot have");
+    make_current();
+    IndexBuffer8 *ib = IndexBuffer8::create(this, Length, Usage, Format, Pool);
+    if (!ib) return D3DERR_OUTOFVIDEOMEMORY;
+    *ppIndexBuffer = ib;
+    return D3D_OK;
+}
+
+HRESULT STDMETHODCALLTYPE Device8::ValidateDevice(DWORD *pNumPasses)
+{
+    static const char *const fn = "IDirect3DDevice8::ValidateDevice";
+    if (!pNumPasses) return report_invalid_call(fn, "NULL pNumPasses");
+    ffp::FfpKey key;
+    const std::string err = build_current_key(&key);
+    *pNumPasses = err.empty() ? 1 : 0;
+    return err.empty() ? D3D_OK : report_unsupported(fn, err.c_str());
+}
+
+} // namespace d3dx_compat
