@@ -45,11 +45,37 @@ void DrawTest::SetUpSize(UINT w, UINT h)
     transform(D3DTS_PROJECTION, identity);
     rs(D3DRS_LIGHTING, FALSE);
     clear(kBlack);
+    EXPECT_EQ(device_->BeginScene(), D3D_OK);
+    in_scene_ = true;
+}
+
+void DrawTest::TearDown()
+{
+    if (device_ && in_scene_) {
+        EXPECT_EQ(device_->EndScene(), D3D_OK);
+    }
+    in_scene_ = false;
+    DeviceTest::TearDown();
+}
+
+void DrawTest::pause_scene()
+{
+    if (in_scene_) {
+        EXPECT_EQ(device_->EndScene(), D3D_OK);
+    }
+}
+
+void DrawTest::resume_scene()
+{
+    if (in_scene_) {
+        EXPECT_EQ(device_->BeginScene(), D3D_OK);
+    }
 }
 
 Image DrawTest::grab(IDirect3DSurface8 *surface)
 {
     Image img;
+    pause_scene();
     IDirect3DSurface8 *src = surface;
     if (!src) {
         EXPECT_EQ(device_->GetBackBuffer(0, D3DBACKBUFFER_TYPE_MONO, &src), D3D_OK);
@@ -75,10 +101,17 @@ Image DrawTest::grab(IDirect3DSurface8 *surface)
         image->Release();
     }
     if (!surface) src->Release();
+    resume_scene();
     return img;
 }
 
-DWORD DrawTest::at(LONG x, LONG y) { return read_back_buffer(x, y) | 0xff000000u; }
+DWORD DrawTest::at(LONG x, LONG y)
+{
+    pause_scene();
+    const DWORD v = read_back_buffer(x, y) | 0xff000000u;
+    resume_scene();
+    return v;
+}
 
 void DrawTest::clear(DWORD color, float z, DWORD stencil)
 {

@@ -63,12 +63,17 @@ class DrawTest : public DeviceTest {
 protected:
     void SetUp() override { SetUpSize(64, 64); }
     // A device with a w x h X8R8G8B8 back buffer and D24S8, identity transforms,
-    // LIGHTING FALSE (D3D8's default is TRUE) and the back buffer cleared black.
+    // LIGHTING FALSE (D3D8's default is TRUE), the back buffer cleared black, and
+    // BeginScene called (D3D8 draws only inside a scene).
     void SetUpSize(UINT w, UINT h);
+    void TearDown() override;
 
     // The whole back buffer (or any A8R8G8B8/X8R8G8B8 surface) in D3D row order.
+    // Ends the scene before reading, as a frame would, and begins the next one.
     Image grab(IDirect3DSurface8 *surface = nullptr);
     DWORD at(LONG x, LONG y);  // one back-buffer pixel, alpha forced to 0xFF
+    void pause_scene();        // EndScene / BeginScene around a read-back
+    void resume_scene();
 
     void clear(DWORD color, float z = 1.0f, DWORD stencil = 0);
     void rs(D3DRENDERSTATETYPE state, DWORD value);
@@ -87,6 +92,7 @@ protected:
     IDirect3DTexture8 *make_mip_texture(UINT w, UINT h, const std::vector<DWORD> &level_colors);
 
     UINT width_ = 64, height_ = 64;
+    bool in_scene_ = false;
 };
 
 }  // namespace d3dx_compat_test

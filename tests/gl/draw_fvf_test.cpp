@@ -153,6 +153,8 @@ const FvfCase kFvfCases[] = {
      {{0.25f, 0.25f}, {0.75f, 0.75f}}, rgb(0x80, 0x80, 0), two_sets},
 };
 
+void PrintTo(const FvfCase &c, std::ostream *os) { *os << c.name; }
+
 }  // namespace
 
 TEST_P(FvfLayoutTest, FullScreenQuadHasTheExpectedColour)

@@ -16,6 +16,7 @@
 #include <cstring>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -101,6 +102,8 @@ protected:
         ASSERT_EQ(now.width, width_);
         const std::string path = golden_dir() + "/" + scene + ".ppm";
         if (update_requested()) {
+            std::error_code ec;
+            std::filesystem::create_directories(golden_dir(), ec);
             ASSERT_TRUE(write_atomically(path, to_ppm(now))) << path;
             ASSERT_TRUE(write_atomically(golden_dir() + "/renderer.txt", renderer() + "\n"));
             std::printf("[golden] wrote %s\n", path.c_str());
@@ -233,7 +236,6 @@ TEST_F(GoldenTest, MirrorCube)
     ASSERT_EQ(device_->SetVertexShader(kFvfLitTex), D3D_OK);
     ASSERT_EQ(device_->SetStreamSource(0, vb, sizeof(LitTexVertex)), D3D_OK);
     ASSERT_EQ(device_->SetIndices(ib, 0), D3D_OK);
-    ASSERT_EQ(device_->BeginScene(), D3D_OK);
 
     // 1. The cube (the part below the floor is clipped away: plane keeps y >= 0).
     const float above[4] = {0, 1, 0, 0}, below[4] = {0, -1, 0, 0};
@@ -277,6 +279,9 @@ TEST_F(GoldenTest, MirrorCube)
     rs(D3DRS_LIGHTING, TRUE);
     ASSERT_EQ(device_->SetTexture(0, tex), D3D_OK);
     ASSERT_EQ(device_->SetVertexShader(kFvfLitTex), D3D_OK);
+    // D3D8: DrawPrimitiveUP (the floor mask) left stream 0 unset.
+    ASSERT_EQ(device_->SetStreamSource(0, vb, sizeof(LitTexVertex)), D3D_OK);
+    ASSERT_EQ(device_->SetIndices(ib, 0), D3D_OK);
     transform(D3DTS_WORLD, reflected_world);
     ASSERT_EQ(device_->DrawIndexedPrimitive(D3DPT_TRIANGLELIST, 0, 24, 0, 12), D3D_OK);
 
@@ -291,7 +296,6 @@ TEST_F(GoldenTest, MirrorCube)
     tss(0, D3DTSS_ALPHAOP, D3DTOP_SELECTARG1);
     tss(0, D3DTSS_ALPHAARG1, D3DTA_DIFFUSE);
     draw_floor();
-    ASSERT_EQ(device_->EndScene(), D3D_OK);
 
     check_golden("mirror_cube");
     EXPECT_EQ(device_->SetStreamSource(0, nullptr, 0), D3D_OK);
@@ -325,7 +329,6 @@ TEST_F(GoldenTest, StagesAndPrimitives)
         mip->UnlockRect(level);
     }
     clear(rgb(0x10, 0x10, 0x10));
-    ASSERT_EQ(device_->BeginScene(), D3D_OK);
     // Minified, trilinear, modulated with a diffuse gradient, plus TFACTOR on stage 1.
     ASSERT_EQ(device_->SetTexture(0, mip), D3D_OK);
     tss(0, D3DTSS_MINFILTER, D3DTEXF_LINEAR);
@@ -349,7 +352,7 @@ TEST_F(GoldenTest, StagesAndPrimitives)
     tss(1, D3DTSS_ALPHAOP, D3DTOP_DISABLE);
     tss(0, D3DTSS_MIPFILTER, D3DTEXF_NONE);
     rs(D3DRS_ALPHATESTENABLE, TRUE);
-    rs(D3DRS_ALPHAREF, 0x60);
+    rs(D3DRS_ALPHAREF, 0x40);
     rs(D3DRS_ALPHAFUNC, D3DCMP_GREATER);
     rhw_tex_quad(68, 4, 124, 60, 0.1f, 0.1f, 0.4f, 0.4f);
     rs(D3DRS_ALPHATESTENABLE, FALSE);
@@ -373,7 +376,6 @@ TEST_F(GoldenTest, StagesAndPrimitives)
     std::vector<RhwColorVertex> points;
     for (int i = 0; i < 16; ++i) points.push_back({70 + 3.0f * i, 124, 0.5f, 1, ring[i % 4]});
     ASSERT_EQ(device_->DrawPrimitiveUP(D3DPT_POINTLIST, 16, points.data(), sizeof points[0]), D3D_OK);
-    ASSERT_EQ(device_->EndScene(), D3D_OK);
     check_golden("stages_primitives");
     EXPECT_EQ(mip->Release(), 0u);
 }
