@@ -9,6 +9,8 @@
 #include "device/diagnostics.h"
 #include "test_device.h"
 
+#include <d3dx8.h>
+
 using d3dx_compat_test::DeviceTest;
 using d3dx_compat_test::refcount;
 
@@ -363,4 +365,73 @@ TEST_F(DeviceTest, DrawPrimitiveUPFillsTheTriangle)
     EXPECT_EQ(read_pixel(bb, 4, 4) & 0xffffff, 0x00ff00u);
     EXPECT_EQ(read_pixel(bb, 60, 60) & 0xffffff, 0x000000u);
     bb->Release();
+}
+
+TEST_F(DeviceTest, RenderTargetTextureOnAStageIsNotSampledWhileRenderingIntoIt)
+{
+    IDirect3DTexture8 *tex = nullptr;
+    ASSERT_EQ(device_->CreateTexture(64, 64, 1, D3DUSAGE_RENDERTARGET, D3DFMT_A8R8G8B8, D3DPOOL_DEFAULT, &tex), D3D_OK);
+    IDirect3DSurface8 *level = nullptr, *bb = nullptr, *ds = nullptr;
+    ASSERT_EQ(tex->GetSurfaceLevel(0, &level), D3D_OK);
+    ASSERT_EQ(device_->GetBackBuffer(0, D3DBACKBUFFER_TYPE_MONO, &bb), D3D_OK);
+    ASSERT_EQ(device_->GetDepthStencilSurface(&ds), D3D_OK);
+    ASSERT_EQ(device_->SetRenderTarget(level, nullptr), D3D_OK);
+    ASSERT_EQ(device_->Clear(0, nullptr, D3DCLEAR_TARGET, 0xff0000ff, 1.0f, 0), D3D_OK);
+    EXPECT_EQ(device_->SetTexture(0, tex), D3D_OK);
+    struct TexVertex {
+        float x, y, z, rhw;
+        DWORD color;
+        float u, v;
+    };
+    EXPECT_EQ(device_->SetVertexShader(kFvfRhw | D3DFVF_TEX1), D3D_OK);
+    const TexVertex v[4] = {{0, 0, 0.5f, 1, 0xffff0000, 0, 0}, {64, 0, 0.5f, 1, 0xffff0000, 1, 0},
+                            {0, 64, 0.5f, 1, 0xffff0000, 0, 1}, {64, 64, 0.5f, 1, 0xffff0000, 1, 1}};
+    d3dx_compat::clear_reported_messages();
+    ASSERT_EQ(device_->BeginScene(), D3D_OK);
+    EXPECT_EQ(device_->DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 2, v, sizeof v[0]), D3D_OK);
+    EXPECT_EQ(device_->EndScene(), D3D_OK);
+    EXPECT_TRUE(reported("current render target's texture"));
+    // Drawn as if no texture were set: MODULATE(TEXTURE, CURRENT) -> the vertex colour.
+    EXPECT_EQ(read_pixel(level, 32, 32), 0xffff0000u);
+    // Back on the back buffer the texture samples normally.
+    ASSERT_EQ(device_->SetRenderTarget(bb, ds), D3D_OK);
+    ASSERT_EQ(device_->BeginScene(), D3D_OK);
+    EXPECT_EQ(device_->DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 2, v, sizeof v[0]), D3D_OK);
+    EXPECT_EQ(device_->EndScene(), D3D_OK);
+    EXPECT_EQ(read_pixel(bb, 32, 32) & 0xffffff, 0xff0000u) << "red texels times red vertices";
+    EXPECT_EQ(device_->SetTexture(0, nullptr), D3D_OK);
+    level->Release();
+    bb->Release();
+    ds->Release();
+    tex->Release();
+}
+
+TEST_F(DeviceTest, RenderToSurfaceLeavesTheDrawStateAlone)
+{
+    IDirect3DTexture8 *tex = nullptr;
+    ASSERT_EQ(device_->CreateTexture(32, 32, 1, D3DUSAGE_RENDERTARGET, D3DFMT_A8R8G8B8, D3DPOOL_DEFAULT, &tex), D3D_OK);
+    IDirect3DSurface8 *level = nullptr;
+    ASSERT_EQ(tex->GetSurfaceLevel(0, &level), D3D_OK);
+    ID3DXRenderToSurface *rts = nullptr;
+    ASSERT_EQ(D3DXCreateRenderToSurface(device_, 32, 32, D3DFMT_A8R8G8B8, TRUE, D3DFMT_D24S8, &rts), D3D_OK);
+    EXPECT_EQ(device_->SetRenderState(D3DRS_CULLMODE, D3DCULL_CW), D3D_OK);
+    D3DMATRIX w = {{{2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 1}}};
+    EXPECT_EQ(device_->SetTransform(D3DTS_WORLD, &w), D3D_OK);
+    EXPECT_EQ(device_->SetVertexShader(kFvfRhw), D3D_OK);
+    ASSERT_EQ(rts->BeginScene(level, nullptr), D3D_OK);
+    ASSERT_EQ(device_->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, 0, 1.0f, 0), D3D_OK);
+    // Counter-clockwise: kept by CULLMODE CW.
+    const RhwVertex v[3] = {{0, 0, 0.5f, 1, 0xff00ff00}, {0, 32, 0.5f, 1, 0xff00ff00}, {32, 0, 0.5f, 1, 0xff00ff00}};
+    EXPECT_EQ(device_->DrawPrimitiveUP(D3DPT_TRIANGLELIST, 1, v, sizeof v[0]), D3D_OK);
+    ASSERT_EQ(rts->EndScene(), D3D_OK);
+    EXPECT_EQ(read_pixel(level, 2, 2), 0xff00ff00u);
+    DWORD cull = 0;
+    D3DMATRIX got;
+    EXPECT_EQ(device_->GetRenderState(D3DRS_CULLMODE, &cull), D3D_OK);
+    EXPECT_EQ(cull, static_cast<DWORD>(D3DCULL_CW));
+    EXPECT_EQ(device_->GetTransform(D3DTS_WORLD, &got), D3D_OK);
+    EXPECT_EQ(std::memcmp(&got, &w, sizeof w), 0);
+    rts->Release();
+    level->Release();
+    tex->Release();
 }

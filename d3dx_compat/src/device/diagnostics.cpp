@@ -17,6 +17,7 @@ thread_local std::string g_last_error;
 const char *hr_name(HRESULT hr)
 {
     switch (hr) {
+    case D3D_OK: return "D3D_OK"; // a warning: the call goes on (e.g. a draw with a degraded state)
     case D3DERR_INVALIDCALL: return "D3DERR_INVALIDCALL";
     case D3DERR_NOTAVAILABLE: return "D3DERR_NOTAVAILABLE";
     case D3DERR_NOTFOUND: return "D3DERR_NOTFOUND";
