@@ -408,6 +408,11 @@ HRESULT MirrorApp::SetMeshStates(const GpuMesh &g)
     const DWORD address = mat.texture_wraps ? D3DTADDRESS_WRAP : D3DTADDRESS_CLAMP;
     device_->SetTextureStageState(0, D3DTSS_ADDRESSU, address);
     device_->SetTextureStageState(0, D3DTSS_ADDRESSV, address);
+    // Anisotropic minification keeps the grazing floor from aliasing, in the
+    // reflection texture as on the screen.
+    const bool aniso = view_.scene_anisotropy > 1;
+    device_->SetTextureStageState(0, D3DTSS_MINFILTER, aniso ? D3DTEXF_ANISOTROPIC : D3DTEXF_LINEAR);
+    if (aniso) device_->SetTextureStageState(0, D3DTSS_MAXANISOTROPY, view_.scene_anisotropy);
     return S_OK;
 }
 
@@ -464,11 +469,11 @@ HRESULT MirrorApp::DrawMirrorBack(const D3DXMATRIX &world)
 }
 
 // Step 1: a D3DUSAGE_RENDERTARGET texture and an ID3DXRenderToSurface of its size.
-HRESULT MirrorApp::EnsureReflectionTarget(UINT size)
+HRESULT MirrorApp::EnsureReflectionTarget(UINT size, bool mips)
 {
-    if (reflection_texture_ && reflection_size_ == size) return S_OK;
+    if (reflection_texture_ && reflection_size_ == size && reflection_mips_ == mips) return S_OK;
     InvalidateDeviceObjects();
-    HRESULT hr = device_->CreateTexture(size, size, 1, D3DUSAGE_RENDERTARGET, D3DFMT_X8R8G8B8, D3DPOOL_DEFAULT,
+    HRESULT hr = device_->CreateTexture(size, size, mips ? 0 : 1, D3DUSAGE_RENDERTARGET, D3DFMT_X8R8G8B8, D3DPOOL_DEFAULT,
                                         &reflection_texture_);
     if (FAILED(hr)) return fail("CreateTexture(D3DUSAGE_RENDERTARGET)", hr), hr;
     if (FAILED(hr = reflection_texture_->GetSurfaceLevel(0, &reflection_surface_)))
@@ -476,7 +481,9 @@ HRESULT MirrorApp::EnsureReflectionTarget(UINT size)
     if (FAILED(hr = D3DXCreateRenderToSurface(device_, size, size, D3DFMT_X8R8G8B8, TRUE, D3DFMT_D24S8,
                                               &render_to_surface_)))
         return fail("D3DXCreateRenderToSurface", hr), hr;
+    if (mips) D3DXCompatRenderToSurfaceAutoGenMips(render_to_surface_, TRUE); // D3DX8 leaves lower levels stale
     reflection_size_ = size;
+    reflection_mips_ = mips;
     return S_OK;
 }
 
@@ -520,7 +527,8 @@ HRESULT MirrorApp::RenderMirror()
 
     // Step 1: the render target - a texture of the requested or the
     // footprint's size (--rt-size auto), with an ID3DXRenderToSurface.
-    const UINT size = view_.rt_size ? view_.rt_size : footprint_.suggested_texture_size;
+    const UINT size =
+        view_.rt_size ? view_.rt_size : std::min(4096u, footprint_.suggested_texture_size * std::max(1u, view_.auto_oversample));
 
     // Step 2: the reflection matrix of the mirror plane.
     camera.reflection = step2_reflection_matrix(plane);
@@ -576,7 +584,7 @@ HRESULT MirrorApp::RenderMirror()
         rendered.view = step10_view(camera.vcp, eye, view_.up);
 
     if (reflect) {
-        if (FAILED(hr = EnsureReflectionTarget(size))) return hr; // step 1
+        if (FAILED(hr = EnsureReflectionTarget(size, view_.reflection_mips))) return hr; // step 1
         const auto t_reflection = std::chrono::steady_clock::now();
         D3DVIEWPORT8 vp = {0, 0, size, size, 0.0f, 1.0f};
         if (FAILED(hr = render_to_surface_->BeginScene(reflection_surface_, &vp)))
@@ -609,7 +617,7 @@ HRESULT MirrorApp::RenderMirror()
         device_->SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_SELECTARG1);
         device_->SetTextureStageState(0, D3DTSS_ADDRESSU, D3DTADDRESS_CLAMP);
         device_->SetTextureStageState(0, D3DTSS_ADDRESSV, D3DTADDRESS_CLAMP);
-        device_->SetTextureStageState(0, D3DTSS_MIPFILTER, D3DTEXF_NONE);
+        device_->SetTextureStageState(0, D3DTSS_MIPFILTER, view_.reflection_mips ? D3DTEXF_LINEAR : D3DTEXF_NONE);
         const DWORD filter = view_.reflection_bilinear ? D3DTEXF_LINEAR : D3DTEXF_POINT;
         device_->SetTextureStageState(0, D3DTSS_MINFILTER, filter);
         device_->SetTextureStageState(0, D3DTSS_MAGFILTER, filter);

@@ -54,6 +54,9 @@ struct ViewSettings {
     Precision precision = Precision::camera_relative;
     float far_plane = 100;
     bool reflection_bilinear = true; // the reflection texture's MIN/MAGFILTER: LINEAR, else POINT
+    bool reflection_mips = false;    // a mip chain for the reflection texture (d3dx_compat extension), trilinear
+    UINT auto_oversample = 1;        // --rt-size auto: the footprint's power of two times this
+    DWORD scene_anisotropy = 16;     // the scene textures' MINFILTER ANISOTROPIC with this MAXANISOTROPY (<= 1: LINEAR)
     TestHooks hooks;
 };
 
@@ -123,7 +126,7 @@ private:
     HRESULT RenderMirror();     // the article's steps 1-11 (the VCP method)
     HRESULT RenderReference();  // reflected world + clip plane + stencil
     HRESULT DrawMirrorBack(const D3DXMATRIX &world);
-    HRESULT EnsureReflectionTarget(UINT size); // step 1
+    HRESULT EnsureReflectionTarget(UINT size, bool mips); // step 1
 
     bool fail(const std::string &what, HRESULT hr);
 
@@ -143,6 +146,7 @@ private:
     IDirect3DSurface8 *reflection_surface_ = nullptr;
     ID3DXRenderToSurface *render_to_surface_ = nullptr;
     UINT reflection_size_ = 0;
+    bool reflection_mips_ = false;
 
     // Per frame (FrameMove).
     ViewSettings view_;

@@ -46,6 +46,53 @@ ImageDifference compare_images(const Image &a, const Image &b, const Image &mask
     return d;
 }
 
+ImageDifference compare_images_neighbourhood(const Image &a, const Image &b, const Image &mask, int radius)
+{
+    ImageDifference d;
+    if (a.width != b.width || a.height != b.height || a.argb.size() != b.argb.size() ||
+        (!mask.argb.empty() && mask.argb.size() != a.argb.size())) {
+        d.within16 = 0;
+        d.mae = 255;
+        d.max_difference = 255;
+        return d;
+    }
+    double sum = 0;
+    size_t ok = 0;
+    const int w = int(a.width), h = int(a.height);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const size_t i = size_t(y) * w + x;
+            if (!in_mask(mask, i)) continue;
+            int lo[3] = {255, 255, 255}, hi[3] = {0, 0, 0};
+            for (int dy = -radius; dy <= radius; ++dy)
+                for (int dx = -radius; dx <= radius; ++dx) {
+                    const int xx = std::min(w - 1, std::max(0, x + dx)), yy = std::min(h - 1, std::max(0, y + dy));
+                    const uint32_t c = b.argb[size_t(yy) * w + xx];
+                    const int ch[3] = {red(c), green(c), blue(c)};
+                    for (int k = 0; k < 3; ++k) {
+                        lo[k] = std::min(lo[k], ch[k]);
+                        hi[k] = std::max(hi[k], ch[k]);
+                    }
+                }
+            const uint32_t c = a.argb[i];
+            const int ch[3] = {red(c), green(c), blue(c)};
+            int m = 0;
+            for (int k = 0; k < 3; ++k) {
+                const int e = ch[k] < lo[k] ? lo[k] - ch[k] : ch[k] > hi[k] ? ch[k] - hi[k] : 0;
+                sum += e;
+                m = std::max(m, e);
+            }
+            ok += m <= 16 ? 1 : 0;
+            d.max_difference = std::max(d.max_difference, m);
+            ++d.pixels;
+        }
+    if (d.pixels) {
+        d.mae = sum / (3.0 * double(d.pixels));
+        d.within16 = double(ok) / double(d.pixels);
+    }
+    return d;
+}
+
 Image side_by_side(const Image &vcp, const Image &reference, int gain)
 {
     const uint32_t gap = 2, w = vcp.width, h = vcp.height;

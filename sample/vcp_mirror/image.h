@@ -26,6 +26,11 @@ struct ImageDifference {
     int max_difference = 0;     // largest channel difference
 };
 ImageDifference compare_images(const Image &a, const Image &b, const Image &mask);
+// The same with a sub-pixel tolerance: a's channel is compared with the range
+// [min, max] of b's channel over b's (2 radius + 1)^2 neighbourhood (0 inside
+// it). Resampling an image (the VCP texture seen through a homography) moves
+// edges by a fraction of a pixel; this metric forgives that and nothing more.
+ImageDifference compare_images_neighbourhood(const Image &a, const Image &b, const Image &mask, int radius = 1);
 size_t mask_pixels(const Image &mask);
 
 // vcp | reference | |vcp - reference| x gain, side by side (a 2 px dark gap).
