@@ -25,3 +25,14 @@ if(TARGET glm::glm)
 else()
   message(WARNING "d3dx_compat: GLM not found (libglm-dev); math_bench, which compares against it, is skipped")
 endif()
+
+# draw_bench: D3D8 DrawIndexedPrimitive overhead vs the same work as raw GL on an
+# OSMesa context of its own (issue 4); counts GL calls by interposing
+# OSMesaGetProcAddress. Results: docs/bench-draw.md.
+if(TARGET d3dx_compat_gl)
+  add_executable(draw_bench draw_bench.cpp)
+  target_link_libraries(draw_bench PRIVATE d3dx_compat::d3dx_compat benchmark::benchmark PkgConfig::osmesa
+                        ${CMAKE_DL_LIBS})
+  target_include_directories(draw_bench PRIVATE ${D3DX_COMPAT_GL_PRIVATE_INCLUDE_DIR})
+  d3dx_compat_project_options(draw_bench)
+endif()
