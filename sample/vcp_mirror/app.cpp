@@ -619,7 +619,9 @@ HRESULT MirrorApp::RenderMirror()
         device_->SetTextureStageState(0, D3DTSS_ADDRESSV, D3DTADDRESS_CLAMP);
         device_->SetTextureStageState(0, D3DTSS_MIPFILTER, view_.reflection_mips ? D3DTEXF_LINEAR : D3DTEXF_NONE);
         const DWORD filter = view_.reflection_bilinear ? D3DTEXF_LINEAR : D3DTEXF_POINT;
-        device_->SetTextureStageState(0, D3DTSS_MINFILTER, filter);
+        const bool aniso = view_.reflection_mips && view_.scene_anisotropy > 1;
+        device_->SetTextureStageState(0, D3DTSS_MINFILTER, aniso ? D3DTEXF_ANISOTROPIC : filter);
+        if (aniso) device_->SetTextureStageState(0, D3DTSS_MAXANISOTROPY, view_.scene_anisotropy);
         device_->SetTextureStageState(0, D3DTSS_MAGFILTER, filter);
         device_->SetTextureStageState(0, D3DTSS_TEXCOORDINDEX, D3DTSS_TCI_CAMERASPACEPOSITION);
         device_->SetTextureStageState(0, D3DTSS_TEXTURETRANSFORMFLAGS, D3DTTFF_COUNT4 | D3DTTFF_PROJECTED);

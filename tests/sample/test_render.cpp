@@ -320,7 +320,8 @@ bool check_marker(MirrorApp *app, ViewSettings v, MarkerCheck *out, vcp::Method 
 } // namespace
 
 // ---- 1. VCP against the reference at >= 8 poses ----
-TEST(VcpMirrorVerification, VcpMatchesReferenceAtNinePoses)
+namespace {
+void check_all_poses(const char *config, void (*configure)(ViewSettings *), bool (*bounds)(const PoseResult &))
 {
     int checked = 0;
     for (const Pose &p : poses()) {
@@ -329,18 +330,39 @@ TEST(VcpMirrorVerification, VcpMatchesReferenceAtNinePoses)
         if (!app) GTEST_SKIP() << why;
         PoseResult r;
         ViewSettings v = p.v;
-        if (std::getenv("VCP_TEST_NOBIAS")) v.hooks.no_texel_bias = true;
-        if (std::getenv("VCP_TEST_MIPS")) v.reflection_mips = true, v.auto_oversample = 2;
-        if (std::getenv("VCP_TEST_NOANISO")) v.scene_anisotropy = 0;
+        configure(&v);
         ASSERT_TRUE(run_pose(app, v, &r)) << p.name << ": " << app->error();
-        std::printf("[pose] %s\n", describe(p.name, r).c_str());
+        std::printf("[pose %s] %s\n", config, describe(p.name, r).c_str());
         EXPECT_EQ(r.vcp.mirror.compare(0, 2, "ok"), 0) << p.name << ": " << r.vcp.mirror;
-        EXPECT_GT(r.d.pixels, 300u) << p.name << ": the mirror should cover a good part of the view";
-        EXPECT_TRUE(passes(r.nb)) << describe(p.name, r);
-        EXPECT_TRUE(passes_strict_loose(r.d)) << describe(p.name, r);
+        EXPECT_GT(r.d.pixels, 1000u) << p.name << ": the mirror should cover a good part of the view";
+        EXPECT_TRUE(bounds(r)) << config << ": " << describe(p.name, r);
         ++checked;
     }
     EXPECT_GE(checked, 8);
+}
+} // namespace
+
+// The default: one render-target level, --rt-size auto, as a DX8 program does it.
+TEST(VcpMirrorVerification, VcpMatchesReferenceAtNinePoses)
+{
+    check_all_poses(
+        "default", [](ViewSettings *) {},
+        [](const PoseResult &r) { return passes(r.nb) && passes_strict_loose(r.d); });
+}
+
+// With a mip chain on the reflection texture (the shim's AutoGenMips
+// extension), twice the footprint and anisotropic sampling, issue 5's own
+// bounds hold everywhere with a one-pixel tolerance.
+TEST(VcpMirrorVerification, VcpWithReflectionMipsMeetsIssueBoundsWithinOnePixel)
+{
+    check_all_poses(
+        "mips", [](ViewSettings *v) {
+            v->reflection_mips = true;
+            v->auto_oversample = 2;
+        },
+        [](const PoseResult &r) {
+            return r.nb.mae <= 2.0 && r.nb.within16 >= 0.99 && r.d.mae <= 4.5 && r.d.within16 >= 0.90;
+        });
 }
 
 // ---- 2. analytic: the marker's reflection ----
