@@ -98,6 +98,22 @@ ViewSettings fly_through_pose(const Scene &scene, const ViewSettings &base, int 
     const float r = distance * (0.8f + 0.4f * t);
     v.eye = centre + normal * (r * std::cos(angle)) + side * (r * std::sin(angle));
     v.eye.y = scene.eye.y + 0.4f * std::sin(6.2831853f * t);
+    // Stay inside the room: clamp to the scene's bounds less 0.5 m when the
+    // scene's own camera is inside them.
+    D3DXVECTOR3 lo(1e30f, 1e30f, 1e30f), hi(-1e30f, -1e30f, -1e30f);
+    for (const Mesh &m : scene.meshes)
+        for (const Vertex &p : m.vertices) {
+            D3DXVec3Minimize(&lo, &lo, &p.position);
+            D3DXVec3Maximize(&hi, &hi, &p.position);
+        }
+    const D3DXVECTOR3 margin(0.5f, 0.5f, 0.5f);
+    lo += margin;
+    hi -= margin;
+    const D3DXVECTOR3 &e = scene.eye;
+    if (e.x > lo.x && e.y > lo.y && e.z > lo.z && e.x < hi.x && e.y < hi.y && e.z < hi.z) {
+        D3DXVec3Maximize(&v.eye, &v.eye, &lo);
+        D3DXVec3Minimize(&v.eye, &v.eye, &hi);
+    }
     v.at = centre;
     return v;
 }
