@@ -543,8 +543,9 @@ HRESULT MirrorApp::RenderMirror()
 
     // Step 1: the render target - a texture of the requested or the
     // footprint's size (--rt-size auto), with an ID3DXRenderToSurface.
-    const UINT size =
-        view_.rt_size ? view_.rt_size : std::min(4096u, footprint_.suggested_texture_size * std::max(1u, view_.auto_oversample));
+    const UINT size = view_.rt_size ? view_.rt_size
+                                    : std::min(4096u, footprint_.suggested_texture_size * std::max(1u, view_.auto_oversample));
+    if (reflect && FAILED(hr = EnsureReflectionTarget(size, view_.reflection_mips))) return hr;
 
     // Step 2: the reflection matrix of the mirror plane.
     camera.reflection = step2_reflection_matrix(plane);
@@ -600,7 +601,6 @@ HRESULT MirrorApp::RenderMirror()
         rendered.view = step10_view(camera.vcp, eye, view_.up);
 
     if (reflect) {
-        if (FAILED(hr = EnsureReflectionTarget(size, view_.reflection_mips))) return hr; // step 1
         const auto t_reflection = std::chrono::steady_clock::now();
         D3DVIEWPORT8 vp = {0, 0, size, size, 0.0f, 1.0f};
         if (FAILED(hr = render_to_surface_->BeginScene(reflection_surface_, &vp)))
@@ -636,7 +636,7 @@ HRESULT MirrorApp::RenderMirror()
         device_->SetTextureStageState(0, D3DTSS_MIPFILTER, view_.reflection_mips ? D3DTEXF_LINEAR : D3DTEXF_NONE);
         const DWORD filter = view_.reflection_bilinear ? D3DTEXF_LINEAR : D3DTEXF_POINT;
         const bool aniso = view_.reflection_mips && view_.scene_anisotropy > 1;
-        device_->SetTextureStageState(0, D3DTSS_MINFILTER, aniso ? D3DTEXF_ANISOTROPIC : filter);
+        device_->SetTextureStageState(0, D3DTSS_MINFILTER, aniso ? DWORD(D3DTEXF_ANISOTROPIC) : filter);
         if (aniso) device_->SetTextureStageState(0, D3DTSS_MAXANISOTROPY, view_.scene_anisotropy);
         device_->SetTextureStageState(0, D3DTSS_MAGFILTER, filter);
         device_->SetTextureStageState(0, D3DTSS_TEXCOORDINDEX, D3DTSS_TCI_CAMERASPACEPOSITION);
