@@ -18,3 +18,6 @@ d3dx_compat_add_gtest(d3dx_compat_draw_tests LABELS gl
 target_include_directories(d3dx_compat_draw_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/device)
 target_compile_definitions(d3dx_compat_draw_tests PRIVATE
   D3DX_COMPAT_DRAW_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+# The whole draw suite again on EGL (skips with the reason where EGL gives no context).
+add_test(NAME gl.draw_all_on_egl COMMAND d3dx_compat_draw_tests --gtest_brief=1)
+set_tests_properties(gl.draw_all_on_egl PROPERTIES LABELS gl ENVIRONMENT D3DX_COMPAT_BACKEND=egl)

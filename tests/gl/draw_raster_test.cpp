@@ -339,24 +339,35 @@ TEST_F(RasterTest, AlphaTestFuncsAtTheRefBoundary)
 }
 
 // Catches: a half-pixel shift (GL's pixel centres) or a y flip of pre-transformed
-// vertices: a rectangle from (x0, y0) to (x1, y1) covers exactly pixels
-// x0..x1-1, y0..y1-1 (D3D's integer pixel centres, top-left rule).
+// vertices: a rectangle from (x0, y0) to (x1, y1) covers exactly the pixels whose
+// integer centres lie in [x0, x1) x [y0, y1) (D3D's top-left rule). With integer
+// edges that is x0..x1-1 under either convention; quarter-pixel edges tell them
+// apart without fill-rule ties: (8.25, 8.25)-(24.25, 20.25) is pixels 9..24 x
+// 9..20 in D3D, 8..23 x 8..19 with GL's half-integer centres.
 TEST_F(RasterTest, PretransformedQuadCoversExactlyItsPixels)
 {
-    rhw_quad(8, 8, 24, 20, 0.5f, kWhite);
-    const Image img = grab();
-    ASSERT_EQ(img.width, 64u);
-    int wrong = 0;
-    for (UINT y = 0; y < 64; ++y) {
-        for (UINT x = 0; x < 64; ++x) {
-            const bool inside = x >= 8 && x < 24 && y >= 8 && y < 20;
-            if (((img.at(x, y) & 0xffffff) == 0xffffff) != inside && wrong++ < 8) {
-                ADD_FAILURE() << "pixel (" << x << ", " << y << ") " << color_string(img.at(x, y)) << ", expected "
-                              << (inside ? "covered" : "not covered");
+    const struct {
+        float x0, y0, x1, y1;
+        UINT px0, py0, px1, py1;  // covered pixels, inclusive
+    } cases[] = {{8, 8, 24, 20, 8, 8, 23, 19}, {8.25f, 8.25f, 24.25f, 20.25f, 9, 9, 24, 20}};
+    for (const auto &c : cases) {
+        SCOPED_TRACE(testing::Message() << "rectangle (" << c.x0 << ", " << c.y0 << ")-(" << c.x1 << ", " << c.y1 << ")");
+        clear(kBlack);
+        rhw_quad(c.x0, c.y0, c.x1, c.y1, 0.5f, kWhite);
+        const Image img = grab();
+        ASSERT_EQ(img.width, 64u);
+        int wrong = 0;
+        for (UINT y = 0; y < 64; ++y) {
+            for (UINT x = 0; x < 64; ++x) {
+                const bool inside = x >= c.px0 && x <= c.px1 && y >= c.py0 && y <= c.py1;
+                if (((img.at(x, y) & 0xffffff) == 0xffffff) != inside && wrong++ < 8) {
+                    ADD_FAILURE() << "pixel (" << x << ", " << y << ") " << color_string(img.at(x, y))
+                                  << ", expected " << (inside ? "covered" : "not covered");
+                }
             }
         }
+        EXPECT_EQ(wrong, 0);
     }
-    EXPECT_EQ(wrong, 0);
     clear(kBlack);
     rhw_quad(0, 0, 64, 64, 0.5f, kRed);
     EXPECT_PIXEL(0, 0, kRed, 0);
@@ -385,4 +396,34 @@ TEST_F(RasterTest, TransformedVerticesUseTheViewport)
     EXPECT_PIXEL(48, 16, kGreen, 0);
     EXPECT_PIXEL(16, 16, kBlack, 0);
     EXPECT_PIXEL(48, 48, kBlack, 0);
+}
+
+// Catches: COLORWRITEENABLE's channel bits mapped to the wrong GL channels.
+TEST_F(RasterTest, ColorWriteEnablePerChannel)
+{
+    rs(D3DRS_COLORWRITEENABLE, D3DCOLORWRITEENABLE_RED | D3DCOLORWRITEENABLE_BLUE);
+    rhw_quad(0, 0, 64, 64, 0.5f, kWhite);
+    EXPECT_PIXEL(32, 32, kMagenta, 0);
+    rs(D3DRS_COLORWRITEENABLE, D3DCOLORWRITEENABLE_GREEN);
+    rhw_quad(0, 0, 64, 64, 0.5f, rgb(0, 0x80, 0));
+    EXPECT_PIXEL(32, 32, rgb(0xff, 0x80, 0xff), 0);
+}
+
+// Catches: MultiplyTransform multiplying in the wrong order (D3D8: the new
+// matrix is pMatrix x current, so it applies first), or GetTransform not
+// returning what was set. World T(0.5, 0, 0), then MultiplyTransform(S(0.5)):
+// S.T maps the quad x [-1, 1] to [0, 1]; T.S would give [-0.25, 0.75].
+TEST_F(RasterTest, MultiplyTransformPremultiplies)
+{
+    D3DXMATRIX t, s, got;
+    D3DXMatrixTranslation(&t, 0.5f, 0, 0);
+    D3DXMatrixScaling(&s, 0.5f, 1, 1);
+    transform(D3DTS_WORLD, t);
+    ASSERT_EQ(device_->MultiplyTransform(D3DTS_WORLD, &s), D3D_OK);
+    ASSERT_EQ(device_->GetTransform(D3DTS_WORLD, &got), D3D_OK);
+    EXPECT_FLOAT_EQ(got._11, 0.5f);
+    EXPECT_FLOAT_EQ(got._41, 0.5f) << "S x T keeps T's translation";
+    clip_quad(-1, 1, 0.5f, kGreen);
+    EXPECT_PIXEL(28, 32, kBlack, 0) << " (ndc x -0.125: outside [0, 1])";
+    EXPECT_PIXEL(60, 32, kGreen, 0) << " (ndc x 0.875)";
 }
