@@ -323,12 +323,30 @@ TEST_F(DeviceTest, MaterialLightsAndClipPlanes)
     p.Range = -1.0f;
     EXPECT_EQ(device_->SetLight(1, &p), D3DERR_INVALIDCALL);
     p.Range = 10.0f;
+    p.Attenuation1 = -1.0f;
+    EXPECT_EQ(device_->SetLight(1, &p), D3DERR_INVALIDCALL);
+    p.Attenuation1 = 0.0f;
     p.Attenuation0 = 1.0f;
     EXPECT_EQ(device_->SetLight(1, &p), D3D_OK);
+    D3DLIGHT8 s = p;
+    s.Type = D3DLIGHT_SPOT;
+    s.Theta = 1.0f;
+    s.Phi = 0.5f;
+    EXPECT_EQ(device_->SetLight(2, &s), D3DERR_INVALIDCALL) << "Theta > Phi";
     EXPECT_EQ(device_->GetLight(1, &l), D3D_OK);
     EXPECT_EQ(l.Range, 10.0f);
     for (DWORD i = 10; i < 17; ++i) EXPECT_EQ(device_->LightEnable(i, TRUE), D3D_OK);
-    EXPECT_EQ(device_->LightEnable(20, TRUE), D3DERR_INVALIDCALL) << "a ninth enabled light";
+    // A ninth enabled light: accepted as D3D8 does; drawing lit geometry is refused.
+    EXPECT_EQ(device_->LightEnable(20, TRUE), D3D_OK);
+    DWORD passes = 7;
+    d3dx_compat::clear_reported_messages();
+    EXPECT_EQ(device_->SetVertexShader(D3DFVF_XYZ | D3DFVF_NORMAL), D3D_OK);
+    EXPECT_EQ(device_->ValidateDevice(&passes), D3DERR_INVALIDCALL);
+    EXPECT_EQ(passes, 0u);
+    EXPECT_TRUE(reported("9 lights enabled: at most 8"));
+    EXPECT_EQ(device_->SetRenderState(D3DRS_LIGHTING, FALSE), D3D_OK);
+    EXPECT_EQ(device_->ValidateDevice(&passes), D3D_OK);
+    EXPECT_EQ(passes, 1u);
 
     const float plane[4] = {0, 1, 0, -0.5f};
     float gp[4] = {};

@@ -34,10 +34,11 @@ std::string Device8::build_current_key(ffp::FfpKey *out)
         draw_gl_.rt_texture_unbound[s] = draw_.textures[s] && draw_.textures[s] == rt_texture;
         bound[s] = draw_.textures[s] && !draw_gl_.rt_texture_unbound[s];
     }
-    uint32_t light_types[ffp::kMaxLights];
-    int n = 0;
+    // All enabled lights: build_key() refuses more than 8 with LIGHTING on.
+    std::vector<uint32_t> light_types;
     for (const auto &l : draw_.lights)
-        if (l.second.enabled && n < ffp::kMaxLights) light_types[n++] = l.second.light.Type;
+        if (l.second.enabled) light_types.push_back(l.second.light.Type);
+    const int n = static_cast<int>(light_types.size());
     ffp::FfpStateView view = {};
     view.fvf = draw_.fvf;
     view.render_states = draw_.render_states;
@@ -46,7 +47,7 @@ std::string Device8::build_current_key(ffp::FfpKey *out)
     view.stage_state_count = kStageStateCount;
     view.stage_count = kStageCount;
     view.texture_bound = bound;
-    view.enabled_light_types = light_types;
+    view.enabled_light_types = light_types.data();
     view.enabled_light_count = n;
     return ffp::build_key(view, out);
 }

@@ -488,9 +488,13 @@ HRESULT STDMETHODCALLTYPE Device8::SetLight(DWORD Index, CONST D3DLIGHT8 *pLight
     if (!pLight) return report_invalid_call(fn, "NULL pLight");
     if (pLight->Type < D3DLIGHT_POINT || pLight->Type > D3DLIGHT_DIRECTIONAL)
         return report_invalid_call(fn, "Type is not a D3DLIGHTTYPE");
-    // D3D8 (as Wine's d3d8 tests pin): a negative Range is invalid for point and spot lights.
+    // D3D8 documents Range >= 0, 0 <= Theta <= Phi <= pi.
     if (pLight->Type != D3DLIGHT_DIRECTIONAL && pLight->Range < 0.0f)
         return report_invalid_call(fn, "Range < 0 for a point or spot light");
+    // Wine's wined3d_device_set_light (checked against native): negative attenuation is invalid.
+    if (pLight->Type != D3DLIGHT_DIRECTIONAL &&
+        (pLight->Attenuation0 < 0.0f || pLight->Attenuation1 < 0.0f || pLight->Attenuation2 < 0.0f))
+        return report_invalid_call(fn, "negative Attenuation0/1/2 for a point or spot light");
     if (pLight->Type == D3DLIGHT_SPOT &&
         (pLight->Theta < 0.0f || pLight->Phi < 0.0f || pLight->Theta > pLight->Phi ||
          pLight->Phi > 3.14159265358979f + 1e-6f))
@@ -516,7 +520,6 @@ HRESULT STDMETHODCALLTYPE Device8::GetLight(DWORD Index, D3DLIGHT8 *pLight)
 
 HRESULT STDMETHODCALLTYPE Device8::LightEnable(DWORD Index, BOOL Enable)
 {
-    static const char *const fn = "IDirect3DDevice8::LightEnable";
     auto it = draw_.lights.find(Index);
     if (it == draw_.lights.end()) {
         // D3D8: enabling an unset light creates the default one: a white
@@ -528,11 +531,8 @@ HRESULT STDMETHODCALLTYPE Device8::LightEnable(DWORD Index, BOOL Enable)
         it = draw_.lights.emplace(Index, LightSlot{l, false}).first;
     }
     const bool enable = Enable != FALSE;
-    if (enable && !it->second.enabled) {
-        int n = 0;
-        for (const auto &l : draw_.lights) n += l.second.enabled ? 1 : 0;
-        if (n >= ffp::kMaxLights) return report_unsupported(fn, "more than 8 enabled lights (MaxActiveLights = 8)");
-    }
+    // D3D8 accepts more than MaxActiveLights enabled lights here; drawing
+    // with more than 8 (and LIGHTING on) is refused by build_key().
     if (it->second.enabled != enable) {
         it->second.enabled = enable;
         dirty_ |= dirty_lights;
