@@ -498,3 +498,35 @@ TEST_F(BufferTest, BindingKeepsThePublicRefcount)
     EXPECT_EQ(ib->Release(), 0u);
     EXPECT_EQ(vb->Release(), 0u);
 }
+
+// Catches: DrawPrimitiveUP / DrawIndexedPrimitiveUP leaving stream 0 (and the
+// indices) bound. D3D8: after a UP draw stream 0 is NULL (and the index buffer,
+// after DrawIndexedPrimitiveUP), so the app must call SetStreamSource again.
+TEST_F(BufferTest, UpDrawsResetStreamZeroAndIndices)
+{
+    IDirect3DVertexBuffer8 *vb = make_vb(three_quads());
+    IDirect3DIndexBuffer8 *ib = make_ib(std::vector<WORD>(kQuadIndices, kQuadIndices + 6));
+    ASSERT_TRUE(vb && ib);
+    set_stream(vb);
+    ASSERT_EQ(device_->SetIndices(ib, 0), D3D_OK);
+    const std::vector<RhwColorVertex> v = three_quads();
+    ASSERT_EQ(device_->DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 2, v.data(), sizeof v[0]), D3D_OK);
+    IDirect3DVertexBuffer8 *got_vb = reinterpret_cast<IDirect3DVertexBuffer8 *>(1);
+    UINT stride = 99;
+    EXPECT_EQ(device_->GetStreamSource(0, &got_vb, &stride), D3D_OK);
+    EXPECT_EQ(got_vb, nullptr) << "DrawPrimitiveUP unsets stream 0";
+    if (got_vb && got_vb != reinterpret_cast<IDirect3DVertexBuffer8 *>(1)) got_vb->Release();
+    set_stream(vb);
+    ASSERT_EQ(device_->DrawIndexedPrimitiveUP(D3DPT_TRIANGLELIST, 0, 4, 2, kQuadIndices, D3DFMT_INDEX16, v.data(),
+                                              sizeof v[0]),
+              D3D_OK);
+    IDirect3DIndexBuffer8 *got_ib = reinterpret_cast<IDirect3DIndexBuffer8 *>(1);
+    UINT base = 99;
+    EXPECT_EQ(device_->GetIndices(&got_ib, &base), D3D_OK);
+    EXPECT_EQ(got_ib, nullptr) << "DrawIndexedPrimitiveUP unsets the indices";
+    if (got_ib && got_ib != reinterpret_cast<IDirect3DIndexBuffer8 *>(1)) got_ib->Release();
+    EXPECT_EQ(device_->DrawPrimitive(D3DPT_TRIANGLESTRIP, 0, 2), D3DERR_INVALIDCALL) << "no stream 0 any more";
+    unbind();
+    EXPECT_EQ(ib->Release(), 0u);
+    EXPECT_EQ(vb->Release(), 0u);
+}

@@ -4,6 +4,8 @@
 // implementation mistake it catches.
 #include "draw_fixture.h"
 
+#include <cstring>
+
 using namespace d3dx_compat_test;
 
 namespace {
@@ -426,4 +428,41 @@ TEST_F(RasterTest, MultiplyTransformPremultiplies)
     clip_quad(-1, 1, 0.5f, kGreen);
     EXPECT_PIXEL(28, 32, kBlack, 0) << " (ndc x -0.125: outside [0, 1])";
     EXPECT_PIXEL(60, 32, kGreen, 0) << " (ndc x 0.875)";
+}
+
+// Catches: the viewport's MinZ/MaxZ not applied to transformed vertices.
+// Viewport depth 0.5..1: z 0.25 lands at 0.625 (behind a buffer cleared to 0.6),
+// z 0.1 at 0.55 (in front).
+TEST_F(RasterTest, ViewportMinZMaxZ)
+{
+    const D3DVIEWPORT8 vp = {0, 0, 64, 64, 0.5f, 1.0f};
+    ASSERT_EQ(device_->SetViewport(&vp), D3D_OK);
+    clear(kBlack, 0.6f);
+    rs(D3DRS_ZFUNC, D3DCMP_LESS);
+    clip_quad(-1, 0, 0.25f, kRed);
+    clip_quad(0, 1, 0.1f, kGreen);
+    EXPECT_PIXEL(16, 32, kBlack, 0) << " (depth 0.625 > 0.6)";
+    EXPECT_PIXEL(48, 32, kGreen, 0) << " (depth 0.55 < 0.6)";
+}
+
+// Catches: linear vertex fog not applied or on the wrong distance (D3D8,
+// FOGTABLEMODE NONE + FOGVERTEXMODE LINEAR: f = (end - z_camera)/(end - start),
+// colour = f * colour + (1 - f) * FOGCOLOR). z = 0.5 with start 0, end 1: f = 0.5.
+TEST_F(RasterTest, LinearVertexFog)
+{
+    auto dw = [](float f) {
+        DWORD d;
+        std::memcpy(&d, &f, sizeof d);
+        return d;
+    };
+    rs(D3DRS_FOGENABLE, TRUE);
+    rs(D3DRS_FOGCOLOR, kRed);
+    rs(D3DRS_FOGVERTEXMODE, D3DFOG_LINEAR);
+    rs(D3DRS_FOGSTART, dw(0.0f));
+    rs(D3DRS_FOGEND, dw(1.0f));
+    clip_quad(-1, 1, 0.5f, kGreen);
+    EXPECT_PIXEL(32, 32, rgb(128, 128, 0), 2);
+    rs(D3DRS_FOGENABLE, FALSE);
+    clip_quad(-1, 1, 0.5f, kGreen);
+    EXPECT_PIXEL(32, 32, kGreen, 0);
 }
