@@ -36,3 +36,20 @@ if(TARGET d3dx_compat_gl)
   target_include_directories(draw_bench PRIVATE ${D3DX_COMPAT_GL_PRIVATE_INCLUDE_DIR})
   d3dx_compat_project_options(draw_bench)
 endif()
+
+# mirror_tradeoff: the VCP mirror's speed/accuracy trade (issue 6) through
+# vcp_mirror_app's public API; writes docs/tradeoff.{csv,md,png}.
+if(TARGET vcp_mirror_app)
+  add_executable(mirror_tradeoff mirror_tradeoff.cpp)
+  target_link_libraries(mirror_tradeoff PRIVATE vcp_mirror_app)
+  d3dx_compat_project_options(mirror_tradeoff)
+  if(D3DX_COMPAT_BUILD_TESTS)
+    set(_tradeoff_dir ${CMAKE_CURRENT_BINARY_DIR}/tradeoff_quick)
+    add_test(NAME sample.mirror_tradeoff_quick
+             COMMAND sh -c "rm -rf \"$1\" && \"$0\" --quick --out-dir \"$1\" >/dev/null && test -s \"$1/tradeoff.csv\" && test -s \"$1/tradeoff.md\""
+                     $<TARGET_FILE:mirror_tradeoff> ${_tradeoff_dir})
+    add_test(NAME sample.mirror_tradeoff_bad_args
+             COMMAND sh -c "\"$0\" --no-such-option 2>/dev/null; test $? -eq 2" $<TARGET_FILE:mirror_tradeoff>)
+    set_tests_properties(sample.mirror_tradeoff_quick sample.mirror_tradeoff_bad_args PROPERTIES LABELS sample)
+  endif()
+endif()
