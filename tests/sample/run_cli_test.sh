@@ -60,6 +60,9 @@ compare)
 floor_mirror)
   "$exe" --size 160x120 --scene :floor-mirror --out "$d/f.png" >"$d/out" 2>"$d/err"; rc=$?
   skip_if_no_drawing; [ $rc -eq 0 ] || fail "exit $rc"; grep -q ", ok" "$d/out" || fail "reflection drawn" ;;
+egl)
+  "$exe" --size 160x120 --backend egl --out "$d/e.png" >"$d/out" 2>"$d/err"; rc=$?
+  skip_if_no_drawing; [ $rc -eq 0 ] || fail "exit $rc"; [ -s "$d/e.png" ] || fail "no PNG" ;;
 behind)
   "$exe" --size 160x120 --eye 0,1.5,7 --at 0,1.25,5.2 --out "$d/b.png" >"$d/out" 2>"$d/err"; rc=$?
   skip_if_no_drawing; [ $rc -eq 0 ] || fail "exit $rc"
