@@ -393,9 +393,10 @@ TEST_F(DeviceTest, RenderTargetTextureOnAStageIsNotSampledWhileRenderingIntoIt)
     ASSERT_EQ(tex->GetSurfaceLevel(0, &level), D3D_OK);
     ASSERT_EQ(device_->GetBackBuffer(0, D3DBACKBUFFER_TYPE_MONO, &bb), D3D_OK);
     ASSERT_EQ(device_->GetDepthStencilSurface(&ds), D3D_OK);
+    // Texture first, then the target and a Clear (which flushes the framebuffer).
+    EXPECT_EQ(device_->SetTexture(0, tex), D3D_OK);
     ASSERT_EQ(device_->SetRenderTarget(level, nullptr), D3D_OK);
     ASSERT_EQ(device_->Clear(0, nullptr, D3DCLEAR_TARGET, 0xff0000ff, 1.0f, 0), D3D_OK);
-    EXPECT_EQ(device_->SetTexture(0, tex), D3D_OK);
     struct TexVertex {
         float x, y, z, rhw;
         DWORD color;

@@ -281,6 +281,7 @@ private:
         std::string key_error; // non-empty: the current state cannot be drawn
         uint8_t clip_mask = 0;  // GL_CLIP_DISTANCEi enabled
         D3DVIEWPORT8 uniform_viewport = {}; // the viewport FfpUniforms holds
+        uint64_t key_render_target = 0; // serial of the render target the key/textures were built for
         bool rt_texture_unbound[kTextureStages] = {};
     };
     HRESULT set_render_state_checked(const char *fn, D3DRENDERSTATETYPE state, DWORD value);

@@ -142,7 +142,13 @@ HRESULT Device8::flush_draw_state(const char *fn)
         ffp::set_viewport(draw_gl_.uniforms, state_.viewport, kYFlip);
         dirty_ |= dirty_uniforms;
     }
-    if (dirty_ & dirty_framebuffer) dirty_ |= dirty_textures | dirty_ffp_key; // the RT may be a bound texture
+    // The render target may be a bound texture (compared by value: Clear's
+    // prepare_draw() also consumes dirty_framebuffer).
+    const uint64_t rt_serial = state_.render_target ? state_.render_target->serial() : 0;
+    if (draw_gl_.key_render_target != rt_serial) {
+        draw_gl_.key_render_target = rt_serial;
+        dirty_ |= dirty_textures | dirty_ffp_key;
+    }
     prepare_draw();
 
     if (dirty_ & dirty_fixed_gl) {
