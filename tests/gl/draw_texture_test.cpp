@@ -50,6 +50,16 @@ protected:
     {
         rhw_tex_quad(0, 0, float(width_), float(height_), u0, v0, u1, v1, color);
     }
+    // Full-screen transformed quad (identity transforms), FVF XYZ | TEX1: texture
+    // transforms are tested here, not on XYZRHW, whose D3D8 behaviour differs.
+    void xyz_tex_quad(float u0, float v0, float u1, float v1)
+    {
+        struct V {
+            float x, y, z, u, v;
+        } q[4] = {{-1, 1, 0.5f, u0, v0}, {1, 1, 0.5f, u1, v0}, {-1, -1, 0.5f, u0, v1}, {1, -1, 0.5f, u1, v1}};
+        ASSERT_EQ(device_->SetVertexShader(D3DFVF_XYZ | D3DFVF_TEX1), D3D_OK);
+        ASSERT_EQ(device_->DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 2, q, sizeof q[0]), D3D_OK);
+    }
     // 2x2: top-left red, top-right green, bottom-left blue, bottom-right white.
     IDirect3DTexture8 *quadrant_texture() { return make_texture(2, 2, {kRed, kGreen, kBlue, kWhite}); }
 };
@@ -374,10 +384,10 @@ TEST_F(TextureTest, TextureTransformCount2TranslatesByTheThirdRow)
     EXPECT_EQ(device_->GetTransform(D3DTS_TEXTURE0, &back), D3D_OK);
     EXPECT_EQ(back._31, 0.5f);
     tss(0, D3DTSS_TEXTURETRANSFORMFLAGS, D3DTTFF_COUNT2);
-    rhw_tex_quad(0, 0, 64, 64, 0.25f, 0.25f, 0.25f, 0.25f);  // uv (0.25, 0.25) everywhere
+    xyz_tex_quad(0.25f, 0.25f, 0.25f, 0.25f);  // uv (0.25, 0.25) everywhere
     EXPECT_PIXEL(32, 32, kGreen, 0) << " (uv (0.75, 0.25))";
     tss(0, D3DTSS_TEXTURETRANSFORMFLAGS, D3DTTFF_DISABLE);
-    rhw_tex_quad(0, 0, 64, 64, 0.25f, 0.25f, 0.25f, 0.25f);
+    xyz_tex_quad(0.25f, 0.25f, 0.25f, 0.25f);
     EXPECT_PIXEL(32, 32, kRed, 0) << " (DISABLE: no transform)";
     release(t);
 }
@@ -432,5 +442,27 @@ TEST_F(TextureTest, ProjectiveTexturingCameraSpacePositionCount4Projected)
         } probes[] = {{16, 16, 1, 1}, {48, 16, 2, 1}, {16, 48, 1, 2}, {48, 48, 2, 2}, {40, 16, 2, 1}, {24, 48, 1, 2}};
         for (const auto &p : probes) EXPECT_PIXEL(p.x, p.y, texels[p.ty * 4 + p.tx], 0);
     }
+    release(t);
+}
+
+// Catches: COUNT3 | PROJECTED not dividing by the third component. A 2D
+// coordinate is (u, v, 1, 0); with _33 = 2 the third output is q = 2, so uv
+// (0.75, 0.75) samples at (0.375, 0.375): texel (0, 0).
+TEST_F(TextureTest, TextureTransformCount3Projected)
+{
+    IDirect3DTexture8 *t = quadrant_texture();
+    ASSERT_NE(t, nullptr);
+    EXPECT_EQ(device_->SetTexture(0, t), D3D_OK);
+    point_filter(0);
+    D3DXMATRIX m;
+    D3DXMatrixIdentity(&m);
+    m._33 = 2;
+    transform(D3DTS_TEXTURE0, m);
+    tss(0, D3DTSS_TEXTURETRANSFORMFLAGS, D3DTTFF_COUNT3 | D3DTTFF_PROJECTED);
+    xyz_tex_quad(0.75f, 0.75f, 0.75f, 0.75f);
+    EXPECT_PIXEL(32, 32, kRed, 0);
+    tss(0, D3DTSS_TEXTURETRANSFORMFLAGS, D3DTTFF_COUNT3);
+    xyz_tex_quad(0.75f, 0.75f, 0.75f, 0.75f);
+    EXPECT_PIXEL(32, 32, kWhite, 0) << " (not projected)";
     release(t);
 }
