@@ -317,7 +317,11 @@ TEST_F(DeviceTest, MaterialLightsAndClipPlanes)
     EXPECT_EQ(l.Diffuse.r, 1.0f);
     EXPECT_EQ(l.Direction.z, 1.0f);
     EXPECT_EQ(device_->GetLightEnable(3, &on), D3D_OK);
-    EXPECT_TRUE(on);
+    EXPECT_EQ(on, 128) << "D3D8 reports an enabled light as 128";
+    EXPECT_EQ(device_->LightEnable(3, FALSE), D3D_OK);
+    EXPECT_EQ(device_->GetLightEnable(3, &on), D3D_OK);
+    EXPECT_EQ(on, FALSE);
+    EXPECT_EQ(device_->LightEnable(3, TRUE), D3D_OK);
     D3DLIGHT8 p = {};
     p.Type = D3DLIGHT_POINT;
     p.Range = -1.0f;

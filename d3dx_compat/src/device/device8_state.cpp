@@ -192,7 +192,7 @@ void default_render_states(DWORD rs[Device8::kRenderStateCount], bool auto_depth
     rs[D3DRS_MULTISAMPLEMASK] = 0xffffffffu;
     rs[D3DRS_PATCHEDGESTYLE] = D3DPATCHEDGE_DISCRETE;
     rs[D3DRS_PATCHSEGMENTS] = float_bits(1.0f);
-    rs[D3DRS_DEBUGMONITORTOKEN] = D3DDMT_ENABLE;
+    rs[D3DRS_DEBUGMONITORTOKEN] = 0xbaadcafe; // as Wine's state init
     rs[D3DRS_POINTSIZE_MAX] = float_bits(64.0f);
     rs[D3DRS_COLORWRITEENABLE] = 0xf;
     rs[D3DRS_TWEENFACTOR] = float_bits(0.0f);
@@ -546,8 +546,8 @@ HRESULT STDMETHODCALLTYPE Device8::GetLightEnable(DWORD Index, BOOL *pEnable)
     if (!pEnable) return report_invalid_call(fn, "NULL pEnable");
     auto it = draw_.lights.find(Index);
     if (it == draw_.lights.end()) return report_invalid_call(fn, "no light was set at this Index");
-    // D3D8 reports TRUE as 128 (Wine's d3d8 tests pin the non-1 value); TRUE/FALSE is enough here.
-    *pEnable = it->second.enabled ? TRUE : FALSE;
+    // D3D8 reports an enabled light as 128, not 1 (Wine's wined3d does the same).
+    *pEnable = it->second.enabled ? 128 : FALSE;
     return D3D_OK;
 }
 
