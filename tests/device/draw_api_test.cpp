@@ -458,3 +458,38 @@ TEST_F(DeviceTest, RenderToSurfaceLeavesTheDrawStateAlone)
     level->Release();
     tex->Release();
 }
+
+TEST_F(DeviceTest, UpDrawsLeaveStreamZeroAndIndicesUnset)
+{
+    IDirect3DVertexBuffer8 *vb = nullptr;
+    IDirect3DIndexBuffer8 *ib = nullptr;
+    ASSERT_EQ(device_->CreateVertexBuffer(64, 0, kFvfRhw, D3DPOOL_DEFAULT, &vb), D3D_OK);
+    ASSERT_EQ(device_->CreateIndexBuffer(12, 0, D3DFMT_INDEX16, D3DPOOL_DEFAULT, &ib), D3D_OK);
+    const RhwVertex v[3] = {{0, 0, 0, 1, 0xffffffff}, {10, 0, 0, 1, 0xffffffff}, {0, 10, 0, 1, 0xffffffff}};
+    const WORD idx[3] = {0, 1, 2};
+    EXPECT_EQ(device_->SetVertexShader(kFvfRhw), D3D_OK);
+    ASSERT_EQ(device_->BeginScene(), D3D_OK);
+    EXPECT_EQ(device_->SetStreamSource(0, vb, sizeof(RhwVertex)), D3D_OK);
+    EXPECT_EQ(device_->SetIndices(ib, 3), D3D_OK);
+    EXPECT_EQ(device_->DrawPrimitiveUP(D3DPT_TRIANGLELIST, 1, v, sizeof v[0]), D3D_OK);
+    IDirect3DVertexBuffer8 *got_vb = vb;
+    UINT stride = 99;
+    EXPECT_EQ(device_->GetStreamSource(0, &got_vb, &stride), D3D_OK);
+    EXPECT_EQ(got_vb, nullptr) << "D3D8: DrawPrimitiveUP unsets stream 0";
+    EXPECT_EQ(stride, 0u);
+    IDirect3DIndexBuffer8 *got_ib = nullptr;
+    UINT base = 0;
+    EXPECT_EQ(device_->GetIndices(&got_ib, &base), D3D_OK);
+    EXPECT_EQ(got_ib, ib) << "DrawPrimitiveUP keeps the indices";
+    if (got_ib) got_ib->Release();
+    EXPECT_EQ(device_->DrawIndexedPrimitiveUP(D3DPT_TRIANGLELIST, 0, 3, 1, idx, D3DFMT_INDEX16, v, sizeof v[0]),
+              D3D_OK);
+    EXPECT_EQ(device_->GetIndices(&got_ib, &base), D3D_OK);
+    EXPECT_EQ(got_ib, nullptr) << "D3D8: DrawIndexedPrimitiveUP unsets the indices";
+    EXPECT_EQ(device_->DrawIndexedPrimitiveUP(D3DPT_TRIANGLELIST, 0, 3, 1, idx, D3DFMT_D16, v, sizeof v[0]),
+              D3DERR_INVALIDCALL);
+    EXPECT_EQ(device_->EndScene(), D3D_OK);
+    EXPECT_EQ(refcount(vb), 1u);
+    vb->Release();
+    ib->Release();
+}

@@ -343,13 +343,14 @@ HRESULT STDMETHODCALLTYPE Device8::DrawPrimitiveUP(D3DPRIMITIVETYPE PrimitiveTyp
     UINT count;
     HRESULT hr = begin_draw(fn, PrimitiveType, PrimitiveCount, &mode, &count);
     if (FAILED(hr)) return hr;
+    // D3D8 (wined3d): nothing to draw is D3D_OK and leaves the streams alone.
+    if (PrimitiveCount == 0 || VertexStreamZeroStride == 0) return D3D_OK;
     if (!pVertexStreamZeroData) return report_invalid_call(fn, "NULL pVertexStreamZeroData");
     const ffp::FvfLayout layout = ffp::fvf_layout(draw_.fvf);
     if (VertexStreamZeroStride < layout.stride)
         return report_invalid_call(fn, "VertexStreamZeroStride is smaller than the FVF's vertex");
-    // D3D8: the UP calls leave stream 0 unset afterwards.
+    // D3D8: DrawPrimitiveUP leaves stream 0 unset afterwards (the indices stay).
     set_stream0(nullptr, 0);
-    if (PrimitiveCount == 0) return D3D_OK;
     make_current();
     hr = flush_draw_state(fn);
     if (FAILED(hr)) return hr;
@@ -374,6 +375,8 @@ HRESULT STDMETHODCALLTYPE Device8::DrawIndexedPrimitiveUP(D3DPRIMITIVETYPE Primi
     UINT count;
     HRESULT hr = begin_draw(fn, PrimitiveType, PrimitiveCount, &mode, &count);
     if (FAILED(hr)) return hr;
+    // D3D8 (wined3d): nothing to draw is D3D_OK and leaves the streams alone.
+    if (PrimitiveCount == 0 || VertexStreamZeroStride == 0 || NumVertexIndices == 0) return D3D_OK;
     if (!pIndexData || !pVertexStreamZeroData) return report_invalid_call(fn, "NULL pIndexData or pVertexStreamZeroData");
     GLenum type;
     UINT isize;
@@ -382,10 +385,10 @@ HRESULT STDMETHODCALLTYPE Device8::DrawIndexedPrimitiveUP(D3DPRIMITIVETYPE Primi
     const ffp::FvfLayout layout = ffp::fvf_layout(draw_.fvf);
     if (VertexStreamZeroStride < layout.stride)
         return report_invalid_call(fn, "VertexStreamZeroStride is smaller than the FVF's vertex");
-    // D3D8: the UP calls leave stream 0 and the index buffer unset afterwards.
+    // D3D8: DrawIndexedPrimitiveUP leaves stream 0, the index buffer and the
+    // base vertex index unset afterwards.
     set_stream0(nullptr, 0);
     set_indices(nullptr, 0);
-    if (PrimitiveCount == 0 || NumVertexIndices == 0) return D3D_OK;
     make_current();
     hr = flush_draw_state(fn);
     if (FAILED(hr)) return hr;
