@@ -841,15 +841,22 @@ bool plot(const std::vector<PathData> &paths, const std::string &png_path)
         }
     }
     const std::string tmp = png_path + ".tmp.png";
-    g << "set terminal pngcairo size 1400,600 font 'sans,10'\nset output '" << tmp << "'\n"
-      << "set multiplot layout 1," << paths.size() << "\nset grid\nset key top right\n"
+    g << "set terminal pngcairo size 1400,720 font 'sans,10' noenhanced\nset output '" << tmp << "'\n"
+      << "set multiplot layout 1," << paths.size() << "\nset grid\nset key below vertical maxrows 4\n"
       << "set xlabel 'median frame time (ms, log scale)'\nset ylabel 'mirror pixels MAE vs reference (1/255)'\n"
-      << "set logscale x\nset yrange [0:*]\n";
+      << "set logscale x\nset xtics add (2, 3, 5, 20, 30, 50, 200, 300, 500)\nset yrange [0:*]\n";
     for (size_t pi = 0; pi < paths.size(); ++pi) {
         const PathData &p = paths[pi];
         const Result *ref = find(p, "reference");
         const Result *none = find(p, "no mirror");
         g << "unset arrow\nunset label\n";
+        double lo = INFINITY, hi = 0;
+        for (const Result &r : p.results)
+            if (!std::isnan(r.frame_ms) && r.frame_ms > 0) {
+                lo = std::min(lo, r.frame_ms);
+                hi = std::max(hi, r.frame_ms);
+            }
+        if (hi > 0) g << "set xrange [" << fmt(lo * 0.8, 3) << ":" << fmt(hi * 1.25, 3) << "]\n";
         if (ref)
             g << "set arrow from " << fmt(ref->frame_ms, 3) << ", graph 0 to " << fmt(ref->frame_ms, 3)
               << ", graph 1 nohead dt 2 lc rgb '#aa0000'\nset label 'reference (MAE 0)' at " << fmt(ref->frame_ms, 3)
