@@ -7,6 +7,7 @@
 #include "mirror_camera.h"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstring>
 
@@ -399,6 +400,18 @@ bool finite(const D3DXMATRIX &m)
 }
 bool finite(const Vec3d &v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 bool finite(const D3DXVECTOR3 &v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+// The view's 3x3 is a rotation (columns = camera axes) within 1e-3: float32
+// normalisation of denormal-scale setups (a mirror ~1e-38 across) is not.
+bool orthonormal_view(const D3DXMATRIX &m)
+{
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+            double dot = 0;
+            for (int k = 0; k < 3; ++k) dot += double(m.m[k][i]) * double(m.m[k][j]);
+            if (!(std::fabs(dot - (i == j ? 1.0 : 0.0)) < 1e-3)) return false;
+        }
+    return true;
+}
 
 template <class T> void fill(MirrorCamera *out, MirrorStatus status, const Plane<T> &plane, const Steps<T> &s)
 {
@@ -627,7 +640,7 @@ MirrorCamera compute_mirror_camera(const MirrorSetupInput &input)
     out.vcp = out.rotated_vcp = D3DXVECTOR3(0, 0, 0);
     out.up.up = D3DXVECTOR3(0, 1, 0);
 
-    if (!finite(input.eye) || !finite(input.world_up) || !std::isfinite(input.far_plane) ||
+    if (!finite(input.eye) || !finite(input.world_up) || !(std::fabs(input.far_plane) <= FLT_MAX) ||
         (input.world_up.x == 0 && input.world_up.y == 0 && input.world_up.z == 0)) {
         out.status = MirrorStatus::degenerate_polygon;
         out.message = "compute_mirror_camera(): non-finite camera, far plane or zero world up";
@@ -686,11 +699,18 @@ MirrorCamera compute_mirror_camera(const MirrorSetupInput &input)
         out.near_plane = s.distance;
     }
     out.far_plane = float(input.far_plane);
+    if (status == MirrorStatus::ok && !(out.far_plane > out.near_plane)) {
+        // far > near in double, equal once rounded to the float planes the camera reports
+        status = out.status = MirrorStatus::far_not_beyond_near;
+        out.message = "compute_mirror_camera(): far plane not beyond the near plane (camera distance) in float";
+    }
     if (status == MirrorStatus::ok &&
-        (!finite(out.view) || !finite(out.projection) || !finite(out.rotation_step.rotation) ||
+        (!finite(out.view) || !orthonormal_view(out.view) || !finite(out.projection) ||
+         !finite(out.rotation_step.rotation) ||
          !finite(out.reflection) || !finite(out.vcp) || !(out.near_plane > 0))) {
         out.status = MirrorStatus::numerical_failure;
-        out.message = "compute_mirror_camera(): a non-finite matrix (near plane " + std::to_string(out.near_plane) +
+        out.message = "compute_mirror_camera(): a non-finite or non-orthonormal matrix (near plane " +
+                      std::to_string(out.near_plane) +
                       ")";
     }
     if (out.status != MirrorStatus::ok) {
