@@ -247,6 +247,29 @@ ImageStatus bmp_check(const uint8_t *data, size_t size, ImageFileInfo *info)
     const uint64_t stride = ((static_cast<uint64_t>(width) * bpp + 31) / 32) * 4;
     if (offset < 14 + hsz || offset > size || stride * abs_height > size - offset)
         return ImageStatus::bad_data("BMP: file is truncated (pixel data incomplete)");
+    // stb_image sizes the palette from the gap before the pixels (its formula) and
+    // indexes it with every pixel value, leaving entries past it uninitialised:
+    // refuse a pixel whose index is outside the file's palette.
+    if (compression == 0 && bpp <= 8) {
+        const int64_t entries = hsz == 12 ? (static_cast<int64_t>(offset) - 14 - 24) / 3
+                                          : (static_cast<int64_t>(offset) - 14 - hsz) / 4;
+        if (entries <= 0) return ImageStatus::bad_data("BMP: palette missing");
+        for (int64_t y = 0; y < abs_height; ++y) {
+            const uint8_t *row = data + offset + static_cast<uint64_t>(y) * stride;
+            for (int64_t x = 0; x < width; ++x) {
+                uint32_t index;
+                if (bpp == 8)
+                    index = row[x];
+                else if (bpp == 4)
+                    index = (row[x >> 1] >> ((x & 1) ? 0 : 4)) & 15u;
+                else
+                    index = (row[x >> 3] >> (7 - (x & 7))) & 1u;
+                if (index >= entries)
+                    return ImageStatus::bad_data("BMP: pixel index " + std::to_string(index) + " outside the " +
+                                                 std::to_string(entries) + "-entry palette");
+            }
+        }
+    }
     info->kind = ImageFileKind::Bmp;
     info->width = static_cast<uint32_t>(width);
     info->height = static_cast<uint32_t>(abs_height);
