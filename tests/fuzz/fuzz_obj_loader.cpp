@@ -1,0 +1,91 @@
+// fuzz_obj_loader - vcp::load_obj_scene (sample/vcp_mirror, tinyobjloader) on
+// mutated OBJ + MTL files. The input is split at the first line "@@MTL@@":
+// before it is scene.obj, after it scene.mtl (both written to a per-process
+// temporary directory; "mtllib scene.mtl" in the OBJ finds the MTL). Checks:
+//  - !ok: a non-empty error and an empty scene (no partial state);
+//  - ok: a mirror of >= 3 finite vertices, every mesh a triangle list whose
+//    indices are in range, every vertex position/normal/uv finite.
+#include "scene.h"
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include <unistd.h>
+
+namespace {
+
+[[noreturn]] void fail(const char *what)
+{
+    std::fprintf(stderr, "fuzz_obj_loader: check failed: %s\n", what);
+    std::abort();
+}
+#define CHECK(cond) \
+    do {            \
+        if (!(cond)) fail(#cond); \
+    } while (0)
+
+struct TempDir {
+    std::string path;
+    TempDir()
+    {
+        char tmpl[] = "/tmp/fuzz_obj_loader.XXXXXX";
+        if (!mkdtemp(tmpl)) std::abort();
+        path = tmpl;
+    }
+    ~TempDir()
+    {
+        unlink((path + "/scene.obj").c_str());
+        unlink((path + "/scene.mtl").c_str());
+        rmdir(path.c_str());
+    }
+};
+
+void write_file(const std::string &path, const char *data, size_t size)
+{
+    FILE *f = std::fopen(path.c_str(), "wb");
+    if (!f) std::abort();
+    if (size && std::fwrite(data, 1, size, f) != size) std::abort();
+    std::fclose(f);
+}
+
+bool finite(const D3DXVECTOR3 &v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+} // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+    static TempDir dir;
+    if (size > 64 * 1024) return 0; // keep each input fast
+    const std::string text(reinterpret_cast<const char *>(data), size);
+    const std::string marker = "@@MTL@@\n";
+    const size_t at = text.find(marker);
+    const std::string obj = at == std::string::npos ? text : text.substr(0, at);
+    const std::string mtl = at == std::string::npos ? std::string() : text.substr(at + marker.size());
+    write_file(dir.path + "/scene.obj", obj.data(), obj.size());
+    write_file(dir.path + "/scene.mtl", mtl.data(), mtl.size());
+
+    const vcp::SceneLoad load = vcp::load_obj_scene(dir.path + "/scene.obj");
+    if (!load.ok) {
+        CHECK(!load.error.empty());
+        CHECK(load.scene.meshes.empty());
+        CHECK(load.scene.mirror.empty());
+        CHECK(load.scene.textures.empty());
+        return 0;
+    }
+    CHECK(load.scene.mirror.size() >= 3);
+    for (const auto &v : load.scene.mirror) CHECK(finite(v));
+    for (const auto &m : load.scene.meshes) {
+        CHECK(m.indices.size() % 3 == 0);
+        for (uint32_t i : m.indices) CHECK(i < m.vertices.size());
+        for (const auto &v : m.vertices) {
+            CHECK(finite(v.position));
+            CHECK(finite(v.normal));
+            CHECK(std::isfinite(v.uv.x) && std::isfinite(v.uv.y));
+        }
+    }
+    return 0;
+}
