@@ -283,6 +283,18 @@ private:
         D3DVIEWPORT8 uniform_viewport = {}; // the viewport FfpUniforms holds
         uint64_t key_render_target = 0; // serial of the render target the key/textures were built for
         bool rt_texture_unbound[kTextureStages] = {};
+        // What GL holds now, so that unchanged values are not sent again
+        // (reset by dirty_fixed_gl, which code that touches GL behind the
+        // draw path's back sets through dirty_all).
+        struct SamplerValues {
+            GLint wrap_s, wrap_t, mag, min;
+            float border[4];
+            float anisotropy, lod_bias, min_lod;
+        };
+        SamplerValues sampler_values[kTextureStages] = {};
+        bool sampler_values_valid[kTextureStages] = {};
+        GLuint bound_textures[kTextureStages] = {};
+        GLuint bound_program = 0, bound_vao = 0;
     };
     HRESULT set_render_state_checked(const char *fn, D3DRENDERSTATETYPE state, DWORD value);
     HRESULT begin_draw(const char *fn, DWORD primitive_type, UINT primitive_count, GLenum *mode, UINT *count);
@@ -293,6 +305,7 @@ private:
     void flush_samplers();
     void flush_textures(const char *fn);
     GLuint vertex_array_for_fvf(DWORD fvf);
+    void bind_vertex_array(GLuint vao);
     void set_stream0(VertexBuffer8 *vb, UINT stride);
     void set_indices(IndexBuffer8 *ib, UINT base);
     struct Attachments {

@@ -85,7 +85,7 @@ void Device8::flush_samplers()
     const GlFunctions &g = gl();
     for (int s = 0; s < kTextureStages; ++s) {
         const DWORD *ts = draw_.stage_states[s];
-        GLuint sampler = draw_gl_.samplers[s];
+        DrawResources::SamplerValues v = {};
         GLenum wrap_s = GL_REPEAT, wrap_t = GL_REPEAT, mag = GL_NEAREST, min = GL_NEAREST;
         gl_wrap_from_d3d_address(ts[D3DTSS_ADDRESSU], &wrap_s);
         gl_wrap_from_d3d_address(ts[D3DTSS_ADDRESSV], &wrap_t);
@@ -94,25 +94,36 @@ void Device8::flush_samplers()
         // A one-level texture has no mips to read: NONE avoids an incomplete texture.
         if (draw_.textures[s] && draw_.textures[s]->GetLevelCount() <= 1) mip = D3DTEXF_NONE;
         gl_min_filter_from_d3d(ts[D3DTSS_MINFILTER], mip, &min);
-        g.SamplerParameteri(sampler, GL_TEXTURE_WRAP_S, static_cast<GLint>(wrap_s));
-        g.SamplerParameteri(sampler, GL_TEXTURE_WRAP_T, static_cast<GLint>(wrap_t));
-        g.SamplerParameteri(sampler, GL_TEXTURE_MAG_FILTER, static_cast<GLint>(mag));
-        g.SamplerParameteri(sampler, GL_TEXTURE_MIN_FILTER, static_cast<GLint>(min));
-        float border[4];
-        gl_rgba_from_d3d_color(ts[D3DTSS_BORDERCOLOR], border);
-        g.SamplerParameterfv(sampler, GL_TEXTURE_BORDER_COLOR, border);
+        v.wrap_s = static_cast<GLint>(wrap_s);
+        v.wrap_t = static_cast<GLint>(wrap_t);
+        v.mag = static_cast<GLint>(mag);
+        v.min = static_cast<GLint>(min);
+        gl_rgba_from_d3d_color(ts[D3DTSS_BORDERCOLOR], v.border);
         const bool aniso = ts[D3DTSS_MAGFILTER] == D3DTEXF_ANISOTROPIC || ts[D3DTSS_MINFILTER] == D3DTEXF_ANISOTROPIC;
         float max_aniso = static_cast<float>(ts[D3DTSS_MAXANISOTROPY]);
         if (max_aniso < 1.0f) max_aniso = 1.0f;
         if (max_aniso > 16.0f) max_aniso = 16.0f;
-        // GL_TEXTURE_MAX_ANISOTROPY (4.6 core; EXT_texture_filter_anisotropic, same value, on 4.5).
-        g.SamplerParameterf(sampler, 0x84FE, aniso ? max_aniso : 1.0f);
-        float bias;
-        std::memcpy(&bias, &ts[D3DTSS_MIPMAPLODBIAS], sizeof bias);
-        g.SamplerParameterf(sampler, GL_TEXTURE_LOD_BIAS, bias);
+        v.anisotropy = aniso ? max_aniso : 1.0f;
+        std::memcpy(&v.lod_bias, &ts[D3DTSS_MIPMAPLODBIAS], sizeof v.lod_bias);
         // D3D8 MAXMIPLEVEL: the most detailed level used.
-        g.SamplerParameterf(sampler, GL_TEXTURE_MIN_LOD, static_cast<float>(ts[D3DTSS_MAXMIPLEVEL]));
-        g.BindSampler(static_cast<GLuint>(s), sampler);
+        v.min_lod = static_cast<float>(ts[D3DTSS_MAXMIPLEVEL]);
+
+        const GLuint sampler = draw_gl_.samplers[s];
+        DrawResources::SamplerValues &have = draw_gl_.sampler_values[s];
+        const bool all = !draw_gl_.sampler_values_valid[s];
+        if (all || have.wrap_s != v.wrap_s) g.SamplerParameteri(sampler, GL_TEXTURE_WRAP_S, v.wrap_s);
+        if (all || have.wrap_t != v.wrap_t) g.SamplerParameteri(sampler, GL_TEXTURE_WRAP_T, v.wrap_t);
+        if (all || have.mag != v.mag) g.SamplerParameteri(sampler, GL_TEXTURE_MAG_FILTER, v.mag);
+        if (all || have.min != v.min) g.SamplerParameteri(sampler, GL_TEXTURE_MIN_FILTER, v.min);
+        if (all || std::memcmp(have.border, v.border, sizeof v.border) != 0)
+            g.SamplerParameterfv(sampler, GL_TEXTURE_BORDER_COLOR, v.border);
+        // GL_TEXTURE_MAX_ANISOTROPY (4.6 core; EXT_texture_filter_anisotropic, same value, on 4.5).
+        if (all || have.anisotropy != v.anisotropy) g.SamplerParameterf(sampler, 0x84FE, v.anisotropy);
+        if (all || have.lod_bias != v.lod_bias) g.SamplerParameterf(sampler, GL_TEXTURE_LOD_BIAS, v.lod_bias);
+        if (all || have.min_lod != v.min_lod) g.SamplerParameterf(sampler, GL_TEXTURE_MIN_LOD, v.min_lod);
+        if (all) g.BindSampler(static_cast<GLuint>(s), sampler);
+        have = v;
+        draw_gl_.sampler_values_valid[s] = true;
     }
 }
 
@@ -129,7 +140,11 @@ void Device8::flush_textures(const char *fn)
                                D3D_OK);
             t = nullptr;
         }
-        g.BindTextureUnit(static_cast<GLuint>(s), t ? t->gl_name() : 0);
+        const GLuint name = t ? t->gl_name() : 0;
+        if (draw_gl_.bound_textures[s] != name) {
+            g.BindTextureUnit(static_cast<GLuint>(s), name);
+            draw_gl_.bound_textures[s] = name;
+        }
     }
 }
 
@@ -163,6 +178,13 @@ HRESULT Device8::flush_draw_state(const char *fn)
         g.BindBufferBase(GL_UNIFORM_BUFFER, ffp::kFfpUniformBinding, draw_gl_.ubo);
         g.Disable(GL_DITHER); // DITHERENABLE is accepted and ignored: deterministic output
         g.FrontFace(gl_front_face_from_d3d());
+        // Someone else may have changed bindings: forget what GL holds.
+        for (int st = 0; st < kTextureStages; ++st) {
+            draw_gl_.sampler_values_valid[st] = false;
+            draw_gl_.bound_textures[st] = ~0u;
+        }
+        draw_gl_.bound_program = draw_gl_.bound_vao = ~0u;
+        dirty_ |= dirty_samplers | dirty_textures;
         dirty_ &= ~static_cast<uint32_t>(dirty_fixed_gl);
     }
 
@@ -258,8 +280,19 @@ HRESULT Device8::flush_draw_state(const char *fn)
     if (dirty_ & dirty_textures) flush_textures(fn);
     dirty_ &= ~static_cast<uint32_t>(dirty_depth | dirty_stencil | dirty_blend | dirty_raster | dirty_write_masks |
                                      dirty_scissor_and_masks | dirty_samplers | dirty_textures);
-    g.UseProgram(draw_gl_.program);
+    if (draw_gl_.bound_program != draw_gl_.program) {
+        g.UseProgram(draw_gl_.program);
+        draw_gl_.bound_program = draw_gl_.program;
+    }
     return D3D_OK;
+}
+
+void Device8::bind_vertex_array(GLuint vao)
+{
+    if (draw_gl_.bound_vao != vao) {
+        gl().BindVertexArray(vao);
+        draw_gl_.bound_vao = vao;
+    }
 }
 
 HRESULT Device8::begin_draw(const char *fn, DWORD primitive_type, UINT primitive_count, GLenum *mode, UINT *count)
@@ -293,7 +326,7 @@ HRESULT STDMETHODCALLTYPE Device8::DrawPrimitive(D3DPRIMITIVETYPE PrimitiveType,
     const GlFunctions &g = gl();
     const GLuint vao = vertex_array_for_fvf(draw_.fvf);
     g.VertexArrayVertexBuffer(vao, 0, vb->gl_name(), 0, static_cast<GLsizei>(stride));
-    g.BindVertexArray(vao);
+    bind_vertex_array(vao);
     g.DrawArrays(mode, static_cast<GLint>(StartVertex), static_cast<GLsizei>(count));
     return D3D_OK;
 }
@@ -328,7 +361,7 @@ HRESULT STDMETHODCALLTYPE Device8::DrawIndexedPrimitive(D3DPRIMITIVETYPE Primiti
     const GLuint vao = vertex_array_for_fvf(draw_.fvf);
     g.VertexArrayVertexBuffer(vao, 0, vb->gl_name(), 0, static_cast<GLsizei>(stride));
     g.VertexArrayElementBuffer(vao, ib->gl_name());
-    g.BindVertexArray(vao);
+    bind_vertex_array(vao);
     g.DrawElementsBaseVertex(mode, static_cast<GLsizei>(count), type,
                              reinterpret_cast<const void *>(static_cast<uintptr_t>(startIndex) * isize),
                              static_cast<GLint>(draw_.base_vertex_index));
@@ -359,7 +392,7 @@ HRESULT STDMETHODCALLTYPE Device8::DrawPrimitiveUP(D3DPRIMITIVETYPE PrimitiveTyp
     g.NamedBufferData(draw_gl_.up_vbo, static_cast<GLsizeiptr>(bytes), pVertexStreamZeroData, GL_STREAM_DRAW);
     const GLuint vao = vertex_array_for_fvf(draw_.fvf);
     g.VertexArrayVertexBuffer(vao, 0, draw_gl_.up_vbo, 0, static_cast<GLsizei>(VertexStreamZeroStride));
-    g.BindVertexArray(vao);
+    bind_vertex_array(vao);
     g.DrawArrays(mode, 0, static_cast<GLsizei>(count));
     return D3D_OK;
 }
@@ -404,7 +437,7 @@ HRESULT STDMETHODCALLTYPE Device8::DrawIndexedPrimitiveUP(D3DPRIMITIVETYPE Primi
     const GLuint vao = vertex_array_for_fvf(draw_.fvf);
     g.VertexArrayVertexBuffer(vao, 0, draw_gl_.up_vbo, 0, static_cast<GLsizei>(VertexStreamZeroStride));
     g.VertexArrayElementBuffer(vao, draw_gl_.up_ibo);
-    g.BindVertexArray(vao);
+    bind_vertex_array(vao);
     g.DrawElementsBaseVertex(mode, static_cast<GLsizei>(count), type, nullptr, -static_cast<GLint>(MinVertexIndex));
     return D3D_OK;
 }
