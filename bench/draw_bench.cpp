@@ -14,7 +14,8 @@
 //
 // DOES NOT: measure EGL, a GPU, or Present; link libGL.
 //
-// Usage: draw_bench [--gl-breakdown] [benchmark flags]. docs/bench-draw.md has results.
+// Usage: draw_bench [--gl-breakdown] [benchmark flags]; LP_NUM_THREADS=0 for stable
+// llvmpipe numbers on a shared machine. docs/bench-draw.md has results.
 #include <benchmark/benchmark.h>
 
 #include <GL/glcorearb.h>
