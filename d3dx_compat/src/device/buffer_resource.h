@@ -15,6 +15,7 @@
 #include <GL/glcorearb.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
 #include <vector>
 
@@ -111,9 +112,13 @@ public:
     DWORD usage() const { return usage_; }
     D3DPOOL pool() const { return pool_; }
     Device8 *device() const { return device_; }
+    // Unique for the process lifetime (GL names are reused, serials are not):
+    // the device's VAO binding cache keys on it.
+    uint64_t serial() const { return serial_; }
 
 protected:
-    BufferResource(Device8 *device, UINT size, DWORD usage, D3DPOOL pool) : device_(device), usage_(usage), pool_(pool)
+    BufferResource(Device8 *device, UINT size, DWORD usage, D3DPOOL pool)
+        : device_(device), usage_(usage), pool_(pool), serial_(next_serial())
     {
         device_->AddRef();
         shadow_.assign(size, 0);
@@ -152,6 +157,14 @@ protected:
     UINT lock_count_ = 0, lock_begin_ = 0, lock_end_ = 0;
     bool lock_writes_ = false, lock_discard_ = false;
     uint64_t generation_ = 0;
+    uint64_t serial_;
+
+private:
+    static uint64_t next_serial()
+    {
+        static std::atomic<uint64_t> counter{1};
+        return counter.fetch_add(1);
+    }
 };
 
 } // namespace d3dx_compat

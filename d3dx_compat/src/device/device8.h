@@ -274,7 +274,14 @@ private:
         FfpProgramCache programs;
         GLuint ubo = 0, up_vbo = 0, up_ibo = 0;
         GLuint samplers[kTextureStages] = {};
-        std::map<DWORD, GLuint> vaos; // per FVF, attribute formats set once
+        // Per FVF: attribute formats set once; the buffers attached last, by
+        // buffer serial (GL names are reused), so unchanged bindings are not re-sent.
+        struct VertexArray {
+            GLuint name = 0;
+            uint64_t vertex_buffer = 0, index_buffer = 0;
+            GLsizei stride = 0;
+        };
+        std::map<DWORD, VertexArray> vaos;
         ffp::FfpUniforms uniforms;
         ffp::FfpKey key = {};
         GLuint program = 0;
@@ -304,8 +311,9 @@ private:
     std::string build_current_key(ffp::FfpKey *out);
     void flush_samplers();
     void flush_textures(const char *fn);
-    GLuint vertex_array_for_fvf(DWORD fvf);
-    void bind_vertex_array(GLuint vao);
+    // The FVF's VAO with stream 0 = (buffer, stride) and the element buffer
+    // attached (serials identify the buffers; 0 index serial = leave as is), bound.
+    void bind_vertex_input(DWORD fvf, GLuint vb, uint64_t vb_serial, GLsizei stride, GLuint ib, uint64_t ib_serial);
     void set_stream0(VertexBuffer8 *vb, UINT stride);
     void set_indices(IndexBuffer8 *ib, UINT base);
     struct Attachments {

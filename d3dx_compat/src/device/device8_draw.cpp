@@ -21,6 +21,9 @@ namespace {
 // With GL_UPPER_LEFT clip control (bridge), D3D's NDC y is GL's: y_flip = +1
 // in docs/fixed-function.md's terms; glFrontFace(GL_CW) is set at creation.
 constexpr float kYFlip = 1.0f;
+// Pseudo serials of the device's streaming buffers for the UP draws (buffer
+// serials count up from 1 and never reach these).
+constexpr uint64_t kUpVertexSerial = ~0ull, kUpIndexSerial = ~0ull - 1;
 } // namespace
 
 std::string Device8::build_current_key(ffp::FfpKey *out)
@@ -52,32 +55,48 @@ std::string Device8::build_current_key(ffp::FfpKey *out)
     return ffp::build_key(view, out);
 }
 
-GLuint Device8::vertex_array_for_fvf(DWORD fvf)
+void Device8::bind_vertex_input(DWORD fvf, GLuint vb, uint64_t vb_serial, GLsizei stride, GLuint ib,
+                                uint64_t ib_serial)
 {
-    auto it = draw_gl_.vaos.find(fvf);
-    if (it != draw_gl_.vaos.end()) return it->second;
     const GlFunctions &g = gl();
-    const GLuint vao = backend_->create_vertex_array();
-    const ffp::FvfLayout l = ffp::fvf_layout(fvf);
-    struct Attr {
-        const ffp::FvfElement *e;
-        GLuint loc;
-    };
-    const Attr attrs[] = {{&l.position, ffp::kAttribPosition},   {&l.normal, ffp::kAttribNormal},
-                          {&l.diffuse, ffp::kAttribDiffuse},     {&l.specular, ffp::kAttribSpecular},
-                          {&l.texcoord[0], ffp::kAttribTexCoord0}, {&l.texcoord[1], ffp::kAttribTexCoord1}};
-    for (const Attr &a : attrs) {
-        if (!a.e->present) continue;
-        // D3DCOLOR is B, G, R, A in memory: GL_BGRA size swizzles it to rgba (bridge table).
-        if (a.e->is_color)
-            g.VertexArrayAttribFormat(vao, a.loc, GL_BGRA, GL_UNSIGNED_BYTE, GL_TRUE, a.e->offset);
-        else
-            g.VertexArrayAttribFormat(vao, a.loc, a.e->components, GL_FLOAT, GL_FALSE, a.e->offset);
-        g.VertexArrayAttribBinding(vao, a.loc, 0);
-        g.EnableVertexArrayAttrib(vao, a.loc);
+    auto it = draw_gl_.vaos.find(fvf);
+    if (it == draw_gl_.vaos.end()) {
+        DrawResources::VertexArray va;
+        va.name = backend_->create_vertex_array();
+        const ffp::FvfLayout l = ffp::fvf_layout(fvf);
+        struct Attr {
+            const ffp::FvfElement *e;
+            GLuint loc;
+        };
+        const Attr attrs[] = {{&l.position, ffp::kAttribPosition},     {&l.normal, ffp::kAttribNormal},
+                              {&l.diffuse, ffp::kAttribDiffuse},       {&l.specular, ffp::kAttribSpecular},
+                              {&l.texcoord[0], ffp::kAttribTexCoord0}, {&l.texcoord[1], ffp::kAttribTexCoord1}};
+        for (const Attr &a : attrs) {
+            if (!a.e->present) continue;
+            // D3DCOLOR is B, G, R, A in memory: GL_BGRA size swizzles it to rgba (bridge table).
+            if (a.e->is_color)
+                g.VertexArrayAttribFormat(va.name, a.loc, GL_BGRA, GL_UNSIGNED_BYTE, GL_TRUE, a.e->offset);
+            else
+                g.VertexArrayAttribFormat(va.name, a.loc, a.e->components, GL_FLOAT, GL_FALSE, a.e->offset);
+            g.VertexArrayAttribBinding(va.name, a.loc, 0);
+            g.EnableVertexArrayAttrib(va.name, a.loc);
+        }
+        it = draw_gl_.vaos.emplace(fvf, va).first;
     }
-    draw_gl_.vaos.emplace(fvf, vao);
-    return vao;
+    DrawResources::VertexArray &va = it->second;
+    if (va.vertex_buffer != vb_serial || va.stride != stride) {
+        g.VertexArrayVertexBuffer(va.name, 0, vb, 0, stride);
+        va.vertex_buffer = vb_serial;
+        va.stride = stride;
+    }
+    if (ib_serial && va.index_buffer != ib_serial) {
+        g.VertexArrayElementBuffer(va.name, ib);
+        va.index_buffer = ib_serial;
+    }
+    if (draw_gl_.bound_vao != va.name) {
+        g.BindVertexArray(va.name);
+        draw_gl_.bound_vao = va.name;
+    }
 }
 
 void Device8::flush_samplers()
@@ -287,14 +306,6 @@ HRESULT Device8::flush_draw_state(const char *fn)
     return D3D_OK;
 }
 
-void Device8::bind_vertex_array(GLuint vao)
-{
-    if (draw_gl_.bound_vao != vao) {
-        gl().BindVertexArray(vao);
-        draw_gl_.bound_vao = vao;
-    }
-}
-
 HRESULT Device8::begin_draw(const char *fn, DWORD primitive_type, UINT primitive_count, GLenum *mode, UINT *count)
 {
     if (!in_scene_) return report_invalid_call(fn, "drawing outside BeginScene/EndScene");
@@ -324,9 +335,7 @@ HRESULT STDMETHODCALLTYPE Device8::DrawPrimitive(D3DPRIMITIVETYPE PrimitiveType,
     hr = flush_draw_state(fn);
     if (FAILED(hr)) return hr;
     const GlFunctions &g = gl();
-    const GLuint vao = vertex_array_for_fvf(draw_.fvf);
-    g.VertexArrayVertexBuffer(vao, 0, vb->gl_name(), 0, static_cast<GLsizei>(stride));
-    bind_vertex_array(vao);
+    bind_vertex_input(draw_.fvf, vb->gl_name(), vb->serial(), static_cast<GLsizei>(stride), 0, 0);
     g.DrawArrays(mode, static_cast<GLint>(StartVertex), static_cast<GLsizei>(count));
     return D3D_OK;
 }
@@ -358,10 +367,8 @@ HRESULT STDMETHODCALLTYPE Device8::DrawIndexedPrimitive(D3DPRIMITIVETYPE Primiti
     hr = flush_draw_state(fn);
     if (FAILED(hr)) return hr;
     const GlFunctions &g = gl();
-    const GLuint vao = vertex_array_for_fvf(draw_.fvf);
-    g.VertexArrayVertexBuffer(vao, 0, vb->gl_name(), 0, static_cast<GLsizei>(stride));
-    g.VertexArrayElementBuffer(vao, ib->gl_name());
-    bind_vertex_array(vao);
+    bind_vertex_input(draw_.fvf, vb->gl_name(), vb->serial(), static_cast<GLsizei>(stride), ib->gl_name(),
+                      ib->serial());
     g.DrawElementsBaseVertex(mode, static_cast<GLsizei>(count), type,
                              reinterpret_cast<const void *>(static_cast<uintptr_t>(startIndex) * isize),
                              static_cast<GLint>(draw_.base_vertex_index));
@@ -390,9 +397,7 @@ HRESULT STDMETHODCALLTYPE Device8::DrawPrimitiveUP(D3DPRIMITIVETYPE PrimitiveTyp
     const GlFunctions &g = gl();
     const size_t bytes = static_cast<size_t>(count - 1) * VertexStreamZeroStride + layout.stride;
     g.NamedBufferData(draw_gl_.up_vbo, static_cast<GLsizeiptr>(bytes), pVertexStreamZeroData, GL_STREAM_DRAW);
-    const GLuint vao = vertex_array_for_fvf(draw_.fvf);
-    g.VertexArrayVertexBuffer(vao, 0, draw_gl_.up_vbo, 0, static_cast<GLsizei>(VertexStreamZeroStride));
-    bind_vertex_array(vao);
+    bind_vertex_input(draw_.fvf, draw_gl_.up_vbo, kUpVertexSerial, static_cast<GLsizei>(VertexStreamZeroStride), 0, 0);
     g.DrawArrays(mode, 0, static_cast<GLsizei>(count));
     return D3D_OK;
 }
@@ -434,10 +439,8 @@ HRESULT STDMETHODCALLTYPE Device8::DrawIndexedPrimitiveUP(D3DPRIMITIVETYPE Primi
     g.NamedBufferData(draw_gl_.up_vbo, static_cast<GLsizeiptr>(vbytes), first, GL_STREAM_DRAW);
     g.NamedBufferData(draw_gl_.up_ibo, static_cast<GLsizeiptr>(static_cast<size_t>(count) * isize), pIndexData,
                       GL_STREAM_DRAW);
-    const GLuint vao = vertex_array_for_fvf(draw_.fvf);
-    g.VertexArrayVertexBuffer(vao, 0, draw_gl_.up_vbo, 0, static_cast<GLsizei>(VertexStreamZeroStride));
-    g.VertexArrayElementBuffer(vao, draw_gl_.up_ibo);
-    bind_vertex_array(vao);
+    bind_vertex_input(draw_.fvf, draw_gl_.up_vbo, kUpVertexSerial, static_cast<GLsizei>(VertexStreamZeroStride),
+                      draw_gl_.up_ibo, kUpIndexSerial);
     g.DrawElementsBaseVertex(mode, static_cast<GLsizei>(count), type, nullptr, -static_cast<GLint>(MinVertexIndex));
     return D3D_OK;
 }

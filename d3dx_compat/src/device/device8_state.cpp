@@ -312,7 +312,7 @@ void Device8::release_draw_state()
     set_stream0(nullptr, 0);
     set_indices(nullptr, 0);
     draw_gl_.programs.clear(*backend_);
-    for (auto &v : draw_gl_.vaos) backend_->delete_object(GlObjectKind::vertex_array, v.second);
+    for (auto &v : draw_gl_.vaos) backend_->delete_object(GlObjectKind::vertex_array, v.second.name);
     draw_gl_.vaos.clear();
     backend_->delete_object(GlObjectKind::buffer, draw_gl_.ubo);
     backend_->delete_object(GlObjectKind::buffer, draw_gl_.up_vbo);
