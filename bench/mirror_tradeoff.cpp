@@ -807,9 +807,9 @@ bool plot(const std::vector<PathData> &paths, const std::string &png_path)
             for (const Result *r : front) g << fmt(r->frame_ms, 3) << ' ' << fmt(r->mae, 3) << '\n';
             g << "EOD\n";
             plots[pi].push_back(name + (family ? " with linespoints lw 2 dt 2 pt 7 ps 0.6 lc rgb '#2ca02c' title "
-                                                 "'Pareto front, LINEAR scene textures (trilinear rows; ref. MAE 0)'"
+                                                 "'Pareto, LINEAR scene'"
                                                : " with linespoints lw 2 pt 7 ps 0.6 lc rgb '#000000' title "
-                                                 "'Pareto front, default scene (reference = MAE 0)'"));
+                                                 "'Pareto, default scene'"));
         }
         for (const Series &se : series) {
             std::ostringstream d;
@@ -837,12 +837,12 @@ bool plot(const std::vector<PathData> &paths, const std::string &png_path)
         if (n) {
             g << base << "_other << EOD\n" << d.str() << "EOD\n";
             plots[pi].push_back(base + "_other using 1:2 with points pt 2 ps 1.5 lc rgb '#d62728' title "
-                                       "'float / double / article rotation (auto, bilinear)'");
+                                       "'float/double/article (auto)'");
         }
     }
     const std::string tmp = png_path + ".tmp.png";
     g << "set terminal pngcairo size 1400,720 font 'sans,10' noenhanced\nset output '" << tmp << "'\n"
-      << "set multiplot layout 1," << paths.size() << "\nset grid\nset key below vertical maxrows 4\n"
+      << "set multiplot layout 1," << paths.size() << "\nset grid\nset key below horizontal maxcols 3 width -2\n"
       << "set xlabel 'median frame time (ms, log scale)'\nset ylabel 'mirror pixels MAE vs reference (1/255)'\n"
       << "set logscale x\nset xtics add (2, 3, 5, 20, 30, 50, 200, 300, 500)\nset yrange [0:*]\n";
     for (size_t pi = 0; pi < paths.size(); ++pi) {
