@@ -298,3 +298,31 @@ TEST_F(LightingTest, LightingOffPassesVertexColour)
     draw_with_diffuse(rgb(0x20, 0x40, 0x60));
     EXPECT_PIXEL(32, 32, rgb(0x20, 0x40, 0x60), 0);
 }
+
+// Catches: SPECULARMATERIALSOURCE's default (COLOR2: the vertex specular when the
+// FVF has one) ignored. LOCALVIEWER FALSE, head-on light: N.H = 1, so the
+// specular is exactly the reflectance: the vertex's blue, not the material's red.
+TEST_F(LightingTest, SpecularFromVertexColor2)
+{
+    material_.Diffuse = cv(0, 0, 0);
+    material_.Specular = cv(1, 0, 0);
+    material_.Power = 4;
+    D3DLIGHT8 l = directional(0, 0, 1, cv(0, 0, 0));
+    l.Specular = cv(1, 1, 1);
+    light(0, l);
+    rs(D3DRS_SPECULARENABLE, TRUE);
+    rs(D3DRS_LOCALVIEWER, FALSE);
+    set_material();
+    struct V {
+        float x, y, z, nx, ny, nz;
+        DWORD diffuse, specular;
+    } v[4] = {{-1, 1, 0.5f, 0, 0, -1, kBlack, kBlue}, {1, 1, 0.5f, 0, 0, -1, kBlack, kBlue},
+              {-1, -1, 0.5f, 0, 0, -1, kBlack, kBlue}, {1, -1, 0.5f, 0, 0, -1, kBlack, kBlue}};
+    ASSERT_EQ(device_->SetVertexShader(D3DFVF_XYZ | D3DFVF_NORMAL | D3DFVF_DIFFUSE | D3DFVF_SPECULAR), D3D_OK);
+    ASSERT_EQ(device_->DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 2, v, sizeof v[0]), D3D_OK);
+    EXPECT_PIXEL(32, 32, kBlue, 1);
+    clear(kBlack);
+    rs(D3DRS_SPECULARMATERIALSOURCE, D3DMCS_MATERIAL);
+    ASSERT_EQ(device_->DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 2, v, sizeof v[0]), D3D_OK);
+    EXPECT_PIXEL(32, 32, kRed, 1) << " (SPECULARMATERIALSOURCE MATERIAL)";
+}

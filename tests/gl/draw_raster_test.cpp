@@ -466,3 +466,89 @@ TEST_F(RasterTest, LinearVertexFog)
     clip_quad(-1, 1, 0.5f, kGreen);
     EXPECT_PIXEL(32, 32, kGreen, 0);
 }
+
+// Catches: render-state and texture-stage defaults that differ from D3D8's (a
+// DX8 program relies on them without setting them). LIGHTING is left out: the
+// fixture sets it FALSE (D3D8's default TRUE is pinned by the lighting tests).
+TEST_F(RasterTest, DefaultStatesAreD3D8s)
+{
+    const struct {
+        D3DRENDERSTATETYPE state;
+        DWORD value;
+    } rs_defaults[] = {
+        {D3DRS_ZENABLE, D3DZB_TRUE},  // with an auto depth-stencil surface
+        {D3DRS_ZWRITEENABLE, TRUE},
+        {D3DRS_ZFUNC, D3DCMP_LESSEQUAL},
+        {D3DRS_CULLMODE, D3DCULL_CCW},
+        {D3DRS_FILLMODE, D3DFILL_SOLID},
+        {D3DRS_SHADEMODE, D3DSHADE_GOURAUD},
+        {D3DRS_ALPHABLENDENABLE, FALSE},
+        {D3DRS_SRCBLEND, D3DBLEND_ONE},
+        {D3DRS_DESTBLEND, D3DBLEND_ZERO},
+        {D3DRS_ALPHATESTENABLE, FALSE},
+        {D3DRS_ALPHAFUNC, D3DCMP_ALWAYS},
+        {D3DRS_ALPHAREF, 0},
+        {D3DRS_STENCILENABLE, FALSE},
+        {D3DRS_STENCILFUNC, D3DCMP_ALWAYS},
+        {D3DRS_STENCILPASS, D3DSTENCILOP_KEEP},
+        {D3DRS_STENCILMASK, 0xffffffff},
+        {D3DRS_STENCILWRITEMASK, 0xffffffff},
+        {D3DRS_COLORWRITEENABLE, 0xf},
+        {D3DRS_CLIPPLANEENABLE, 0},
+        {D3DRS_SPECULARENABLE, FALSE},
+        {D3DRS_LOCALVIEWER, TRUE},
+        {D3DRS_NORMALIZENORMALS, FALSE},
+        {D3DRS_COLORVERTEX, TRUE},
+        {D3DRS_DIFFUSEMATERIALSOURCE, D3DMCS_COLOR1},
+        {D3DRS_SPECULARMATERIALSOURCE, D3DMCS_COLOR2},
+        {D3DRS_AMBIENTMATERIALSOURCE, D3DMCS_MATERIAL},
+        {D3DRS_EMISSIVEMATERIALSOURCE, D3DMCS_MATERIAL},
+        {D3DRS_AMBIENT, 0},
+        {D3DRS_FOGENABLE, FALSE},
+        {D3DRS_TEXTUREFACTOR, 0xffffffff},
+    };
+    for (const auto &d : rs_defaults) {
+        DWORD v = 0xdeadbeef;
+        EXPECT_EQ(device_->GetRenderState(d.state, &v), D3D_OK) << "render state " << int(d.state);
+        EXPECT_EQ(v, d.value) << "render state " << int(d.state);
+    }
+    const struct {
+        DWORD stage;
+        D3DTEXTURESTAGESTATETYPE state;
+        DWORD value;
+    } tss_defaults[] = {
+        {0, D3DTSS_COLOROP, D3DTOP_MODULATE},     {1, D3DTSS_COLOROP, D3DTOP_DISABLE},
+        {0, D3DTSS_ALPHAOP, D3DTOP_SELECTARG1},   {1, D3DTSS_ALPHAOP, D3DTOP_DISABLE},
+        {0, D3DTSS_COLORARG1, D3DTA_TEXTURE},     {0, D3DTSS_COLORARG2, D3DTA_CURRENT},
+        {0, D3DTSS_ALPHAARG1, D3DTA_TEXTURE},     {0, D3DTSS_ALPHAARG2, D3DTA_CURRENT},
+        {0, D3DTSS_TEXCOORDINDEX, 0},             {1, D3DTSS_TEXCOORDINDEX, 1},
+        {0, D3DTSS_ADDRESSU, D3DTADDRESS_WRAP},   {0, D3DTSS_ADDRESSV, D3DTADDRESS_WRAP},
+        {0, D3DTSS_MAGFILTER, D3DTEXF_POINT},     {0, D3DTSS_MINFILTER, D3DTEXF_POINT},
+        {0, D3DTSS_MIPFILTER, D3DTEXF_NONE},      {0, D3DTSS_MAXANISOTROPY, 1},
+        {0, D3DTSS_TEXTURETRANSFORMFLAGS, D3DTTFF_DISABLE},
+    };
+    for (const auto &d : tss_defaults) {
+        DWORD v = 0xdeadbeef;
+        EXPECT_EQ(device_->GetTextureStageState(d.stage, d.state, &v), D3D_OK) << "stage " << d.stage << " state " << int(d.state);
+        EXPECT_EQ(v, d.value) << "stage " << d.stage << " state " << int(d.state);
+    }
+}
+
+// Catches: the FVF's size used as the vertex stride instead of the stride the
+// application passes (padding after each vertex).
+TEST_F(RasterTest, StreamStrideLargerThanTheFvf)
+{
+    struct Padded {
+        float x, y, z, rhw;
+        DWORD c;
+        DWORD pad[3];
+    };
+    const Padded v[4] = {{0, 0, 0.5f, 1, kGreen, {kRed, kRed, kRed}},
+                         {64, 0, 0.5f, 1, kGreen, {kRed, kRed, kRed}},
+                         {0, 64, 0.5f, 1, kGreen, {kRed, kRed, kRed}},
+                         {64, 64, 0.5f, 1, kGreen, {kRed, kRed, kRed}}};
+    ASSERT_EQ(device_->SetVertexShader(kFvfRhwColor), D3D_OK);
+    ASSERT_EQ(device_->DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 2, v, sizeof v[0]), D3D_OK);
+    EXPECT_PIXEL(32, 32, kGreen, 0);
+    EXPECT_PIXEL(63, 63, kGreen, 0);
+}

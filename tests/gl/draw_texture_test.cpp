@@ -466,3 +466,23 @@ TEST_F(TextureTest, TextureTransformCount3Projected)
     EXPECT_PIXEL(32, 32, kWhite, 0) << " (not projected)";
     release(t);
 }
+
+// Catches: a stage whose op reads TEXTURE with no texture bound producing black
+// (or sampling another unit). docs/fixed-function.md's decision (Wine's
+// is_invalid_op, what drivers show): such a stage passes CURRENT through.
+TEST_F(TextureTest, StageReadingAnUnboundTexturePassesCurrent)
+{
+    IDirect3DTexture8 *t = make_texture(2, 2, {kT, kT, kT, kT});
+    ASSERT_NE(t, nullptr);
+    EXPECT_EQ(device_->SetTexture(0, t), D3D_OK);
+    tss(0, D3DTSS_COLOROP, D3DTOP_SELECTARG1);
+    tss(0, D3DTSS_COLORARG1, D3DTA_TEXTURE);
+    tss(1, D3DTSS_COLOROP, D3DTOP_MODULATE);  // stage 1: no texture
+    tss(1, D3DTSS_COLORARG1, D3DTA_TEXTURE);
+    tss(1, D3DTSS_COLORARG2, D3DTA_CURRENT);
+    tss(1, D3DTSS_ALPHAOP, D3DTOP_SELECTARG1);
+    tss(1, D3DTSS_ALPHAARG1, D3DTA_CURRENT);
+    fullscreen(0, 0, 1, 1, kD);
+    EXPECT_PIXEL(32, 32, kT, 2);
+    release(t);
+}
