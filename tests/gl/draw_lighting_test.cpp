@@ -326,3 +326,39 @@ TEST_F(LightingTest, SpecularFromVertexColor2)
     ASSERT_EQ(device_->DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 2, v, sizeof v[0]), D3D_OK);
     EXPECT_PIXEL(32, 32, kRed, 1) << " (SPECULARMATERIALSOURCE MATERIAL)";
 }
+
+// Catches: normals transformed by the world matrix itself instead of its inverse
+// transpose. World = scale(2, 1, 1); object normal (0.6, 0, -0.8) becomes
+// (0.3, 0, -0.8) / |..| = (0.351, 0, -0.936) with NORMALIZENORMALS; light L = (0, 0, -1):
+// N.L = 0.936 (the world matrix itself would give 0.555).
+TEST_F(LightingTest, NormalMatrixIsTheInverseTranspose)
+{
+    D3DXMATRIX world;
+    D3DXMatrixScaling(&world, 2, 1, 1);
+    transform(D3DTS_WORLD, world);
+    rs(D3DRS_NORMALIZENORMALS, TRUE);
+    material_.Diffuse = cv(1, 1, 1);
+    light(0, directional(0, 0, 1));
+    draw(0.6f, 0, -0.8f);
+    const double nl = 0.8 / std::sqrt(0.3 * 0.3 + 0.8 * 0.8);
+    EXPECT_PIXEL(32, 32, rgb(unorm8(nl), unorm8(nl), unorm8(nl)), 2);
+}
+
+// Catches: a point light's Position not taken through the view matrix. View =
+// translation z + 1, quad at world z -0.5 (camera 0.5), light at world z -2.5
+// (camera -1.5): the same geometry as PointLightRange's lit case.
+TEST_F(LightingTest, PointLightPositionGoesThroughTheView)
+{
+    D3DXMATRIX view;
+    D3DXMatrixTranslation(&view, 0, 0, 1);
+    transform(D3DTS_VIEW, view);
+    D3DLIGHT8 l = point_at_minus_1_5(1, 0, 0, 10);
+    l.Position = {0, 0, -2.5f};
+    light(0, l);
+    set_material();
+    const NormalVertex v[4] = {{-1, 1, -0.5f, 0, 0, -1}, {1, 1, -0.5f, 0, 0, -1}, {-1, -1, -0.5f, 0, 0, -1},
+                               {1, -1, -0.5f, 0, 0, -1}};
+    ASSERT_EQ(device_->SetVertexShader(kFvfNormal), D3D_OK);
+    ASSERT_EQ(device_->DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 2, v, sizeof v[0]), D3D_OK);
+    EXPECT_PIXEL(32, 32, rgb(unorm8(kCornerNdotL), 0, 0), 2);
+}
