@@ -4,32 +4,36 @@
 # then runs each executable under memcheck with --error-exitcode=1, full leak
 # checking (definite leaks are errors) and scripts/valgrind.supp (Mesa's own
 # allocations only). Exits non-zero on any memcheck error or test failure.
-# Usage: scripts/valgrind.sh [--no-build] [--all]
+# Usage: scripts/valgrind.sh [--no-build] [--build-dir DIR] [--all]
+#   --build-dir build/test --no-build reuses scripts/test.sh's plain pass
+#   (same RelWithDebInfo flags) instead of building build/valgrind.
 #   The subset (measured, see docs/reliability.md): math_tests entirely;
-#   d3dx_compat_device_tests on OSMesa without DeviceLifetime.* (10,000-object
-#   loops, covered by the ASan pass); d3dx_image_test (the GL-free codec).
-#   --all also runs DeviceLifetime.* (slow under valgrind).
+#   d3dx_compat_device_tests on OSMesa without the 10,000-object loops
+#   (DeviceTest.TenThousand*) and DeviceLifetime.* (device create/destroy and
+#   OSMesa/EGL interleaving: minutes under valgrind; both run in the ASan pass);
+#   d3dx_image_test (the GL-free codec). --all runs those too.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
 build=1
 all=0
-for a in "$@"; do
-  case "$a" in
-    --no-build) build=0 ;;
-    --all) all=1 ;;
-    -h|--help) sed -n 2,13p "$0"; exit 0 ;;
-    *) echo "valgrind.sh: unknown argument '$a' (usage: scripts/valgrind.sh [--no-build] [--all])" >&2; exit 2 ;;
+dir=build/valgrind
+while (($#)); do
+  case "$1" in
+    --no-build) build=0; shift ;;
+    --build-dir) dir=${2:?--build-dir needs a directory}; shift 2 ;;
+    --all) all=1; shift ;;
+    -h|--help) sed -n 2,14p "$0"; exit 0 ;;
+    *) echo "valgrind.sh: unknown argument '$1' (usage: scripts/valgrind.sh [--no-build] [--build-dir DIR] [--all])" >&2; exit 2 ;;
   esac
 done
 command -v valgrind >/dev/null || { echo "valgrind.sh: valgrind not found (apt-get install valgrind)" >&2; exit 2; }
-dir=build/valgrind
 if ((build)); then
   cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DD3DX_COMPAT_BUILD_BENCH=OFF >/dev/null
   cmake --build "$dir" -j "$(nproc)" --target math_tests d3dx_compat_device_tests d3dx_image_test
 fi
 
-device_filter='-DeviceLifetime.*'
+device_filter='-DeviceLifetime.*:DeviceTest.TenThousand*'
 ((all)) && device_filter='*'
 runs=(
   "math_tests|$dir/tests/math/math_tests|*"
