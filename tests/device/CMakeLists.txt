@@ -20,3 +20,12 @@ set_target_properties(d3dx_compat_public_headers_cxx11 PROPERTIES CXX_STANDARD 1
 target_compile_options(d3dx_compat_public_headers_cxx11 PRIVATE -Wall -Wextra -Wshadow -Werror)
 add_test(NAME device.public_headers_cxx11 COMMAND d3dx_compat_public_headers_cxx11)
 set_tests_properties(device.public_headers_cxx11 PROPERTIES LABELS device)
+
+# A device released from a static destructor at exit (OSMesa and EGL).
+add_executable(d3dx_compat_static_device_release static_device_release.cpp)
+target_link_libraries(d3dx_compat_static_device_release PRIVATE d3dx_compat::d3dx_compat)
+d3dx_compat_project_options(d3dx_compat_static_device_release)
+add_test(NAME device.static_device_release_osmesa COMMAND d3dx_compat_static_device_release)
+add_test(NAME device.static_device_release_egl COMMAND d3dx_compat_static_device_release)
+set_tests_properties(device.static_device_release_osmesa PROPERTIES LABELS device ENVIRONMENT D3DX_COMPAT_BACKEND=osmesa)
+set_tests_properties(device.static_device_release_egl PROPERTIES LABELS device ENVIRONMENT D3DX_COMPAT_BACKEND=egl)

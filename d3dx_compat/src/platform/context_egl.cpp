@@ -17,6 +17,7 @@ public:
     ~EglContext() override
     {
         forget_current();
+        if (process_exiting()) return; // see GlContext::process_exiting
         if (eglGetCurrentContext() == ctx_) eglMakeCurrent(dpy_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
         eglDestroyContext(dpy_, ctx_);
         // The display is shared by every context of the process (eglInitialize is

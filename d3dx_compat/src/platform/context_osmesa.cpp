@@ -14,6 +14,7 @@ public:
     ~OsmesaContext() override
     {
         forget_current();
+        if (process_exiting()) return; // see GlContext::process_exiting
         if (OSMesaGetCurrentContext() == ctx_) OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
         OSMesaDestroyContext(ctx_);
     }

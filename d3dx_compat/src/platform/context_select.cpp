@@ -3,6 +3,7 @@
 
 #include "headless.h"
 
+#include <atomic>
 #include <cstdlib>
 #include <cstring>
 
@@ -13,7 +14,11 @@ D3DX_COMPAT_BACKEND g_requested = D3DX_COMPAT_BACKEND_DEFAULT;
 
 namespace {
 thread_local GlContext *t_current = nullptr;
+std::atomic<bool> g_process_exiting{false};
+void mark_process_exiting() { g_process_exiting.store(true); }
 }
+
+bool GlContext::process_exiting() { return g_process_exiting.load(); }
 
 GlContext::~GlContext() = default;
 
@@ -24,6 +29,9 @@ bool GlContext::make_current()
     t_current = nullptr;
     if (!do_make_current()) return false;
     t_current = this;
+    // After the first successful MakeCurrent, so that it runs before Mesa's handlers.
+    static const bool exit_hook = (std::atexit(mark_process_exiting), true);
+    (void)exit_hook;
     return true;
 }
 

@@ -36,6 +36,13 @@ protected:
     virtual void do_release_current() = 0;
     // Called by derived destructors before they destroy the native context.
     void forget_current();
+    // True once exit() has begun running atexit handlers. Mesa registers its
+    // own (llvmpipe's thread queues, screens) when a context is first made
+    // current; a context destroyed after they ran - a device held in a static
+    // and released by its destructor - crashes inside OSMesaMakeCurrent. So a
+    // handler registered after Mesa's (it runs first) sets this flag, and the
+    // derived destructors then leave the native context to the OS.
+    static bool process_exiting();
 };
 
 // Each returns nullptr and sets *error (one line naming the cause) on failure.
