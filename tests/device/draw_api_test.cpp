@@ -493,3 +493,111 @@ TEST_F(DeviceTest, UpDrawsLeaveStreamZeroAndIndicesUnset)
     vb->Release();
     ib->Release();
 }
+
+TEST_F(DeviceTest, DrawCallCountCountsEachDrawKindThatDrewAndNothingElse)
+{
+    // Mutations caught: a Draw* kind that does not count (its step is 0), one
+    // counted twice (2), a refused or zero-primitive call counted, a counter
+    // that is process-wide rather than per device (a fresh device starts at 0).
+    EXPECT_EQ(D3DXCompatGetDrawCallCount(nullptr), 0u);
+    EXPECT_EQ(D3DXCompatGetDrawCallCount(device_), 0u) << "a new device has drawn nothing";
+    IDirect3DVertexBuffer8 *vb = nullptr;
+    IDirect3DIndexBuffer8 *ib = nullptr;
+    ASSERT_EQ(device_->CreateVertexBuffer(3 * sizeof(RhwVertex), 0, kFvfRhw, D3DPOOL_MANAGED, &vb), D3D_OK);
+    ASSERT_EQ(device_->CreateIndexBuffer(3 * sizeof(WORD), 0, D3DFMT_INDEX16, D3DPOOL_MANAGED, &ib), D3D_OK);
+    const RhwVertex v[3] = {{0, 0, 0.5f, 1, 0xffffffff}, {10, 0, 0.5f, 1, 0xffffffff}, {0, 10, 0.5f, 1, 0xffffffff}};
+    const WORD idx[3] = {0, 1, 2};
+    BYTE *p = nullptr;
+    ASSERT_EQ(vb->Lock(0, 0, &p, 0), D3D_OK);
+    std::memcpy(p, v, sizeof v);
+    vb->Unlock();
+    ASSERT_EQ(ib->Lock(0, 0, &p, 0), D3D_OK);
+    std::memcpy(p, idx, sizeof idx);
+    ib->Unlock();
+    EXPECT_EQ(device_->SetVertexShader(kFvfRhw), D3D_OK);
+
+    // Refused before any scene: outside BeginScene/EndScene.
+    EXPECT_EQ(device_->DrawPrimitiveUP(D3DPT_TRIANGLELIST, 1, v, sizeof v[0]), D3DERR_INVALIDCALL);
+    EXPECT_EQ(D3DXCompatGetDrawCallCount(device_), 0u);
+    ASSERT_EQ(device_->BeginScene(), D3D_OK);
+    UINT expected = 0;
+    auto count = [&] { return D3DXCompatGetDrawCallCount(device_); };
+
+    // Each kind once, checked after each call.
+    EXPECT_EQ(device_->DrawPrimitiveUP(D3DPT_TRIANGLELIST, 1, v, sizeof v[0]), D3D_OK);
+    EXPECT_EQ(count(), ++expected) << "DrawPrimitiveUP";
+    EXPECT_EQ(device_->DrawIndexedPrimitiveUP(D3DPT_TRIANGLELIST, 0, 3, 1, idx, D3DFMT_INDEX16, v, sizeof v[0]),
+              D3D_OK);
+    EXPECT_EQ(count(), ++expected) << "DrawIndexedPrimitiveUP";
+    // Refused: no stream source (the UP draws unset stream 0), no indices.
+    EXPECT_EQ(device_->DrawPrimitive(D3DPT_TRIANGLELIST, 0, 1), D3DERR_INVALIDCALL);
+    EXPECT_EQ(device_->DrawIndexedPrimitive(D3DPT_TRIANGLELIST, 0, 3, 0, 1), D3DERR_INVALIDCALL);
+    EXPECT_EQ(count(), expected) << "draws refused for a missing stream source / index buffer";
+    EXPECT_EQ(device_->SetStreamSource(0, vb, sizeof(RhwVertex)), D3D_OK);
+    EXPECT_EQ(device_->DrawPrimitive(D3DPT_TRIANGLELIST, 0, 1), D3D_OK);
+    EXPECT_EQ(count(), ++expected) << "DrawPrimitive";
+    EXPECT_EQ(device_->DrawIndexedPrimitive(D3DPT_TRIANGLELIST, 0, 3, 0, 1), D3DERR_INVALIDCALL) << "no indices";
+    EXPECT_EQ(device_->SetIndices(ib, 0), D3D_OK);
+    EXPECT_EQ(device_->DrawIndexedPrimitive(D3DPT_TRIANGLELIST, 0, 3, 0, 1), D3D_OK);
+    EXPECT_EQ(count(), ++expected) << "DrawIndexedPrimitive";
+
+    // Refused: primitive type that is not a D3DPRIMITIVETYPE, reads beyond the
+    // buffers, NULL data, a bad index format.
+    const D3DPRIMITIVETYPE bad = static_cast<D3DPRIMITIVETYPE>(9);
+    EXPECT_EQ(device_->DrawPrimitive(bad, 0, 1), D3DERR_INVALIDCALL);
+    EXPECT_EQ(device_->DrawIndexedPrimitive(bad, 0, 3, 0, 1), D3DERR_INVALIDCALL);
+    EXPECT_EQ(device_->DrawPrimitive(D3DPT_TRIANGLELIST, 1, 1), D3DERR_INVALIDCALL) << "beyond the vertex buffer";
+    EXPECT_EQ(device_->DrawIndexedPrimitive(D3DPT_TRIANGLELIST, 0, 3, 1, 1), D3DERR_INVALIDCALL);
+    EXPECT_EQ(device_->DrawPrimitiveUP(bad, 1, v, sizeof v[0]), D3DERR_INVALIDCALL);
+    EXPECT_EQ(device_->DrawPrimitiveUP(D3DPT_TRIANGLELIST, 1, nullptr, sizeof v[0]), D3DERR_INVALIDCALL);
+    EXPECT_EQ(device_->DrawIndexedPrimitiveUP(D3DPT_TRIANGLELIST, 0, 3, 1, idx, D3DFMT_D16, v, sizeof v[0]),
+              D3DERR_INVALIDCALL);
+    EXPECT_EQ(device_->DrawIndexedPrimitiveUP(bad, 0, 3, 1, idx, D3DFMT_INDEX16, v, sizeof v[0]),
+              D3DERR_INVALIDCALL);
+    float segs[4] = {1, 1, 1, 1};
+    EXPECT_NE(device_->DrawRectPatch(1, segs, nullptr), D3D_OK);
+    EXPECT_NE(device_->DrawTriPatch(1, segs, nullptr), D3D_OK);
+    EXPECT_EQ(count(), expected) << "refused draws are not counted";
+    // Zero primitives: D3D_OK, but nothing reached GL.
+    EXPECT_EQ(device_->SetStreamSource(0, vb, sizeof(RhwVertex)), D3D_OK);
+    EXPECT_EQ(device_->SetIndices(ib, 0), D3D_OK);
+    EXPECT_EQ(device_->DrawPrimitive(D3DPT_TRIANGLELIST, 0, 0), D3D_OK);
+    EXPECT_EQ(device_->DrawIndexedPrimitive(D3DPT_TRIANGLELIST, 0, 3, 0, 0), D3D_OK);
+    EXPECT_EQ(device_->DrawPrimitiveUP(D3DPT_TRIANGLELIST, 0, v, sizeof v[0]), D3D_OK);
+    EXPECT_EQ(device_->DrawIndexedPrimitiveUP(D3DPT_TRIANGLELIST, 0, 3, 0, idx, D3DFMT_INDEX16, v, sizeof v[0]),
+              D3D_OK);
+    EXPECT_EQ(count(), expected) << "zero-primitive draws are not counted";
+
+    // Exact over many calls of mixed kinds (not just "increases").
+    EXPECT_EQ(device_->SetStreamSource(0, vb, sizeof(RhwVertex)), D3D_OK);
+    EXPECT_EQ(device_->SetIndices(ib, 0), D3D_OK);
+    for (int i = 0; i < 25; ++i) {
+        EXPECT_EQ(device_->DrawPrimitive(D3DPT_TRIANGLELIST, 0, 1), D3D_OK);
+        EXPECT_EQ(device_->DrawIndexedPrimitive(D3DPT_TRIANGLELIST, 0, 3, 0, 1), D3D_OK);
+    }
+    expected += 50;
+    EXPECT_EQ(count(), expected);
+    EXPECT_EQ(device_->EndScene(), D3D_OK);
+    // Scenes and Present do not reset it.
+    EXPECT_EQ(device_->Present(nullptr, nullptr, nullptr, nullptr), D3D_OK);
+    EXPECT_EQ(count(), expected);
+
+    // Per device: a second device starts at 0 and does not move the first.
+    IDirect3DDevice8 *other = nullptr;
+    D3DPRESENT_PARAMETERS pp = d3dx_compat_test::default_present_parameters();
+    ASSERT_EQ(d3d_->CreateDevice(D3DADAPTER_DEFAULT, D3DDEVTYPE_HAL, nullptr, D3DCREATE_SOFTWARE_VERTEXPROCESSING, &pp,
+                                 &other),
+              D3D_OK);
+    EXPECT_EQ(D3DXCompatGetDrawCallCount(other), 0u);
+    EXPECT_EQ(other->SetVertexShader(kFvfRhw), D3D_OK);
+    ASSERT_EQ(other->BeginScene(), D3D_OK);
+    EXPECT_EQ(other->DrawPrimitiveUP(D3DPT_TRIANGLELIST, 1, v, sizeof v[0]), D3D_OK);
+    EXPECT_EQ(other->EndScene(), D3D_OK);
+    EXPECT_EQ(D3DXCompatGetDrawCallCount(other), 1u);
+    EXPECT_EQ(count(), expected);
+    EXPECT_EQ(other->Release(), 0u);
+    EXPECT_EQ(device_->SetStreamSource(0, nullptr, 0), D3D_OK);
+    EXPECT_EQ(device_->SetIndices(nullptr, 0), D3D_OK);
+    vb->Release();
+    ib->Release();
+}

@@ -49,6 +49,25 @@ UINT WINAPI D3DXCompatGetPresentCount(IDirect3DDevice8 *device);
  * D3DX8 itself leaves the lower levels stale, which is the default. */
 HRESULT WINAPI D3DXCompatRenderToSurfaceAutoGenMips(ID3DXRenderToSurface *rts, BOOL enable);
 
+/* Opt-in multisampling of an ID3DXRenderToSurface (D3D8 cannot resolve a
+ * multisampled render target into a texture; this is the only multisampled
+ * path, the swap chain and CreateRenderTarget refuse MSAA). While type is
+ * D3DMULTISAMPLE_2_SAMPLES..16_SAMPLES, BeginScene renders into multisampled
+ * colour and depth(-stencil) renderbuffers of the description's formats and
+ * EndScene resolves the colour into the destination surface (then regenerates
+ * mips if AutoGenMips is on); depth/stencil is not resolved.
+ * D3DMULTISAMPLE_NONE turns it off (the default). D3DERR_INVALIDCALL for NULL,
+ * a value that is not a D3DMULTISAMPLE_TYPE, or a call while a scene is open;
+ * D3DERR_NOTAVAILABLE when GL cannot multisample the formats at that count
+ * (checked here, against GL_MAX_SAMPLES and the formats' sample counts). */
+HRESULT WINAPI D3DXCompatRenderToSurfaceMultiSample(ID3DXRenderToSurface *rts, D3DMULTISAMPLE_TYPE type);
+
+/* Number of Draw* calls (DrawPrimitive, DrawIndexedPrimitive, DrawPrimitiveUP,
+ * DrawIndexedPrimitiveUP) that drew, since the device was created: refused
+ * calls (an error code) and calls of zero primitives (D3D_OK, nothing drawn)
+ * are not counted. 0 for a NULL device. */
+UINT WINAPI D3DXCompatGetDrawCallCount(IDirect3DDevice8 *device);
+
 } /* extern "C" */
 
 #endif /* D3DX_COMPAT_HEADLESS_H */

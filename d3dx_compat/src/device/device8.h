@@ -208,6 +208,7 @@ public:
     const D3DVIEWPORT8 &viewport() const { return state_.viewport; }
     bool in_scene() const { return in_scene_; }
     UINT present_count() const { return present_count_; }
+    UINT draw_calls = 0; // Draw* calls that reached GL (device8_draw.cpp; D3DXCompatGetDrawCallCount)
 
     // ID3DXRenderToSurface renders through its own FBO: it selects it here and
     // puts the previous one back at EndScene (attachments follow the D3D state).

@@ -14,6 +14,7 @@
 #include "device/surface8.h"
 #include "device/texture8.h"
 #include "device/vertex_buffer8.h"
+#include "headless.h"
 
 namespace d3dx_compat {
 
@@ -337,6 +338,7 @@ HRESULT STDMETHODCALLTYPE Device8::DrawPrimitive(D3DPRIMITIVETYPE PrimitiveType,
     const GlFunctions &g = gl();
     bind_vertex_input(draw_.fvf, vb->gl_name(), vb->serial(), static_cast<GLsizei>(stride), 0, 0);
     g.DrawArrays(mode, static_cast<GLint>(StartVertex), static_cast<GLsizei>(count));
+    ++draw_calls;
     return D3D_OK;
 }
 
@@ -372,6 +374,7 @@ HRESULT STDMETHODCALLTYPE Device8::DrawIndexedPrimitive(D3DPRIMITIVETYPE Primiti
     g.DrawElementsBaseVertex(mode, static_cast<GLsizei>(count), type,
                              reinterpret_cast<const void *>(static_cast<uintptr_t>(startIndex) * isize),
                              static_cast<GLint>(draw_.base_vertex_index));
+    ++draw_calls;
     return D3D_OK;
 }
 
@@ -399,6 +402,7 @@ HRESULT STDMETHODCALLTYPE Device8::DrawPrimitiveUP(D3DPRIMITIVETYPE PrimitiveTyp
     g.NamedBufferData(draw_gl_.up_vbo, static_cast<GLsizeiptr>(bytes), pVertexStreamZeroData, GL_STREAM_DRAW);
     bind_vertex_input(draw_.fvf, draw_gl_.up_vbo, kUpVertexSerial, static_cast<GLsizei>(VertexStreamZeroStride), 0, 0);
     g.DrawArrays(mode, 0, static_cast<GLsizei>(count));
+    ++draw_calls;
     return D3D_OK;
 }
 
@@ -442,7 +446,15 @@ HRESULT STDMETHODCALLTYPE Device8::DrawIndexedPrimitiveUP(D3DPRIMITIVETYPE Primi
     bind_vertex_input(draw_.fvf, draw_gl_.up_vbo, kUpVertexSerial, static_cast<GLsizei>(VertexStreamZeroStride),
                       draw_gl_.up_ibo, kUpIndexSerial);
     g.DrawElementsBaseVertex(mode, static_cast<GLsizei>(count), type, nullptr, -static_cast<GLint>(MinVertexIndex));
+    ++draw_calls;
     return D3D_OK;
 }
 
 } // namespace d3dx_compat
+
+// headless.h: the Draw* calls that drew. DrawRectPatch/DrawTriPatch are
+// refused (device8_unsupported.cpp) and so never count.
+extern "C" UINT WINAPI D3DXCompatGetDrawCallCount(IDirect3DDevice8 *device)
+{
+    return device ? static_cast<d3dx_compat::Device8 *>(device)->draw_calls : 0;
+}
