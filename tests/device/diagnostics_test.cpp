@@ -52,7 +52,6 @@ TEST_F(DeviceTest, EveryMethodOutsideTheSubsetFails)
     const HRESULT bad = D3DERR_INVALIDCALL;
     EXPECT_EQ(device_->CreateVolumeTexture(4, 4, 4, 1, 0, D3DFMT_A8R8G8B8, D3DPOOL_MANAGED, &vt), bad);
     EXPECT_EQ(device_->CreateAdditionalSwapChain(&pp, &sc), bad);
-    EXPECT_EQ(device_->Reset(&pp), bad);
     EXPECT_EQ(device_->BeginStateBlock(), bad);
     EXPECT_EQ(device_->CreateStateBlock(D3DSBT_ALL, &dw), bad);
     EXPECT_EQ(device_->CreatePixelShader(&dw, &dw), bad);

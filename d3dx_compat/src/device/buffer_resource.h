@@ -125,9 +125,14 @@ protected:
         gl_name_ = device_->backend().create_buffer();
         if (gl_name_)
             device_->gl().NamedBufferData(gl_name_, static_cast<GLsizeiptr>(size), shadow_.data(), gl_usage());
+        if (pool_ == D3DPOOL_DEFAULT)
+            device_->track_default_pool(this, "a vertex or index buffer", [](const void *b) {
+                return static_cast<const BufferResource *>(b)->public_refcount();
+            });
     }
     ~BufferResource() override
     {
+        if (pool_ == D3DPOOL_DEFAULT) device_->untrack_default_pool(this);
         if (gl_name_) {
             device_->make_current();
             device_->backend().delete_object(GlObjectKind::buffer, gl_name_);

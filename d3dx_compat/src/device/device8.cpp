@@ -4,6 +4,7 @@
 #include "device/device8.h"
 
 #include <algorithm>
+#include <string>
 #include <vector>
 
 #include "bridge/gl_bridge.h"
@@ -52,7 +53,33 @@ HRESULT Device8::create(Direct3D8 *d3d, UINT adapter, D3DDEVTYPE type, HWND focu
     if (vp != D3DCREATE_SOFTWARE_VERTEXPROCESSING && vp != D3DCREATE_HARDWARE_VERTEXPROCESSING &&
         vp != D3DCREATE_MIXED_VERTEXPROCESSING)
         return report_invalid_call(fn, "BehaviorFlags must hold exactly one *_VERTEXPROCESSING flag");
-    D3DPRESENT_PARAMETERS p = *pp;
+    D3DPRESENT_PARAMETERS p;
+    HRESULT hr = check_present_parameters(fn, *pp, 0, &p);
+    if (FAILED(hr)) return hr;
+    std::string error;
+    std::unique_ptr<GlBackend> backend = GlBackend::create(&error);
+    if (!backend) {
+        set_last_error("IDirect3D8::CreateDevice: " + error);
+        report_invalid_call(fn, error.c_str(), D3DERR_NOTAVAILABLE);
+        return D3DERR_NOTAVAILABLE;
+    }
+    hr = check_present_parameters(fn, *pp, static_cast<UINT>(backend->max_texture_size()), &p);
+    if (FAILED(hr)) return hr;
+    Device8 *device = new Device8();
+    hr = device->initialise(d3d, adapter, type, focus, flags, p, std::move(backend));
+    if (FAILED(hr)) {
+        device->Release();
+        return hr;
+    }
+    *pp = p; // D3D8 writes back the values it chose (count 1, format)
+    *out = device;
+    return D3D_OK;
+}
+
+HRESULT Device8::check_present_parameters(const char *fn, const D3DPRESENT_PARAMETERS &in, UINT max_texture_size,
+                                          D3DPRESENT_PARAMETERS *out)
+{
+    D3DPRESENT_PARAMETERS p = in;
     if (p.BackBufferWidth == 0 || p.BackBufferHeight == 0)
         return report_invalid_call(fn, "a zero back-buffer size needs a window, and this device has none");
     if (p.BackBufferFormat == D3DFMT_UNKNOWN) p.BackBufferFormat = D3DFMT_X8R8G8B8;
@@ -68,25 +95,9 @@ HRESULT Device8::create(Direct3D8 *d3d, UINT adapter, D3DDEVTYPE type, HWND focu
         return report_invalid_call(fn, "invalid SwapEffect");
     if (p.EnableAutoDepthStencil && !d3d_format_is_supported_depth_stencil(p.AutoDepthStencilFormat))
         return report_unsupported(fn, "this AutoDepthStencilFormat", D3DERR_INVALIDCALL);
-
-    std::string error;
-    std::unique_ptr<GlBackend> backend = GlBackend::create(&error);
-    if (!backend) {
-        set_last_error("IDirect3D8::CreateDevice: " + error);
-        report_invalid_call(fn, error.c_str(), D3DERR_NOTAVAILABLE);
-        return D3DERR_NOTAVAILABLE;
-    }
-    if (p.BackBufferWidth > static_cast<UINT>(backend->max_texture_size()) ||
-        p.BackBufferHeight > static_cast<UINT>(backend->max_texture_size()))
+    if (max_texture_size && (p.BackBufferWidth > max_texture_size || p.BackBufferHeight > max_texture_size))
         return report_invalid_call(fn, "back buffer larger than GL_MAX_TEXTURE_SIZE");
-    Device8 *device = new Device8();
-    const HRESULT hr = device->initialise(d3d, adapter, type, focus, flags, p, std::move(backend));
-    if (FAILED(hr)) {
-        device->Release();
-        return hr;
-    }
-    *pp = p; // D3D8 writes back the values it chose (count 1, format)
-    *out = device;
+    *out = p;
     return D3D_OK;
 }
 
@@ -103,22 +114,46 @@ HRESULT Device8::initialise(Direct3D8 *d3d, UINT adapter, D3DDEVTYPE type, HWND 
     g.ClipControl(gl_clip_origin_for_d3d(), gl_clip_depth_for_d3d());
     g.FrontFace(gl_front_face_from_d3d());
 
-    const bool lockable = (pp.Flags & D3DPRESENTFLAG_LOCKABLE_BACKBUFFER) != 0;
-    back_buffer_ = Surface8::create_implicit(
-        this, surface_desc(pp.BackBufferWidth, pp.BackBufferHeight, pp.BackBufferFormat, D3DUSAGE_RENDERTARGET,
-                           D3DPOOL_DEFAULT),
-        lockable);
-    if (pp.EnableAutoDepthStencil)
-        auto_depth_stencil_ = Surface8::create_implicit(
-            this, surface_desc(pp.BackBufferWidth, pp.BackBufferHeight, pp.AutoDepthStencilFormat,
-                               D3DUSAGE_DEPTHSTENCIL, D3DPOOL_DEFAULT),
-            false);
     default_fbo_ = backend_->create_framebuffer();
-    front_buffer_ = backend_->create_texture(GL_TEXTURE_2D);
-    if (!back_buffer_ || (pp.EnableAutoDepthStencil && !auto_depth_stencil_) || !default_fbo_ || !front_buffer_) {
+    if (!default_fbo_) {
         set_last_error("IDirect3D8::CreateDevice: GL objects for the back buffer could not be created");
         return D3DERR_OUTOFVIDEOMEMORY;
     }
+    current_fbo_ = default_fbo_;
+    return create_swap_chain("IDirect3D8::CreateDevice", pp);
+}
+
+HRESULT Device8::create_swap_chain(const char *fn, const D3DPRESENT_PARAMETERS &pp)
+{
+    const GlFunctions &g = gl();
+    const bool lockable = (pp.Flags & D3DPRESENTFLAG_LOCKABLE_BACKBUFFER) != 0;
+    Surface8 *back_buffer = Surface8::create_implicit(
+        this, surface_desc(pp.BackBufferWidth, pp.BackBufferHeight, pp.BackBufferFormat, D3DUSAGE_RENDERTARGET,
+                           D3DPOOL_DEFAULT),
+        lockable);
+    Surface8 *auto_depth_stencil = nullptr;
+    if (pp.EnableAutoDepthStencil)
+        auto_depth_stencil = Surface8::create_implicit(
+            this, surface_desc(pp.BackBufferWidth, pp.BackBufferHeight, pp.AutoDepthStencilFormat,
+                               D3DUSAGE_DEPTHSTENCIL, D3DPOOL_DEFAULT),
+            false);
+    const GLuint front_buffer = backend_->create_texture(GL_TEXTURE_2D);
+    if (!back_buffer || (pp.EnableAutoDepthStencil && !auto_depth_stencil) || !front_buffer) {
+        if (back_buffer) back_buffer->destroy_owned();
+        if (auto_depth_stencil) auto_depth_stencil->destroy_owned();
+        backend_->delete_object(GlObjectKind::texture, front_buffer);
+        set_last_error(std::string(fn) + ": GL objects for the back buffer could not be created");
+        return D3DERR_OUTOFVIDEOMEMORY;
+    }
+    // Unbind first: releasing the binding may destroy an orphaned app surface.
+    bind_surfaces(nullptr, nullptr);
+    if (back_buffer_) back_buffer_->destroy_owned();
+    if (auto_depth_stencil_) auto_depth_stencil_->destroy_owned();
+    backend_->delete_object(GlObjectKind::texture, front_buffer_);
+    back_buffer_ = back_buffer;
+    auto_depth_stencil_ = auto_depth_stencil;
+    front_buffer_ = front_buffer;
+
     GlPixelFormat f;
     gl_pixel_format_from_d3d(pp.BackBufferFormat, &f);
     g.TextureStorage2D(front_buffer_, 1, f.internal_format, static_cast<GLsizei>(pp.BackBufferWidth),
@@ -126,7 +161,6 @@ HRESULT Device8::initialise(Direct3D8 *d3d, UINT adapter, D3DDEVTYPE type, HWND 
     const unsigned char black[4] = {0, 0, 0, 0};
     g.ClearTexImage(front_buffer_, 0, GL_BGRA, GL_UNSIGNED_BYTE, black);
     g.ClearTexImage(back_buffer_->gl_name(), 0, GL_BGRA, GL_UNSIGNED_BYTE, black);
-    current_fbo_ = default_fbo_;
     bind_surfaces(back_buffer_, auto_depth_stencil_);
     full_viewport();
     // Deterministic start: depth 1.0, stencil 0.
@@ -235,6 +269,9 @@ void Device8::prepare_draw()
 
 // ---------------------------------------------------------------- simple queries
 
+// An offscreen device is never lost (no display, no focus window to lose):
+// always D3D_OK, never D3DERR_DEVICELOST / D3DERR_DEVICENOTRESET. Reset still
+// works as D3D8's (new back-buffer size, states back to the creation defaults).
 HRESULT STDMETHODCALLTYPE Device8::TestCooperativeLevel() { return D3D_OK; }
 
 UINT STDMETHODCALLTYPE Device8::GetAvailableTextureMem()
@@ -271,6 +308,56 @@ HRESULT STDMETHODCALLTYPE Device8::GetCreationParameters(D3DDEVICE_CREATION_PARA
 {
     if (!pParameters) return report_invalid_call("IDirect3DDevice8::GetCreationParameters", "NULL pParameters");
     *pParameters = creation_;
+    return D3D_OK;
+}
+
+// ---------------------------------------------------------------- Reset
+
+HRESULT STDMETHODCALLTYPE Device8::Reset(D3DPRESENT_PARAMETERS *pPresentationParameters)
+{
+    static const char *const fn = "IDirect3DDevice8::Reset";
+    if (!pPresentationParameters) return report_invalid_call(fn, "NULL pPresentationParameters");
+    // CreateDevice's checks and error codes; nothing changes when they fail.
+    D3DPRESENT_PARAMETERS p;
+    const HRESULT checked =
+        check_present_parameters(fn, *pPresentationParameters, static_cast<UINT>(backend_->max_texture_size()), &p);
+    if (FAILED(checked)) return checked;
+    // D3D8: every D3DPOOL_DEFAULT resource must be released first (bindings
+    // alone do not count: Reset drops them), and the implicit surfaces may
+    // hold no application reference.
+    size_t held = 0;
+    const char *kind = nullptr;
+    for (const auto &r : default_pool_)
+        if (r.second.public_refs(r.first) > 0) {
+            if (!held) kind = r.second.kind;
+            ++held;
+        }
+    if (held) {
+        const std::string why = std::to_string(held) + " D3DPOOL_DEFAULT resource(s) still alive (" + kind +
+                                (held > 1 ? ", ..." : "") + "); release them before Reset";
+        return report_invalid_call(fn, why.c_str());
+    }
+    if (back_buffer_->public_refcount() > 0)
+        return report_invalid_call(fn, "the application still holds the back buffer (GetBackBuffer/GetRenderTarget)");
+    if (auto_depth_stencil_ && auto_depth_stencil_->public_refcount() > 0)
+        return report_invalid_call(fn, "the application still holds the auto depth-stencil (GetDepthStencilSurface)");
+
+    make_current();
+    // The old implicit surfaces die in create_swap_chain: nothing may still
+    // point at them (FBO attachment caches compare serials, which are new).
+    const D3DPRESENT_PARAMETERS previous = present_parameters_;
+    present_parameters_ = p;
+    reset_draw_state(); // ZENABLE's default follows the new EnableAutoDepthStencil
+    set_framebuffer_object(default_fbo_);
+    const HRESULT hr = create_swap_chain(fn, p);
+    if (FAILED(hr)) {
+        // The old swap chain is still in place; the states are the defaults.
+        present_parameters_ = previous;
+        reset_draw_state();
+        return hr;
+    }
+    in_scene_ = false; // the reset device is outside any scene, as after CreateDevice
+    *pPresentationParameters = p; // written back like CreateDevice's (count 1, format)
     return D3D_OK;
 }
 

@@ -223,6 +223,17 @@ public:
     };
     InternalDrawResources &internal_draw_resources() { return internal_draw_; }
 
+    // D3DPOOL_DEFAULT resources alive on this device (textures, render targets,
+    // depth-stencil surfaces, vertex/index buffers): each registers itself at
+    // creation and leaves at destruction. Reset refuses while the application
+    // still holds a public reference on one (public_refs reads it).
+    using PublicRefs = ULONG (*)(const void *resource);
+    void track_default_pool(const void *resource, const char *kind, PublicRefs public_refs)
+    {
+        default_pool_[resource] = {kind, public_refs};
+    }
+    void untrack_default_pool(const void *resource) { default_pool_.erase(resource); }
+
     // D3D8 limits of the fixed-function subset.
     static constexpr int kRenderStateCount = 256;  // D3DRENDERSTATETYPE < 256
     static constexpr int kStageCount = 8;          // D3D8 texture stages (0..1 may be enabled)
@@ -233,6 +244,9 @@ public:
     // Lifetime hooks of the drawing state (device8_state.cpp).
     void init_draw_state();
     void release_draw_state();
+    // Reset: drops the texture/stream/index bindings and returns every
+    // fixed-function state to init_draw_state()'s values (GL objects kept).
+    void reset_draw_state();
 
 protected:
     bool implements(REFIID riid) const override { return riid == IID_IDirect3DDevice8; }
@@ -242,6 +256,14 @@ private:
     ~Device8() override;
     HRESULT initialise(Direct3D8 *d3d, UINT adapter, D3DDEVTYPE type, HWND focus, DWORD flags,
                        const D3DPRESENT_PARAMETERS &pp, std::unique_ptr<GlBackend> backend);
+    // CreateDevice's and Reset's checks of D3DPRESENT_PARAMETERS; fills in the
+    // defaults D3D8 writes back (BackBufferCount 1, format X8R8G8B8).
+    // max_texture_size 0: the GL limit is not known yet (checked later).
+    static HRESULT check_present_parameters(const char *fn, const D3DPRESENT_PARAMETERS &in, UINT max_texture_size,
+                                            D3DPRESENT_PARAMETERS *out);
+    // New back buffer, auto depth-stencil and front buffer for pp, bound, with
+    // a full viewport and cleared; the old ones are destroyed only on success.
+    HRESULT create_swap_chain(const char *fn, const D3DPRESENT_PARAMETERS &pp);
     void bind_surfaces(Surface8 *render_target, Surface8 *depth_stencil);
     void full_viewport();
 
@@ -336,6 +358,11 @@ private:
     GLuint current_fbo_ = 0;
     GLuint bound_fbo_ = 0;
     std::map<GLuint, Attachments> attachments_;
+    struct TrackedResource {
+        const char *kind;
+        PublicRefs public_refs;
+    };
+    std::map<const void *, TrackedResource> default_pool_;
     InternalDrawResources internal_draw_;
     DrawState draw_;
     DrawResources draw_gl_;

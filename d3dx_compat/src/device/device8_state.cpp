@@ -302,6 +302,21 @@ void Device8::init_draw_state()
     dirty_ = dirty_all;
 }
 
+void Device8::reset_draw_state()
+{
+    // Bindings go first (they may be the last references on released resources).
+    for (Texture8 *&t : draw_.textures) {
+        Texture8 *old = t;
+        t = nullptr;
+        if (old) old->release_internal_ref();
+    }
+    set_stream0(nullptr, 0);
+    set_indices(nullptr, 0);
+    init_draw_state();
+    // init_uniforms() cleared the viewport uniforms: make flush_draw_state() resend them.
+    draw_gl_.uniform_viewport = D3DVIEWPORT8{};
+}
+
 void Device8::release_draw_state()
 {
     for (Texture8 *&t : draw_.textures) {

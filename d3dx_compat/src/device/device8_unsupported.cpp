@@ -11,7 +11,6 @@ namespace d3dx_compat {
 #define D3DX_COMPAT_UNSUPPORTED(name, what) report_unsupported("IDirect3DDevice8::" #name, what)
 HRESULT STDMETHODCALLTYPE Device8::SetCursorProperties(UINT, UINT, IDirect3DSurface8 *) { return D3DX_COMPAT_UNSUPPORTED(SetCursorProperties, "the hardware cursor"); }
 HRESULT STDMETHODCALLTYPE Device8::CreateAdditionalSwapChain(D3DPRESENT_PARAMETERS *, IDirect3DSwapChain8 **) { return D3DX_COMPAT_UNSUPPORTED(CreateAdditionalSwapChain, "additional swap chains"); }
-HRESULT STDMETHODCALLTYPE Device8::Reset(D3DPRESENT_PARAMETERS *) { return D3DX_COMPAT_UNSUPPORTED(Reset, "Reset (an offscreen device is never lost)"); }
 HRESULT STDMETHODCALLTYPE Device8::GetRasterStatus(D3DRASTER_STATUS *) { return D3DX_COMPAT_UNSUPPORTED(GetRasterStatus, "raster status (there is no display)"); }
 HRESULT STDMETHODCALLTYPE Device8::CreateVolumeTexture(UINT, UINT, UINT, UINT, DWORD, D3DFORMAT, D3DPOOL, IDirect3DVolumeTexture8 **) { return D3DX_COMPAT_UNSUPPORTED(CreateVolumeTexture, "volume textures"); }
 HRESULT STDMETHODCALLTYPE Device8::CreateCubeTexture(UINT, UINT, DWORD, D3DFORMAT, D3DPOOL, IDirect3DCubeTexture8 **) { return D3DX_COMPAT_UNSUPPORTED(CreateCubeTexture, "cube textures"); }

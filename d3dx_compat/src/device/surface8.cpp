@@ -21,6 +21,7 @@ Surface8::Surface8(Device8 *device, Role role, const D3DSURFACE_DESC &desc)
 
 Surface8::~Surface8()
 {
+    if (tracked_) device_->untrack_default_pool(this);
     if (owns_gl_name_ && gl_name_) {
         device_->make_current();
         device_->backend().delete_object(
@@ -55,6 +56,11 @@ Surface8 *Surface8::create_standalone(Device8 *device, Role role, const D3DSURFA
     }
     device->AddRef();
     s->holds_device_ref_ = true;
+    if (role == Role::render_target || role == Role::depth_stencil) {
+        s->tracked_ = true;
+        device->track_default_pool(s, role == Role::render_target ? "a render target" : "a depth-stencil surface",
+                                   [](const void *p) { return static_cast<const Surface8 *>(p)->public_refcount(); });
+    }
     return s;
 }
 

@@ -101,6 +101,7 @@ private:
     bool owns_gl_name_ = false;
     bool lockable_ = false;
     bool holds_device_ref_ = false;
+    bool tracked_ = false; // in the device's D3DPOOL_DEFAULT list (Reset)
     std::vector<unsigned char> system_memory_;
     PrivateData private_data_;
     uint64_t serial_;

@@ -18,10 +18,15 @@ Texture8::Texture8(Device8 *device, DWORD usage, D3DFORMAT format, D3DPOOL pool)
     : device_(device), usage_(usage), format_(format), pool_(pool)
 {
     device_->AddRef();
+    if (pool_ == D3DPOOL_DEFAULT)
+        device_->track_default_pool(this, "a texture", [](const void *t) {
+            return static_cast<const Texture8 *>(t)->public_refcount();
+        });
 }
 
 Texture8::~Texture8()
 {
+    if (pool_ == D3DPOOL_DEFAULT) device_->untrack_default_pool(this);
     for (Surface8 *s : levels_) s->destroy_owned();
     if (gl_name_) {
         device_->make_current();
