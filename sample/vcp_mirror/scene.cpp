@@ -363,6 +363,19 @@ SceneLoad load_obj_scene_impl(const std::string &path)
         warn.find("not found in .mtl") != std::string::npos)
         return fail(path, "MTL problem: " + first_line(warn));
     if (shapes.empty()) return fail(path, "no faces");
+    // Numbers the float pipeline can use: finite, and positions small enough that
+    // products of two (face normals, planes) stay finite (fuzz_obj_loader found a
+    // 10^97 coordinate that became inf and an inf normal).
+    constexpr double kMaxCoordinate = 1e18;
+    for (size_t i = 0; i < attrib.vertices.size(); ++i)
+        if (!(std::fabs(double(attrib.vertices[i])) <= kMaxCoordinate))
+            return fail(path, "vertex " + std::to_string(i / 3 + 1) + " has a coordinate that is not finite or beyond 1e18");
+    for (size_t i = 0; i < attrib.normals.size(); ++i)
+        if (!std::isfinite(double(attrib.normals[i])))
+            return fail(path, "normal " + std::to_string(i / 3 + 1) + " is not finite");
+    for (size_t i = 0; i < attrib.texcoords.size(); ++i)
+        if (!std::isfinite(double(attrib.texcoords[i])))
+            return fail(path, "texture coordinate " + std::to_string(i / 2 + 1) + " is not finite");
 
     const size_t nv = attrib.vertices.size() / 3, nn = attrib.normals.size() / 3, nt = attrib.texcoords.size() / 2;
     auto position = [&](int i) {

@@ -195,6 +195,9 @@ TEST_F(ObjFiles, ErrorsNameTheProblem)
         {std::string(kObj).replace(std::string(kObj).find("f 8 7 6 5"), 9, "f 8 7 6 9"), "out of range"},
         {std::string(kObj).replace(std::string(kObj).find("f 8 7 6 5"), 9, "f 5 6 5"), "degenerate"},
         {std::string(kObj).replace(std::string(kObj).find("room.mtl"), 8, "none.mtl"), "MTL"},
+        // fuzz_obj_loader: 1e97 overflows float to inf; 1e19 is finite but its products are not.
+        {std::string(kObj).replace(std::string(kObj).find("v 1 1 2"), 7, "v 1 1e97 2"), "not finite or beyond 1e18"},
+        {std::string(kObj).replace(std::string(kObj).find("v 1 1 2"), 7, "v 1 1e19 2"), "not finite or beyond 1e18"},
     };
     int i = 0;
     for (const Case &c : cases) {
