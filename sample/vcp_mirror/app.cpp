@@ -61,17 +61,62 @@ std::vector<uint8_t> half_level(const std::vector<uint8_t> &src, UINT w, UINT h,
     return out;
 }
 
+// Reversed-Z: the fitted off-centre projection (step 9) with near and far
+// swapped in its z column - what D3DXMatrixPerspectiveOffCenterLH gives for
+// (zf, zn) there, while x and y keep the window fitted at the near plane.
+// Depth 1 at the near plane, 0 at the far plane.
+D3DXMATRIX reversed_z_projection(const D3DXMATRIX &p, float zn, float zf)
+{
+    D3DXMATRIX r = p;
+    r._33 = float(double(zn) / (double(zn) - double(zf)));
+    r._43 = float(double(zn) * double(zf) / (double(zf) - double(zn)));
+    return r;
+}
+
 } // namespace
 
 const char *to_string(Method m) { return m == Method::vcp ? "vcp" : "reference"; }
+
+const char *to_string(DepthFormat f)
+{
+    switch (f) {
+    case DepthFormat::d16: return "d16";
+    case DepthFormat::d24s8: return "d24s8";
+    case DepthFormat::d32f: return "d32f";
+    case DepthFormat::d32f_reversed: return "d32f-reversed";
+    }
+    return "?";
+}
+
+bool parse_depth_format(const std::string &s, DepthFormat *out)
+{
+    for (DepthFormat f : {DepthFormat::d16, DepthFormat::d24s8, DepthFormat::d32f, DepthFormat::d32f_reversed})
+        if (s == to_string(f)) {
+            *out = f;
+            return true;
+        }
+    return false;
+}
+
+D3DFORMAT d3d_format(DepthFormat f)
+{
+    switch (f) {
+    case DepthFormat::d16: return D3DFMT_D16;
+    case DepthFormat::d24s8: return D3DFMT_D24S8;
+    case DepthFormat::d32f:
+    case DepthFormat::d32f_reversed: return D3DFMT_D32F_LOCKABLE;
+    }
+    return D3DFMT_D24S8;
+}
 
 std::string FrameStats::line() const
 {
     char texture[32] = "none";
     if (texture_size) std::snprintf(texture, sizeof texture, "%ux%u", texture_size, texture_size);
     char b[256];
-    std::snprintf(b, sizeof b, "frame %.2f ms, reflection %.2f ms, texture %s, mirror %.*f px, %s", frame_ms,
-                  reflection_ms, texture, footprint_px < 10 ? 2 : 0, footprint_px, mirror.c_str());
+    std::snprintf(b, sizeof b, "frame %.2f ms, reflection %.2f ms, %u draws, texture %s, mirror %.*f px, %s", frame_ms,
+                  reflection_ms, reflection_draw_calls, texture, footprint_px < 10 ? 2 : 0, footprint_px,
+                  mirror.c_str());
     return b;
 }
 
@@ -249,6 +294,11 @@ HRESULT MirrorApp::InitDeviceObjects()
     // Vertex and index buffers, one pair per mesh.
     auto upload = [this](const Mesh &m, GpuMesh *g) -> HRESULT {
         g->mesh = &m;
+        g->lo = g->hi = m.vertices.empty() ? D3DXVECTOR3(0, 0, 0) : m.vertices[0].position;
+        for (const Vertex &v : m.vertices) { // world-space box, for reflection-pass culling
+            D3DXVec3Minimize(&g->lo, &g->lo, &v.position);
+            D3DXVec3Maximize(&g->hi, &g->hi, &v.position);
+        }
         g->vertex_count = UINT(m.vertices.size());
         g->triangle_count = UINT(m.indices.size() / 3);
         if (!g->vertex_count || !g->triangle_count) return S_OK;
@@ -373,10 +423,15 @@ HRESULT MirrorApp::FrameMove(const ViewSettings &view)
     footprint_ = mirror_footprint(mirror, real_view_, real_projection_, width_, height_);
     stats_ = FrameStats{};
     stats_.footprint_px = footprint_.pixel_area;
+    for (const GpuMesh &g : meshes_) stats_.scene_meshes += g.vb && g.ib ? 1 : 0;
     return S_OK;
 }
 
-HRESULT MirrorApp::Render() { return view_.method == Method::vcp ? RenderMirror() : RenderReference(); }
+HRESULT MirrorApp::Render()
+{
+    if (!view_.draw_mirror) return RenderNoMirror();
+    return view_.method == Method::vcp ? RenderMirror() : RenderReference();
+}
 
 // ---- drawing helpers ----
 
@@ -443,7 +498,7 @@ HRESULT MirrorApp::DrawMesh(const GpuMesh &g)
     return S_OK;
 }
 
-HRESULT MirrorApp::DrawScene(const D3DXMATRIX &world, const D3DXMATRIX *reflect)
+HRESULT MirrorApp::DrawScene(const D3DXMATRIX &world, const D3DXMATRIX *reflect, const std::vector<bool> *cull)
 {
     HRESULT hr;
     D3DXMATRIX w = world;
@@ -452,7 +507,9 @@ HRESULT MirrorApp::DrawScene(const D3DXMATRIX &world, const D3DXMATRIX *reflect)
     if (FAILED(hr = device_->SetVertexShader(kSceneFvf))) return fail("SetVertexShader(FVF)", hr), hr;
     if (FAILED(hr = device_->SetRenderState(D3DRS_LIGHTING, TRUE))) return fail("SetRenderState(LIGHTING)", hr), hr;
     if (FAILED(hr = SetupLights(reflect))) return hr;
-    for (const GpuMesh &g : meshes_) {
+    for (size_t i = 0; i < meshes_.size(); ++i) {
+        const GpuMesh &g = meshes_[i];
+        if (cull && (*cull)[i]) continue;
         if (FAILED(hr = SetMeshStates(g))) return hr;
         if (FAILED(hr = DrawMesh(g))) return hr;
     }
@@ -484,22 +541,92 @@ HRESULT MirrorApp::DrawMirrorBack(const D3DXMATRIX &world)
     return hr;
 }
 
-// Step 1: a D3DUSAGE_RENDERTARGET texture and an ID3DXRenderToSurface of its size.
-HRESULT MirrorApp::EnsureReflectionTarget(UINT size, bool mips)
+// Step 1: a D3DUSAGE_RENDERTARGET texture and an ID3DXRenderToSurface of its
+// size, with the requested depth format and multisampling.
+HRESULT MirrorApp::EnsureReflectionTarget(UINT size, bool mips, DepthFormat depth, D3DMULTISAMPLE_TYPE samples)
 {
-    if (reflection_texture_ && reflection_size_ == size && reflection_mips_ == mips) return S_OK;
+    if (reflection_texture_ && reflection_size_ == size && reflection_mips_ == mips && reflection_depth_ == depth &&
+        reflection_samples_ == samples)
+        return S_OK;
     InvalidateDeviceObjects();
     HRESULT hr = device_->CreateTexture(size, size, mips ? 0 : 1, D3DUSAGE_RENDERTARGET, D3DFMT_X8R8G8B8, D3DPOOL_DEFAULT,
                                         &reflection_texture_);
     if (FAILED(hr)) return fail("CreateTexture(D3DUSAGE_RENDERTARGET)", hr), hr;
     if (FAILED(hr = reflection_texture_->GetSurfaceLevel(0, &reflection_surface_)))
         return fail("GetSurfaceLevel", hr), hr;
-    if (FAILED(hr = D3DXCreateRenderToSurface(device_, size, size, D3DFMT_X8R8G8B8, TRUE, D3DFMT_D24S8,
+    if (FAILED(hr = D3DXCreateRenderToSurface(device_, size, size, D3DFMT_X8R8G8B8, TRUE, d3d_format(depth),
                                               &render_to_surface_)))
-        return fail("D3DXCreateRenderToSurface", hr), hr;
+        return fail(std::string("D3DXCreateRenderToSurface(depth ") + to_string(depth) + ")", hr), hr;
     if (mips) D3DXCompatRenderToSurfaceAutoGenMips(render_to_surface_, TRUE); // D3DX8 leaves lower levels stale
+    if (samples != D3DMULTISAMPLE_NONE) // D3DXCompatRenderToSurfaceMultiSample: not in the shim yet
+        return fail("multisampling the reflection target (" + std::to_string(int(samples)) + " samples)",
+                    D3DERR_NOTAVAILABLE),
+               D3DERR_NOTAVAILABLE;
     reflection_size_ = size;
     reflection_mips_ = mips;
+    reflection_depth_ = depth;
+    reflection_samples_ = samples;
+    return S_OK;
+}
+
+// Reflection-pass culling. A mesh is skipped when its world-space box (moved
+// into setup space) lies wholly behind the mirror plane - the virtual camera's
+// near plane is the mirror plane, so nothing of it could be drawn - or when
+// all eight corners are outside one plane of the virtual camera's frustum
+// (clip space of view x projection). Both tests keep anything within
+// `tolerance` (plane, world units) or 1e-4 w (frustum) of the boundary, so
+// that culling never changes a pixel.
+std::vector<bool> MirrorApp::CullReflection(const D3DXPLANE &plane, const D3DXMATRIX &view,
+                                            const D3DXMATRIX &projection, double tolerance) const
+{
+    D3DXMATRIX m;
+    D3DXMatrixMultiply(&m, &view, &projection);
+    const double side = view_.hooks.cull_wrong_side ? -1.0 : 1.0; // test-only: keep what is behind instead
+    std::vector<bool> cull(meshes_.size(), false);
+    for (size_t i = 0; i < meshes_.size(); ++i) {
+        const GpuMesh &g = meshes_[i];
+        bool in_front = false;
+        int outside[6] = {0, 0, 0, 0, 0, 0}; // x < -w, x > w, y < -w, y > w, z < 0, z > w
+        for (int c = 0; c < 8; ++c) {
+            const double x = double(c & 1 ? g.hi.x : g.lo.x) - origin_.x;
+            const double y = double(c & 2 ? g.hi.y : g.lo.y) - origin_.y;
+            const double z = double(c & 4 ? g.hi.z : g.lo.z) - origin_.z;
+            const double distance = side * (plane.a * x + plane.b * y + plane.c * z + plane.d);
+            if (distance > -tolerance) in_front = true;
+            const double cx = x * m._11 + y * m._21 + z * m._31 + m._41;
+            const double cy = x * m._12 + y * m._22 + z * m._32 + m._42;
+            const double cz = x * m._13 + y * m._23 + z * m._33 + m._43;
+            const double cw = x * m._14 + y * m._24 + z * m._34 + m._44;
+            const double margin = 1e-4 * std::fabs(cw) + 1e-9;
+            outside[0] += cx < -cw - margin;
+            outside[1] += cx > cw + margin;
+            outside[2] += cy < -cw - margin;
+            outside[3] += cy > cw + margin;
+            outside[4] += cz < -margin; // D3D clip depth [0, w] (either direction of reversed-Z)
+            outside[5] += cz > cw + margin;
+        }
+        cull[i] = !in_front;
+        for (int k = 0; k < 6; ++k) cull[i] = cull[i] || outside[k] == 8;
+    }
+    return cull;
+}
+
+// The frame without a mirror: the scene alone, no reflection pass, no mirror
+// polygon (the baseline the mirror's cost is measured against).
+HRESULT MirrorApp::RenderNoMirror()
+{
+    HRESULT hr;
+    const auto t_frame = std::chrono::steady_clock::now();
+    stats_.mirror = "no mirror (scene only)";
+    if (FAILED(hr = device_->BeginScene())) return fail("BeginScene", hr), hr;
+    device_->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER | D3DCLEAR_STENCIL, kClearColor, 1.0f, 0);
+    device_->SetTransform(D3DTS_VIEW, &real_view_);
+    device_->SetTransform(D3DTS_PROJECTION, &real_projection_);
+    hr = DrawScene(world_, nullptr);
+    device_->EndScene();
+    if (FAILED(hr)) return hr;
+    device_->Present(nullptr, nullptr, nullptr, nullptr);
+    stats_.frame_ms = ms_since(t_frame);
     return S_OK;
 }
 
@@ -545,7 +672,9 @@ HRESULT MirrorApp::RenderMirror()
     // footprint's size (--rt-size auto), with an ID3DXRenderToSurface.
     const UINT size = view_.rt_size ? view_.rt_size
                                     : std::min(4096u, footprint_.suggested_texture_size * std::max(1u, view_.auto_oversample));
-    if (reflect && FAILED(hr = EnsureReflectionTarget(size, view_.reflection_mips))) return hr;
+    if (reflect && FAILED(hr = EnsureReflectionTarget(size, view_.reflection_mips, view_.reflection_depth,
+                                                      view_.reflection_multisample)))
+        return hr;
 
     // Step 2: the reflection matrix of the mirror plane.
     camera.reflection = step2_reflection_matrix(plane);
@@ -602,17 +731,31 @@ HRESULT MirrorApp::RenderMirror()
 
     if (reflect) {
         const auto t_reflection = std::chrono::steady_clock::now();
+        const UINT draws_before = D3DXCompatGetDrawCallCount(device_);
+        // Reversed-Z: the same fitted frustum, near and far swapped; depth
+        // cleared to 0 (far) and the nearer fragment wins with GREATEREQUAL.
+        const bool reversed = view_.reflection_depth == DepthFormat::d32f_reversed;
+        if (reversed) rendered.projection = reversed_z_projection(rendered.projection, camera.near_plane, camera.far_plane);
+        // Culling: only the meshes the virtual camera can see through the mirror.
+        std::vector<bool> cull;
+        if (view_.reflection_culling)
+            cull = CullReflection(plane, rendered.view, rendered.projection,
+                                  1e-4 * (polygon.size + std::fabs(double(camera.distance.distance))));
         D3DVIEWPORT8 vp = {0, 0, size, size, 0.0f, 1.0f};
         if (FAILED(hr = render_to_surface_->BeginScene(reflection_surface_, &vp)))
             return fail("ID3DXRenderToSurface::BeginScene", hr), hr;
-        device_->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, kClearColor, 1.0f, 0);
+        device_->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, kClearColor, reversed ? 0.0f : 1.0f, 0);
+        if (reversed)
+            device_->SetRenderState(D3DRS_ZFUNC, hooks.reversed_z_lessequal ? D3DCMP_LESSEQUAL : D3DCMP_GREATEREQUAL);
         device_->SetTransform(D3DTS_VIEW, &rendered.view);
         device_->SetTransform(D3DTS_PROJECTION, &rendered.projection);
-        hr = DrawScene(world_, nullptr); // no winding flip: an ordinary det +1 camera
+        hr = DrawScene(world_, nullptr, cull.empty() ? nullptr : &cull); // no winding flip: a det +1 camera
+        if (reversed) device_->SetRenderState(D3DRS_ZFUNC, D3DCMP_LESSEQUAL);
         const HRESULT end = render_to_surface_->EndScene();
         if (FAILED(hr)) return hr;
         if (FAILED(end)) return fail("ID3DXRenderToSurface::EndScene", end), end;
         stats_.reflection_ms = ms_since(t_reflection);
+        stats_.reflection_draw_calls = D3DXCompatGetDrawCallCount(device_) - draws_before;
         stats_.texture_size = size;
         if (footprint_.pixel_area < 1) stats_.mirror = "ok (mirror smaller than a pixel)";
         else if (footprint_.visibility == Visibility::partial) stats_.mirror = "ok (mirror partly off screen)";
@@ -686,6 +829,7 @@ HRESULT MirrorApp::RenderReference()
     device_->SetTransform(D3DTS_PROJECTION, &real_projection_);
     if (reflect) {
         const auto t_reflection = std::chrono::steady_clock::now();
+        const UINT draws_before = D3DXCompatGetDrawCallCount(device_);
         // 1. The mirror polygon into the stencil buffer (no colour, no depth).
         device_->SetRenderState(D3DRS_STENCILENABLE, TRUE);
         device_->SetRenderState(D3DRS_STENCILFUNC, D3DCMP_ALWAYS);
@@ -726,6 +870,7 @@ HRESULT MirrorApp::RenderReference()
         device_->SetRenderState(D3DRS_COLORWRITEENABLE, 0xF);
         if (FAILED(hr)) return device_->EndScene(), hr;
         stats_.reflection_ms = ms_since(t_reflection);
+        stats_.reflection_draw_calls = D3DXCompatGetDrawCallCount(device_) - draws_before;
     }
     // 4. The real scene.
     if (FAILED(hr = DrawScene(identity, nullptr))) return device_->EndScene(), hr;

@@ -42,7 +42,19 @@ struct TestHooks {
     double shift_projection_centre = 0; // Figure 10: frustum window shifted by this fraction of its width
     bool camera_up_in_step10 = false;   // step 10 with the camera's up instead of world up
     bool no_texel_bias = false;         // texture transform without D3D8's half-texel bias
+    bool cull_wrong_side = false;       // reflection-pass culling keeps objects BEHIND the mirror plane instead
+    bool reversed_z_lessequal = false;  // reversed-Z reflection pass with D3DCMP_LESSEQUAL (nothing passes)
 };
+
+// The reflection pass's depth buffer (ID3DXRenderToSurface's depth-stencil
+// format). d32f_reversed: D3DFMT_D32F_LOCKABLE with near/far swapped in the
+// fitted off-centre projection, Clear Z to 0 and D3DRS_ZFUNC GREATEREQUAL
+// (the device's clip depth is D3D's [0, 1], so reversed-Z keeps float's
+// precision where depth is far from the camera).
+enum class DepthFormat { d16, d24s8, d32f, d32f_reversed };
+const char *to_string(DepthFormat f);
+bool parse_depth_format(const std::string &s, DepthFormat *out); // "d16", "d24s8", "d32f", "d32f-reversed"
+D3DFORMAT d3d_format(DepthFormat f);
 
 struct ViewSettings {
     D3DXVECTOR3 eye{0, 1.7f, -3}, at{0, 1.2f, 5}, up{0, 1, 0};
@@ -57,6 +69,19 @@ struct ViewSettings {
     bool reflection_mips = false;    // a mip chain for the reflection texture (d3dx_compat extension), trilinear
     UINT auto_oversample = 1;        // --rt-size auto: the footprint's power of two times this
     DWORD scene_anisotropy = 16;     // the scene textures' MINFILTER ANISOTROPIC with this MAXANISOTROPY (<= 1: LINEAR)
+    // Reflection-pass culling: draw only the meshes whose world-space box
+    // (computed once at load) is partly in front of the mirror plane and
+    // inside the virtual camera's frustum. Conservative: the picture is the
+    // same as without (tests/sample/test_knobs.cpp), so it is on by default.
+    bool reflection_culling = true;
+    // The reflection target's multisampling (the shim's
+    // D3DXCompatRenderToSurfaceMultiSample; D3D8 itself has no way to resolve
+    // a multisampled target into a texture).
+    D3DMULTISAMPLE_TYPE reflection_multisample = D3DMULTISAMPLE_NONE;
+    DepthFormat reflection_depth = DepthFormat::d24s8;
+    // false: the frame without a mirror - the scene alone, no reflection pass
+    // and no mirror polygon (the hole it sits in shows the clear colour).
+    bool draw_mirror = true;
     TestHooks hooks;
 };
 
@@ -66,6 +91,8 @@ struct FrameStats {
     double reflection_ms = 0;
     UINT texture_size = 0;      // 0: no reflection texture this frame
     double footprint_px = 0;    // the mirror's on-screen area
+    UINT reflection_draw_calls = 0; // Draw* calls in the reflection pass (D3DXCompatGetDrawCallCount before/after)
+    UINT scene_meshes = 0;      // meshes in the scene (what the pass draws without culling)
     std::string mirror;         // "ok", "skipped: camera behind the mirror", ...
     std::string line() const;   // one line for stdout
 };
@@ -113,20 +140,27 @@ private:
         UINT vertex_count = 0, triangle_count = 0;
         IDirect3DTexture8 *texture = nullptr; // not owned (textures_)
         const Mesh *mesh = nullptr;
+        D3DXVECTOR3 lo{0, 0, 0}, hi{0, 0, 0}; // world-space bounding box (InitDeviceObjects)
     };
 
     // Drawing helpers.
     HRESULT SetupLights(const D3DXMATRIX *reflect);
     HRESULT SetMeshStates(const GpuMesh &m);
     HRESULT DrawMesh(const GpuMesh &m);
-    HRESULT DrawScene(const D3DXMATRIX &world, const D3DXMATRIX *reflect);
+    // cull (optional): one flag per meshes_ entry, true = skip it.
+    HRESULT DrawScene(const D3DXMATRIX &world, const D3DXMATRIX *reflect, const std::vector<bool> *cull = nullptr);
     HRESULT DrawMirror(const D3DXMATRIX &world); // the mirror's mesh with the current states
 
     // The passes.
     HRESULT RenderMirror();     // the article's steps 1-11 (the VCP method)
     HRESULT RenderReference();  // reflected world + clip plane + stencil
+    HRESULT RenderNoMirror();   // the scene alone (ViewSettings::draw_mirror = false)
+    // Reflection-pass culling: which meshes lie wholly behind the mirror
+    // plane (setup space) or outside the frustum of view x projection.
+    std::vector<bool> CullReflection(const D3DXPLANE &plane, const D3DXMATRIX &view, const D3DXMATRIX &projection,
+                                     double tolerance) const;
     HRESULT DrawMirrorBack(const D3DXMATRIX &world);
-    HRESULT EnsureReflectionTarget(UINT size, bool mips); // step 1
+    HRESULT EnsureReflectionTarget(UINT size, bool mips, DepthFormat depth, D3DMULTISAMPLE_TYPE samples); // step 1
 
     bool fail(const std::string &what, HRESULT hr);
 
@@ -147,6 +181,8 @@ private:
     ID3DXRenderToSurface *render_to_surface_ = nullptr;
     UINT reflection_size_ = 0;
     bool reflection_mips_ = false;
+    DepthFormat reflection_depth_ = DepthFormat::d24s8;
+    D3DMULTISAMPLE_TYPE reflection_samples_ = D3DMULTISAMPLE_NONE;
 
     // Per frame (FrameMove).
     ViewSettings view_;

@@ -60,6 +60,12 @@ std::string usage()
            "  --rt-size N|auto      reflection texture size (default auto: the mirror's footprint)\n"
            "  --method vcp|reference  VCP (the article) or the classic reflected-world + stencil\n"
            "  --rotation article|basis  step 5 as the article writes it, or an orthonormal basis (default)\n"
+           "  --reflection-culling on|off  draw only the meshes in front of the mirror and inside the\n"
+           "                        virtual camera's frustum in the reflection pass (default on; same picture)\n"
+           "  --reflection-msaa off|2x|4x|8x  multisample the reflection target (default off)\n"
+           "  --reflection-depth d16|d24s8|d32f|d32f-reversed  the reflection pass's depth buffer\n"
+           "                        (default d24s8; d32f-reversed: reversed-Z, GREATEREQUAL)\n"
+           "  --no-mirror           draw the scene without the mirror (no reflection pass, no mirror polygon)\n"
            "  --out FILE.png        one frame (default vcp_mirror.png)\n"
            "  --frames N --out-dir DIR  N frames of a fly-through into DIR/frame_NNNN.png\n"
            "  --compare FILE.png    vcp | reference | amplified difference, side by side\n"
@@ -67,7 +73,7 @@ std::string usage()
            "  --scene :room|:floor-mirror|:tilted-mirror  a built-in scene (default :room)\n"
            "  --backend osmesa|egl  GL backend (default: $D3DX_COMPAT_BACKEND, else osmesa)\n"
            "  --help                this text\n"
-           "Prints one line per frame: frame time, reflection-pass time, texture size, mirror footprint.\n";
+           "Prints one line per frame: frame time, reflection-pass time, its draw calls, texture size, mirror footprint.\n";
 }
 
 bool parse_options(const std::vector<std::string> &args, Options *o, std::string *error)
@@ -87,9 +93,14 @@ bool parse_options(const std::vector<std::string> &args, Options *o, std::string
             o->metrics = true;
             continue;
         }
+        if (a == "--no-mirror") {
+            o->view.draw_mirror = false;
+            continue;
+        }
         static const char *const with_value[] = {"--eye", "--at", "--up", "--fov", "--size", "--rt-size",
                                                  "--method", "--rotation", "--out", "--frames", "--out-dir",
-                                                 "--compare", "--scene", "--backend"};
+                                                 "--compare", "--scene", "--backend", "--reflection-culling",
+                                                 "--reflection-msaa", "--reflection-depth"};
         bool known = false;
         for (const char *w : with_value) known = known || a == w;
         if (!known) return bad("unknown option '" + a + "'");
@@ -148,6 +159,19 @@ bool parse_options(const std::vector<std::string> &args, Options *o, std::string
         } else if (a == "--scene") {
             if (v.empty()) return bad("--scene wants a file name");
             o->scene = v;
+        } else if (a == "--reflection-culling") {
+            if (v == "on") o->view.reflection_culling = true;
+            else if (v == "off") o->view.reflection_culling = false;
+            else return bad("--reflection-culling wants on or off, got '" + v + "'");
+        } else if (a == "--reflection-msaa") {
+            if (v == "off") o->view.reflection_multisample = D3DMULTISAMPLE_NONE;
+            else if (v == "2x") o->view.reflection_multisample = D3DMULTISAMPLE_2_SAMPLES;
+            else if (v == "4x") o->view.reflection_multisample = D3DMULTISAMPLE_4_SAMPLES;
+            else if (v == "8x") o->view.reflection_multisample = D3DMULTISAMPLE_8_SAMPLES;
+            else return bad("--reflection-msaa wants off, 2x, 4x or 8x, got '" + v + "'");
+        } else if (a == "--reflection-depth") {
+            if (!parse_depth_format(v, &o->view.reflection_depth))
+                return bad("--reflection-depth wants d16, d24s8, d32f or d32f-reversed, got '" + v + "'");
         } else if (a == "--backend") {
             if (v != "osmesa" && v != "egl") return bad("--backend wants osmesa or egl, got '" + v + "'");
             o->backend = v;
@@ -157,6 +181,8 @@ bool parse_options(const std::vector<std::string> &args, Options *o, std::string
     if (!o->out_dir.empty() && o->frames == 0) return bad("--out-dir needs --frames");
     if (o->frames > 0 && (out_given || !o->compare.empty())) return bad("--frames does not combine with --out or --compare");
     if (!o->compare.empty() && out_given) return bad("--compare writes its own picture; drop --out");
+    if (!o->view.draw_mirror && (!o->compare.empty() || o->metrics))
+        return bad("--no-mirror has no mirror to compare; drop --compare/--metrics");
     return true;
 }
 

@@ -28,9 +28,17 @@ if(TARGET d3dx_compat_gl)
     LIBS vcp_mirror_app)
   target_compile_definitions(vcp_mirror_render_test PRIVATE VCP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 
+  # The reflection-pass knobs (issue 6): culling keeps the pixels and cuts draw
+  # calls, depth formats / reversed-Z within the reference bound, MSAA changes
+  # edges only, the no-mirror frame, the knobs' flags.
+  d3dx_compat_add_gtest(vcp_mirror_knobs_test
+    LABELS sample
+    SOURCES test_knobs.cpp
+    LIBS vcp_mirror_app)
+
   # The command line (exit 2 + usage for bad arguments, exit 1 + no file for scene errors, outputs).
   foreach(case help bad_args missing_scene no_mirror bent_mirror one_frame reference obj_scene frames compare
-               floor_mirror egl behind)
+               floor_mirror egl behind output_fsize output_readonly output_full)
     add_test(NAME vcp_mirror_cli_${case}
              COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_cli_test.sh $<TARGET_FILE:vcp_mirror> ${case})
     set_tests_properties(vcp_mirror_cli_${case} PROPERTIES LABELS sample SKIP_RETURN_CODE 77)
