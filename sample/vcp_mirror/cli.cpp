@@ -7,6 +7,7 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <sys/stat.h>
 
@@ -84,7 +85,7 @@ int run_vcp_mirror(const std::vector<std::string> &args)
     FrameStats stats;
     if (o.frames > 0) {
         if (mkdir(o.out_dir.c_str(), 0777) != 0 && errno != EEXIST) {
-            std::cerr << "vcp_mirror: cannot create --out-dir '" << o.out_dir << "'\n";
+            std::cerr << "vcp_mirror: cannot create --out-dir '" << o.out_dir << "': " << std::strerror(errno) << "\n";
             return 1;
         }
         for (int i = 0; i < o.frames; ++i) {

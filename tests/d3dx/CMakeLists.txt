@@ -24,3 +24,13 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/d3dx_compat/include/d3dx_compat/d3d8.h)
   target_include_directories(d3dx_texture_file_fake_test PRIVATE
     ${PROJECT_SOURCE_DIR}/d3dx_compat/include/d3dx_compat ${CMAKE_CURRENT_SOURCE_DIR})
 endif()
+
+# Output safety (issue 7): saves into a read-only tmpfs, a full 64 KiB tmpfs
+# (both mount(2), root only, else skipped with the reason) and under
+# RLIMIT_FSIZE (everywhere) fail cleanly: E_FAIL, path + errno text, no partial
+# or temporary file, an existing file unchanged.
+if(TARGET d3dx_compat_gl AND EXISTS ${PROJECT_SOURCE_DIR}/d3dx_compat/src/d3dx/texture_file.cpp)
+  d3dx_compat_add_gtest(d3dx_output_safety_test LABELS gl
+    SOURCES output_safety_test.cpp
+    LIBS d3dx_compat::d3dx_compat d3dx_compat_image)
+endif()
