@@ -9,19 +9,23 @@
 // path (and the FrameStats frame and reflection times) is reported with the
 // mirror pixels' error
 // against the reference method (the classic reflected-world mirror, exact at
-// screen resolution), over render_mirror_mask()'s pixels. In the same run:
-// the reference method's frames and the frame without a mirror (the same
-// scene and poses with the mirror polygon moved 1000 m below the floor, so the
-// app skips the reflection pass, and a matte quad in its place). Timing rounds
-// are interleaved over the configurations; each timed frame starts idle and
-// ends when finished (a 1x1 read-back).
+// screen resolution), over render_mirror_mask()'s pixels, and the draw calls
+// of the reflection pass (FrameStats::reflection_draw_calls). Around the
+// default, one factor at a time: reflection-pass culling off, the depth
+// format (D16, D32F, reversed-Z D32F), 4x multisampling of the reflection
+// target (also at three fixed sizes). In the same run: the reference
+// method's frames and the frame without a mirror (ViewSettings::draw_mirror =
+// false: no reflection pass, no mirror polygon), the ratios' denominator; and
+// how many meshes the mirror really shows (the reference method drawing a
+// copy of the scene in flat ID colours). Timing rounds are interleaved over
+// the configurations; each timed frame starts idle and ends when finished (a
+// 1x1 read-back).
 //
 // Writes (atomically, temp + rename) DIR/tradeoff.csv, DIR/tradeoff.md and
 // DIR/tradeoff.png (gnuplot, when it is installed).
 //
-// DOES NOT: count draw calls (vcp_mirror_app exposes no counter), vary the
-// reflection pass's depth format or cull it (no knobs), or multisample (the
-// device refuses it; the probe's HRESULT is reported).
+// DOES NOT: vary more than one new knob at a time (except MSAA x size), or
+// measure depth precision itself (docs/stability.md's z-fighting study).
 #include "app.h"
 #include "image.h"
 #include "scene.h"
@@ -87,34 +91,48 @@ void apply_filter(Filter f, ViewSettings *v)
     v->scene_anisotropy = f == Filter::trilinear ? 1 : 16;
 }
 
-enum class Kind { vcp, reference, no_mirror, no_mirror_hole, unsupported };
+enum class Kind { vcp, reference, no_mirror, matte_wall };
+
+int samples_of(D3DMULTISAMPLE_TYPE t) { return t == D3DMULTISAMPLE_NONE ? 0 : int(t); }
 
 struct Config {
-    std::string group; // size_filter | precision | rotation | msaa | baseline
+    std::string group; // size_filter | precision | rotation | culling | depth | msaa | baseline
     Kind kind = Kind::vcp;
     UINT rt_size = 0;
     Filter filter = Filter::bilinear;
     Precision precision = Precision::camera_relative;
     Rotation rotation = Rotation::basis;
     DWORD scene_anisotropy = 16; // reference / no-mirror rows
-    std::string msaa = "off";
+    bool culling = ViewSettings{}.reflection_culling;
+    vcp::DepthFormat depth = ViewSettings{}.reflection_depth;
+    D3DMULTISAMPLE_TYPE msaa = ViewSettings{}.reflection_multisample;
     std::string name() const
     {
-        char b[160];
+        char b[200];
         switch (kind) {
         case Kind::reference:
             return scene_anisotropy > 1 ? "reference" : "reference (scene textures LINEAR)";
         case Kind::no_mirror:
             return scene_anisotropy > 1 ? "no mirror" : "no mirror (scene textures LINEAR)";
-        case Kind::no_mirror_hole: return "no mirror (hole in the wall)";
-        case Kind::unsupported: return "msaa 4x (reflection target)";
+        case Kind::matte_wall: return "no mirror, matte wall in its place";
         case Kind::vcp: break;
         }
         char size[16] = "auto";
         if (rt_size) std::snprintf(size, sizeof size, "%u", rt_size);
         std::snprintf(b, sizeof b, "vcp %s %s %s %s", size, filter_name(filter), precision_name(precision),
                       rotation_name(rotation));
-        return b;
+        std::string n = b;
+        const ViewSettings d;
+        if (culling != d.reflection_culling) n += culling ? " cull-on" : " cull-off";
+        if (depth != d.reflection_depth) n += std::string(" ") + vcp::to_string(depth);
+        if (msaa != d.reflection_multisample) n += " msaa" + std::to_string(samples_of(msaa)) + "x";
+        return n;
+    }
+    // The default knobs (culling, depth, MSAA) as ViewSettings has them.
+    bool default_knobs() const
+    {
+        const ViewSettings d;
+        return culling == d.reflection_culling && depth == d.reflection_depth && msaa == d.reflection_multisample;
     }
 };
 
@@ -133,6 +151,8 @@ struct Result {
     double vs_no_mirror = NAN, vs_reference = NAN;
     bool pareto = false;
     std::vector<UINT> pose_texture;                        // per pose, from the error pass
+    std::vector<double> pose_draws;                        // reflection-pass draw calls per pose (error pass)
+    double draws = NAN, draws_min = NAN, draws_max = NAN;  // median, min, max of pose_draws
     std::vector<double> wall, stats_frame, stats_reflection; // per timed frame
 };
 
@@ -147,6 +167,8 @@ struct PathData {
     double coverage = 0;                  // mean mirror fraction of the screen
     double coverage_min = 0, coverage_max = 0;
     std::vector<Image> masks;             // per pose
+    std::vector<double> visible_meshes;   // per pose: meshes with a pixel in the mirror (reference, ID colours)
+    size_t scene_meshes = 0;
     std::map<DWORD, std::vector<Image>> reference_images; // per scene_anisotropy
     std::vector<Result> results;
 };
@@ -243,7 +265,10 @@ void usage(FILE *f)
                  "  camera-relative) and step-5 rotation (article, basis) on a path through the\n"
                  "  default room and on a path where the mirror fills most of the screen; times\n"
                  "  each against the frame without a mirror and the reference method, and measures\n"
-                 "  the mirror pixels' error against the reference.\n"
+                 "  the mirror pixels' error against the reference; then, one at a time around the\n"
+                 "  default, reflection-pass culling off, the depth format (D16, D24S8, D32F,\n"
+                 "  reversed-Z D32F) and 4x multisampling of the reflection target (also x size),\n"
+                 "  with the reflection pass's draw calls.\n"
                  "  --quick       a small subset (CI, < 1 minute)\n"
                  "  --out-dir DIR where tradeoff.csv, tradeoff.md, tradeoff.png go (default docs)\n"
                  "  --size WxH    the frame size (default 640x480; --quick: 320x240)\n");
@@ -363,9 +388,9 @@ std::vector<Config> configs(const Options &o)
     Config none = ref;
     none.kind = Kind::no_mirror;
     c.push_back(none);
-    Config hole = ref;
-    hole.kind = Kind::no_mirror_hole;
-    c.push_back(hole);
+    Config wall = ref;
+    wall.kind = Kind::matte_wall;
+    c.push_back(wall);
     if (!o.quick) {
         Config ref_linear = ref;
         ref_linear.scene_anisotropy = 1;
@@ -383,15 +408,32 @@ std::vector<Config> configs(const Options &o)
     add_vcp("precision", 0, Filter::bilinear, Precision::float32, Rotation::basis);
     if (!o.quick) add_vcp("precision", 0, Filter::bilinear, Precision::float64, Rotation::basis);
     if (!o.quick) add_vcp("rotation", 0, Filter::bilinear, Precision::camera_relative, Rotation::article);
-    Config msaa;
-    msaa.group = "msaa";
-    msaa.kind = Kind::unsupported;
-    msaa.msaa = "4x";
-    c.push_back(msaa);
+    // The reflection-pass knobs, one at a time around the default (auto, bilinear).
+    auto knob = [&](const std::string &group) -> Config & {
+        add_vcp(group, 0, Filter::bilinear, Precision::camera_relative, Rotation::basis);
+        return c.back();
+    };
+    knob("culling").culling = !ViewSettings{}.reflection_culling;
+    for (vcp::DepthFormat f : {vcp::DepthFormat::d16, vcp::DepthFormat::d24s8, vcp::DepthFormat::d32f,
+                               vcp::DepthFormat::d32f_reversed}) {
+        if (f == ViewSettings{}.reflection_depth || (o.quick && f != vcp::DepthFormat::d32f_reversed)) continue;
+        knob("depth").depth = f;
+    }
+    const D3DMULTISAMPLE_TYPE other_msaa = ViewSettings{}.reflection_multisample == D3DMULTISAMPLE_NONE
+                                               ? D3DMULTISAMPLE_4_SAMPLES
+                                               : D3DMULTISAMPLE_NONE;
+    knob("msaa").msaa = other_msaa;
+    if (!o.quick)
+        for (UINT size : {256u, 512u, 1024u}) { // MSAA x size
+            Config &k = knob("msaa");
+            k.rt_size = size;
+            k.msaa = other_msaa;
+        }
     return c;
 }
 
-// The device's answer to a 4x multisampled reflection target.
+// The D3D8 API's own answer to a 4x multisampled render target (the
+// reflection's MSAA goes through the shim's D3DXCompatRenderToSurfaceMultiSample).
 std::string probe_msaa(MirrorApp *app)
 {
     IDirect3D8 *d3d = Direct3DCreate8(D3D_SDK_VERSION);
@@ -405,8 +447,7 @@ std::string probe_msaa(MirrorApp *app)
     const HRESULT create =
         app->device()->CreateRenderTarget(256, 256, D3DFMT_X8R8G8B8, D3DMULTISAMPLE_4_SAMPLES, FALSE, &s);
     if (s) s->Release();
-    return "unsupported: CheckDeviceMultiSampleType(4x) -> " + hr_name(check) +
-           ", CreateRenderTarget(4x) -> " + hr_name(create);
+    return "CheckDeviceMultiSampleType(4x) -> " + hr_name(check) + ", CreateRenderTarget(4x) -> " + hr_name(create);
 }
 
 // The scene with its mirror moved 1000 m below the floor: off screen at every
@@ -426,6 +467,52 @@ vcp::Scene without_mirror(vcp::Scene s, bool matte)
     }
     for (D3DXVECTOR3 &p : s.mirror) p.y -= 1000.0f;
     return s;
+}
+
+// The scene in flat ID colours: mesh i emissive (16 (i + 1), 255 - 16 i, 96),
+// no texture, no ambient or diffuse reflectance - every pixel is exactly one
+// mesh's colour. The reference method's mirror pixels then say which meshes
+// the mirror shows (at screen resolution).
+const int kMaxIdMeshes = 15;
+uint32_t id_colour(size_t i) { return 0xFF000000u | uint32_t(16 * (i + 1)) << 16 | uint32_t(255 - 16 * i) << 8 | 96u; }
+vcp::Scene id_scene(vcp::Scene s)
+{
+    for (size_t i = 0; i < s.meshes.size() && i < size_t(kMaxIdMeshes); ++i) {
+        vcp::Material &m = s.meshes[i].material;
+        const uint32_t c = id_colour(i);
+        m = vcp::Material{};
+        m.ambient = m.diffuse = vcp::Color3{0, 0, 0};
+        m.emissive = vcp::Color3{float(vcp::red(c)) / 255.0f, float(vcp::green(c)) / 255.0f, float(vcp::blue(c)) / 255.0f};
+    }
+    return s;
+}
+
+// Per pose: how many meshes have a pixel in the mirror (within 3/255 of their ID colour).
+bool count_visible_meshes(MirrorApp *ids, PathData *path, std::string *error)
+{
+    const size_t n = ids->scene().meshes.size();
+    path->scene_meshes = n;
+    if (n > size_t(kMaxIdMeshes)) return true; // not measured
+    for (size_t i = 0; i < path->spec.poses.size(); ++i) {
+        ViewSettings v = path->spec.poses[i];
+        v.method = vcp::Method::reference;
+        Image img;
+        if (!ids->render_view(v, nullptr) || !ids->read_back_buffer(&img)) return *error = ids->error(), false;
+        std::vector<bool> seen(n, false);
+        const Image &mask = path->masks[i];
+        for (size_t p = 0; p < img.argb.size(); ++p) {
+            if ((mask.argb[p] & 0xFFFFFFu) == 0) continue;
+            const uint32_t c = img.argb[p];
+            for (size_t m = 0; m < n; ++m) {
+                const uint32_t id = id_colour(m);
+                if (std::abs(vcp::red(c) - vcp::red(id)) <= 3 && std::abs(vcp::green(c) - vcp::green(id)) <= 3 &&
+                    std::abs(vcp::blue(c) - vcp::blue(id)) <= 3)
+                    seen[m] = true;
+            }
+        }
+        path->visible_meshes.push_back(double(std::count(seen.begin(), seen.end(), true)));
+    }
+    return true;
 }
 
 // Waits until the back buffer's rendering is finished: a 1x1 copy out of it,
@@ -448,11 +535,15 @@ bool finish_frame(MirrorApp *app, IDirect3DSurface8 *pixel)
 ViewSettings configure(const Config &k, ViewSettings v)
 {
     v.method = k.kind == Kind::reference ? vcp::Method::reference : vcp::Method::vcp;
+    v.draw_mirror = k.kind != Kind::no_mirror;
     if (k.kind == Kind::vcp) {
         v.rt_size = k.rt_size;
         apply_filter(k.filter, &v);
         v.precision = k.precision;
         v.rotation = k.rotation;
+        v.reflection_culling = k.culling;
+        v.reflection_depth = k.depth;
+        v.reflection_multisample = k.msaa;
     } else {
         v.scene_anisotropy = k.scene_anisotropy;
     }
@@ -470,12 +561,19 @@ bool error_pass(MirrorApp *app, const Config &k, PathData *path, Result *r, std:
     const std::vector<Image> *refs = compare ? &path->reference_images.at(k.scene_anisotropy) : nullptr;
     for (size_t i = 0; i < path->spec.poses.size(); ++i) {
         FrameStats st;
-        if (!app->render_view(configure(k, path->spec.poses[i]), &st)) return *error = app->error(), false;
-        if ((k.kind == Kind::no_mirror || k.kind == Kind::no_mirror_hole) && st.texture_size != 0) {
-            *error = "the no-mirror scene still rendered a reflection";
+        if (!app->render_view(configure(k, path->spec.poses[i]), &st)) {
+            if (k.kind == Kind::vcp && k.msaa != D3DMULTISAMPLE_NONE) { // the device may refuse multisampling
+                r->status = "unsupported: " + app->error();
+                return true;
+            }
+            return *error = app->error(), false;
+        }
+        if ((k.kind == Kind::no_mirror || k.kind == Kind::matte_wall) && st.texture_size != 0) {
+            *error = "the no-mirror frame still rendered a reflection";
             return false;
         }
         r->pose_texture.push_back(st.texture_size);
+        r->pose_draws.push_back(st.reflection_draw_calls);
         if (st.texture_size) {
             r->texture_min = r->texture_min ? std::min(r->texture_min, st.texture_size) : st.texture_size;
             r->texture_max = std::max(r->texture_max, st.texture_size);
@@ -488,6 +586,11 @@ bool error_pass(MirrorApp *app, const Config &k, PathData *path, Result *r, std:
             nb_abs += nb.mae * double(nb.pixels);
             nb_pixels += nb.pixels;
         }
+    }
+    r->draws = median(r->pose_draws);
+    if (!r->pose_draws.empty()) {
+        r->draws_min = *std::min_element(r->pose_draws.begin(), r->pose_draws.end());
+        r->draws_max = *std::max_element(r->pose_draws.begin(), r->pose_draws.end());
     }
     if (compare && sums.pixels) {
         r->has_error = true;
@@ -604,8 +707,9 @@ const Result *find(const PathData &p, const std::string &name)
 std::string csv_text(const std::vector<PathData> &paths, const Options &o)
 {
     std::ostringstream s;
-    s << "path,config,group,method,rt_size,filter,precision,rotation,msaa,status,poses,frames,width,height,"
-         "coverage_pct,texture_min,texture_max,frame_ms_median,stats_frame_ms_median,stats_reflection_ms_median,"
+    s << "path,config,group,method,rt_size,filter,precision,rotation,culling,depth,msaa,status,poses,frames,width,"
+         "height,coverage_pct,texture_min,texture_max,frame_ms_median,stats_frame_ms_median,"
+         "stats_reflection_ms_median,reflection_draws_median,reflection_draws_min,reflection_draws_max,"
          "mirror_overhead_ms,"
          "frame_vs_no_mirror,frame_vs_reference,mae,psnr_db,pct_off16,mae_3x3,max_diff,pareto\n";
     for (const PathData &p : paths)
@@ -613,17 +717,23 @@ std::string csv_text(const std::vector<PathData> &paths, const Options &o)
             const Config &k = r.config;
             const char *method = k.kind == Kind::reference        ? "reference"
                                  : k.kind == Kind::no_mirror      ? "no_mirror"
-                                 : k.kind == Kind::no_mirror_hole ? "no_mirror_hole"
+                                 : k.kind == Kind::matte_wall     ? "matte_wall"
                                                                   : "vcp";
             std::string size = k.kind == Kind::vcp ? (k.rt_size ? std::to_string(k.rt_size) : "auto") : "";
             s << p.spec.name << ',' << '"' << k.name() << '"' << ',' << k.group << ',' << method << ',' << size << ','
               << (k.kind == Kind::vcp ? filter_name(k.filter) : "") << ','
               << (k.kind == Kind::vcp ? precision_name(k.precision) : "") << ','
-              << (k.kind == Kind::vcp ? rotation_name(k.rotation) : "") << ',' << k.msaa << ',' << '"' << r.status
+              << (k.kind == Kind::vcp ? rotation_name(k.rotation) : "") << ','
+              << (k.kind == Kind::vcp ? (k.culling ? "on" : "off") : "") << ','
+              << (k.kind == Kind::vcp ? vcp::to_string(k.depth) : "") << ','
+              << (k.kind == Kind::vcp ? (k.msaa ? std::to_string(samples_of(k.msaa)) + "x" : std::string("off")) : "")
+              << ',' << '"' << r.status
               << '"' << ',' << p.spec.poses.size() << ',' << r.frames << ',' << o.width << ',' << o.height << ','
               << fmt(100 * p.coverage, 1) << ',' << (r.texture_min ? std::to_string(r.texture_min) : "") << ','
               << (r.texture_max ? std::to_string(r.texture_max) : "") << ',' << fmt(r.frame_ms, 3) << ','
-              << fmt(r.stats_frame_ms, 3) << ',' << fmt(r.reflection_ms, 3) << ',' << fmt(r.overhead_ms, 3) << ',' << fmt(r.vs_no_mirror, 3) << ','
+              << fmt(r.stats_frame_ms, 3) << ',' << fmt(r.reflection_ms, 3) << ',' << fmt(r.draws, 1) << ','
+              << fmt(r.draws_min, 0) << ',' << fmt(r.draws_max, 0) << ',' << fmt(r.overhead_ms, 3) << ','
+              << fmt(r.vs_no_mirror, 3) << ','
               << fmt(r.vs_reference, 3) << ',' << (r.has_error ? fmt(r.mae, 3) : "") << ','
               << (r.has_error ? fmt(r.psnr, 2) : "") << ',' << (r.has_error ? fmt(r.pct_off16, 2) : "") << ','
               << (r.has_error ? fmt(r.mae_3x3, 3) : "") << ','
@@ -640,18 +750,33 @@ std::string texture_cell(const Result &r)
     return std::to_string(r.texture_min) + "–" + std::to_string(r.texture_max);
 }
 
+std::string range_text(double median_v, double lo, double hi)
+{
+    if (std::isnan(median_v)) return "";
+    std::string t = fmt(median_v, median_v == std::floor(median_v) ? 0 : 1);
+    if (lo != hi) t += " (" + fmt(lo, 0) + "–" + fmt(hi, 0) + ")";
+    return t;
+}
+std::string draws_cell(const Result &r)
+{
+    if (r.config.kind == Kind::no_mirror || r.config.kind == Kind::matte_wall) return "0";
+    return range_text(r.draws, r.draws_min, r.draws_max);
+}
+
 std::string md_table(const PathData &p)
 {
     std::ostringstream s;
-    s << "| config | texture | frame ms | overhead ms | FrameStats frame / reflection ms | × no mirror | × reference | "
-         "MAE /255 | PSNR dB | % off > 16 | 3×3 MAE | Pareto |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    s << "| config | texture | frame ms | overhead ms | FrameStats frame / reflection ms | refl. draws | × no mirror | "
+         "× reference | MAE /255 | PSNR dB | % off > 16 | 3×3 MAE | Pareto |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const Result &r : p.results) {
         if (r.status != "ok") {
-            s << "| " << r.config.name() << " | " << r.status << " ||||||||||\n";
+            s << "| " << r.config.name() << " | " << r.status << " |||||||||||\n";
             continue;
         }
         s << "| " << r.config.name() << " | " << texture_cell(r) << " | " << fmt(r.frame_ms) << " | "
-          << fmt(r.overhead_ms) << " | " << fmt(r.stats_frame_ms) << " / " << fmt(r.reflection_ms) << " | " << fmt(r.vs_no_mirror) << " | " << fmt(r.vs_reference) << " | "
+          << fmt(r.overhead_ms) << " | " << fmt(r.stats_frame_ms) << " / " << fmt(r.reflection_ms) << " | "
+          << draws_cell(r) << " | " << fmt(r.vs_no_mirror) << " | " << fmt(r.vs_reference) << " | "
           << (r.has_error ? fmt(r.mae) : "") << " | " << (r.has_error ? fmt(r.psnr, 1) : "") << " | "
           << (r.has_error ? fmt(r.pct_off16) : "") << " | " << (r.has_error ? fmt(r.mae_3x3) : "") << " | "
           << (r.pareto ? "●" : "") << " |\n";
@@ -700,13 +825,75 @@ std::string goals_text(const std::vector<PathData> &paths)
         // Noise: rows that differ only in the setup arithmetic draw the same pixels.
         std::vector<double> same;
         for (const Result &r : p.results)
-            if (r.config.kind == Kind::vcp && r.config.rt_size == 0 && r.config.filter == Filter::bilinear)
+            if (r.config.kind == Kind::vcp && r.config.rt_size == 0 && r.config.filter == Filter::bilinear &&
+                r.config.msaa == D3DMULTISAMPLE_NONE && r.status == "ok" && r.config.culling)
                 same.push_back(r.frame_ms);
         if (same.size() > 1)
-            s << " (Noise: the " << same.size() << " auto/bilinear rows that differ only in setup arithmetic or "
+            s << " (Noise: the " << same.size() << " auto/bilinear rows that differ only in setup arithmetic, depth "
+              << "format or "
               << "rotation, i.e. draw the same pixels, span " << fmt(*std::min_element(same.begin(), same.end()))
               << "–" << fmt(*std::max_element(same.begin(), same.end())) << " ms.)";
         s << "\n";
+    }
+    // Culling: what the pass draws against what the mirror shows.
+    for (const PathData &p : paths) {
+        const Result *on = nullptr, *off = nullptr;
+        for (const Result &r : p.results)
+            if (r.config.kind == Kind::vcp && r.config.rt_size == 0 && r.config.filter == Filter::bilinear &&
+                r.config.precision == Precision::camera_relative && r.config.rotation == Rotation::basis &&
+                r.config.depth == ViewSettings{}.reflection_depth && r.config.msaa == ViewSettings{}.reflection_multisample) {
+                if (r.config.culling) on = &r;
+                else off = &r;
+            }
+        if (!on || !off) continue;
+        s << "- **Culling, " << p.spec.name << "**: the reflection pass draws " << draws_cell(*on) << " of the "
+          << p.scene_meshes << " meshes with culling (median over the poses, range), " << draws_cell(*off)
+          << " without";
+        if (!p.visible_meshes.empty()) {
+            const double vis = median(p.visible_meshes);
+            const double vlo = *std::min_element(p.visible_meshes.begin(), p.visible_meshes.end());
+            const double vhi = *std::max_element(p.visible_meshes.begin(), p.visible_meshes.end());
+            size_t exact = 0;
+            for (size_t i = 0; i < p.visible_meshes.size() && i < on->pose_draws.size(); ++i)
+                exact += on->pose_draws[i] == p.visible_meshes[i];
+            s << "; the mirror shows " << range_text(vis, vlo, vhi)
+              << " meshes (the reference method's mirror pixels, scene drawn in flat ID colours). \"Cuts its draw "
+                 "calls to what the mirror can see\": "
+              << (exact == p.visible_meshes.size() ? "**met**" : "**partly**") << " — equal at " << exact << " of "
+              << p.visible_meshes.size() << " poses";
+            if (exact != p.visible_meshes.size())
+                s << " (the test is conservative: whole-mesh boxes, e.g. the four walls are one mesh whose box always "
+                     "meets the frustum, and a box corner inside the frustum is not a visible pixel)";
+        }
+        s << ". Frame " << fmt(on->frame_ms) << " ms with culling, " << fmt(off->frame_ms) << " ms without; MAE "
+          << fmt(on->mae) << " / " << fmt(off->mae) << " (the same pixels: tests/sample/test_knobs.cpp).\n";
+    }
+    // The other knobs against the default row, per path.
+    for (const PathData &p : paths) {
+        const Result *def = find(p, "vcp auto bilinear camera_relative basis");
+        if (!def) continue;
+        s << "- **Depth format and MSAA, " << p.spec.name << "** (against the default `auto` row: "
+          << vcp::to_string(ViewSettings{}.reflection_depth) << ", MSAA "
+          << (ViewSettings{}.reflection_multisample ? "on" : "off") << ", MAE " << fmt(def->mae) << ", "
+          << fmt(def->frame_ms) << " ms):";
+        bool any = false;
+        for (const Result &r : p.results) {
+            if (r.config.group != "depth" && r.config.group != "msaa") continue;
+            s << (any ? ";" : "") << " `" << r.config.name().substr(4) << "` ";
+            any = true;
+            if (r.status != "ok") {
+                s << r.status;
+                continue;
+            }
+            s << "MAE " << fmt(r.mae) << " (3×3 " << fmt(r.mae_3x3) << "), " << fmt(r.frame_ms) << " ms";
+            if (r.config.rt_size) {
+                char plain[96];
+                std::snprintf(plain, sizeof plain, "vcp %u bilinear camera_relative basis", r.config.rt_size);
+                if (const Result *q = find(p, plain))
+                    s << " (without MSAA: MAE " << fmt(q->mae) << ", " << fmt(q->frame_ms) << " ms)";
+            }
+        }
+        s << ".\n";
     }
     return s.str();
 }
@@ -735,11 +922,21 @@ std::string md_text(const std::vector<PathData> &paths, const Options &o, const 
          "frames. **overhead ms** = frame ms − the no-mirror frame ms; **× no mirror** and **× reference** are "
          "ratios of the medians of the same run (trilinear rows: against the LINEAR-scene reference and no-mirror "
          "frames).\n"
-      << "- **No mirror**: vcp_mirror_app has no \"no mirror\" switch, so the tool renders the same scene and poses "
-         "with the mirror polygon moved 1000 m below the floor (the app skips the reflection pass, nothing of the "
-         "mirror is on screen) and a plain lit grey quad of the mirror's own polygon in its place — the frame a "
-         "wall there would cost. The row **no mirror (hole in the wall)** leaves the back wall's hole open (clear "
-         "colour: cheaper, most of all on close_path). Neither is a pose looking away from the mirror.\n"
+      << "- **No mirror** (the ratios' denominator): `ViewSettings::draw_mirror = false` — the same app, scene and "
+         "poses drawn without the reflection pass and without the mirror polygon (the back wall's hole shows the "
+         "clear colour; tests/sample/test_knobs.cpp checks that every other pixel equals the mirror frame's). The "
+         "row **no mirror, matte wall in its place** (the mirror moved 1000 m below the floor, a plain lit grey "
+         "quad of its polygon in its place) is what a wall there would cost, for comparison only. Neither is a pose "
+         "looking away from the mirror.\n"
+      << "- **Reflection-pass knobs**, one at a time around the default `auto` bilinear row: culling "
+         "(`reflection_culling`, default on: world-space boxes of the meshes against the mirror plane and the "
+         "virtual camera's frustum), the depth format (`reflection_depth`: D16, D24S8, D32F = "
+         "D3DFMT_D32F_LOCKABLE, reversed-Z D32F = near/far swapped in the fitted projection, depth cleared to 0, "
+         "GREATEREQUAL), 4x multisampling of the reflection target (`reflection_multisample`, through the shim's "
+         "`D3DXCompatRenderToSurfaceMultiSample`; the D3D8 API itself: " << msaa << "), also at fixed sizes "
+         "256/512/1024 (MSAA × size). **refl. draws**: `FrameStats::reflection_draw_calls` (the shim's "
+         "`D3DXCompatGetDrawCallCount` around the pass), median over the poses (range); the reference rows count "
+         "their stencil, reflected-scene and mirror-depth draws.\n"
       << "- **Error**: the VCP frame against the reference method's frame (same pose, same scene-texture filter) "
          "over `render_mirror_mask()`'s pixels, pooled over the path: MAE and PSNR over r,g,b in 1/255 units, "
          "% of pixels whose largest channel difference exceeds 16/255, and the 3×3-neighbourhood MAE "
@@ -757,21 +954,18 @@ std::string md_text(const std::vector<PathData> &paths, const Options &o, const 
          "generation, which waits for the pass) — **overhead ms** is the honest cost of the mirror. The 2 CPU "
          "cores are shared with other work (1-minute load average " << load << " during this run), so single numbers "
          "can carry noise of tens of percent; compare neighbours, not digits.\n\n";
-    s << "## Where we stand\n\n" << goals_text(paths)
-      << "- Reflection-pass culling cutting its draw calls: **not measurable** — vcp_mirror_app has no culling "
-         "knob (the reflection pass draws every scene mesh) and no draw-call counter.\n\n";
+    s << "## Where we stand\n\n" << goals_text(paths) << "\n";
     for (const PathData &p : paths) s << "## " << p.spec.name << "\n\n" << md_table(p) << "\n";
-    s << "## Not measured\n\n"
-      << "- **Multisampling 4x of the reflection target**: " << msaa
-      << " — the device refuses it; the row is reported as unsupported.\n"
-      << "- **Depth format (D16, D24S8, D32F) and reversed-Z** for the reflection pass: not measured — "
-         "vcp_mirror_app hard-codes D24S8 (`D3DXCreateRenderToSurface(..., D3DFMT_D24S8)`) and a conventional "
-         "depth range; it would need a `ViewSettings` depth-format / reversed-Z knob.\n"
-      << "- **Reflection-pass culling on/off**: not measured — no knob; it would need one (objects behind the "
-         "mirror plane or outside the mirror frustum skipped).\n"
-      << "- **Draw calls in the reflection pass**: not counted — the public API (FrameStats, the D3D8 shim's "
-         "`D3DXCompatGetPresentCount`) exposes no draw counter; by construction (`DrawScene`) the pass issues one "
-         "draw per scene mesh. It would need a `FrameStats::reflection_draw_calls` field.\n"
+    s << "## Not measured\n\n";
+    bool msaa_refused = false;
+    for (const PathData &p : paths)
+        for (const Result &r : p.results) msaa_refused = msaa_refused || (r.config.group == "msaa" && r.status != "ok");
+    if (msaa_refused)
+        s << "- **Multisampling of the reflection target**: refused on this build/device (the rows' status says "
+             "why).\n";
+    s << "- Knob combinations beyond one factor at a time (and MSAA × size); depth *precision* itself (z-fighting "
+         "of close surfaces) is docs/stability.md's subject — here the depth format only shows in the mirror's "
+         "pixels.\n"
       << "- The `auto_oversample` knob is left at 1 (auto = the power of two ≥ the mirror's on-screen box).\n";
     if (!plotted) s << "- `tradeoff.png`: gnuplot was not found; the plot was not drawn.\n";
     return s.str();
@@ -837,7 +1031,7 @@ bool plot(const std::vector<PathData> &paths, const std::string &png_path)
         if (n) {
             g << base << "_other << EOD\n" << d.str() << "EOD\n";
             plots[pi].push_back(base + "_other using 1:2 with points pt 2 ps 1.5 lc rgb '#d62728' title "
-                                       "'float/double/article (auto)'");
+                                       "'other knobs (auto, or MSAA x size)'");
         }
     }
     const std::string tmp = png_path + ".tmp.png";
@@ -931,12 +1125,12 @@ int main(int argc, char **argv)
     const vcp::Scene room = vcp::default_scene();
     auto app = std::make_unique<MirrorApp>(room);
     auto bare = std::make_unique<MirrorApp>(without_mirror(room, true));
-    auto holed = std::make_unique<MirrorApp>(without_mirror(room, false));
+    auto ids = std::make_unique<MirrorApp>(id_scene(room));
     if (!app->create("", o.width, o.height)) {
         std::fprintf(stderr, "mirror_tradeoff: %s\n", app->error().c_str());
         return 1;
     }
-    for (MirrorApp *a : {bare.get(), holed.get()})
+    for (MirrorApp *a : {bare.get(), ids.get()})
         if (!a->create("", o.width, o.height)) {
             std::fprintf(stderr, "mirror_tradeoff: %s\n", a->error().c_str());
             return 1;
@@ -949,9 +1143,9 @@ int main(int argc, char **argv)
     paths[0].spec = room_path(room, o);
     paths[1].spec = close_path(room, o);
 
-    std::vector<Timer> timers(3);
-    MirrorApp *apps[3] = {app.get(), bare.get(), holed.get()};
-    for (size_t i = 0; i < 3; ++i) {
+    std::vector<Timer> timers(2);
+    MirrorApp *apps[2] = {app.get(), bare.get()};
+    for (size_t i = 0; i < 2; ++i) {
         timers[i].app = apps[i];
         if (FAILED(apps[i]->device()->CreateImageSurface(1, 1, D3DFMT_X8R8G8B8, &timers[i].pixel))) {
             std::fprintf(stderr, "mirror_tradeoff: CreateImageSurface(1x1) failed\n");
@@ -959,7 +1153,7 @@ int main(int argc, char **argv)
         }
     }
     auto timer_for = [&](const Config &k) -> Timer * {
-        return k.kind == Kind::no_mirror ? &timers[1] : k.kind == Kind::no_mirror_hole ? &timers[2] : &timers[0];
+        return k.kind == Kind::matte_wall ? &timers[1] : &timers[0];
     };
 
     Progress progress;
@@ -967,7 +1161,7 @@ int main(int argc, char **argv)
     progress.total = paths.size() * (1 + cs.size() * size_t(1 + o.repeats));
     for (PathData &p : paths) {
         std::string error;
-        if (!prepare(app.get(), &p, cs, &error)) {
+        if (!prepare(app.get(), &p, cs, &error) || !count_visible_meshes(ids.get(), &p, &error)) {
             progress.finish();
             std::fprintf(stderr, "mirror_tradeoff: %s: %s\n", p.spec.name.c_str(), error.c_str());
             return 1;
@@ -976,8 +1170,7 @@ int main(int argc, char **argv)
         for (const Config &k : cs) {
             Result r;
             r.config = k;
-            if (k.kind == Kind::unsupported) r.status = msaa;
-            else if (!error_pass(timer_for(k)->app, k, &p, &r, &error)) {
+            if (!error_pass(timer_for(k)->app, k, &p, &r, &error)) {
                 progress.finish();
                 std::fprintf(stderr, "mirror_tradeoff: %s, %s: %s\n", p.spec.name.c_str(), k.name().c_str(),
                              error.c_str());
@@ -992,7 +1185,7 @@ int main(int argc, char **argv)
         for (int round = 0; round < o.repeats; ++round)
             for (size_t j = 0; j < p.results.size(); ++j) {
                 Result &r = p.results[round % 2 ? p.results.size() - 1 - j : j];
-                if (r.config.kind != Kind::unsupported && !timing_round(timer_for(r.config), r.config, p, &r, &error)) {
+                if (r.status == "ok" && !timing_round(timer_for(r.config), r.config, p, &r, &error)) {
                     progress.finish();
                     std::fprintf(stderr, "mirror_tradeoff: %s, %s: %s\n", p.spec.name.c_str(),
                                  r.config.name().c_str(), error.c_str());
@@ -1008,7 +1201,7 @@ int main(int argc, char **argv)
             if (!none) none = find(p, "no mirror");
             if (!ref) ref = find(p, "reference");
             if (none && r.status == "ok") r.vs_no_mirror = r.frame_ms / none->frame_ms;
-            if (none && r.status == "ok" && r.config.kind != Kind::no_mirror && r.config.kind != Kind::no_mirror_hole)
+            if (none && r.status == "ok" && r.config.kind != Kind::no_mirror && r.config.kind != Kind::matte_wall)
                 r.overhead_ms = r.frame_ms - none->frame_ms;
             if (ref && r.status == "ok") r.vs_reference = r.frame_ms / ref->frame_ms;
         }
@@ -1016,7 +1209,7 @@ int main(int argc, char **argv)
     }
     progress.finish();
     for (Timer &t : timers) t.pixel->Release();
-    holed.reset();
+    ids.reset();
     bare.reset();
     app.reset();
 
