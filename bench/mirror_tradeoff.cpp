@@ -13,7 +13,7 @@
 // of the reflection pass (FrameStats::reflection_draw_calls). Around the
 // default, one factor at a time: reflection-pass culling off, the depth
 // format (D16, D32F, reversed-Z D32F), 4x multisampling of the reflection
-// target (also at three fixed sizes). In the same run: the reference
+// target (also at two fixed sizes). In the same run: the reference
 // method's frames and the frame without a mirror (ViewSettings::draw_mirror =
 // false: no reflection pass, no mirror polygon), the ratios' denominator; and
 // how many meshes the mirror really shows (the reference method drawing a
@@ -424,7 +424,7 @@ std::vector<Config> configs(const Options &o)
                                                : D3DMULTISAMPLE_NONE;
     knob("msaa").msaa = other_msaa;
     if (!o.quick)
-        for (UINT size : {256u, 512u, 1024u}) { // MSAA x size
+        for (UINT size : {256u, 512u}) { // MSAA x size (1024 and up: too slow for the 10-minute budget)
             Config &k = knob("msaa");
             k.rt_size = size;
             k.msaa = other_msaa;
@@ -862,8 +862,10 @@ std::string goals_text(const std::vector<PathData> &paths)
               << (exact == p.visible_meshes.size() ? "**met**" : "**partly**") << " — equal at " << exact << " of "
               << p.visible_meshes.size() << " poses";
             if (exact != p.visible_meshes.size())
-                s << " (the test is conservative: whole-mesh boxes, e.g. the four walls are one mesh whose box always "
-                     "meets the frustum, and a box corner inside the frustum is not a visible pixel)";
+                s << " (the test is conservative, per mesh and per box: the four walls are one mesh whose box always "
+                     "meets the frustum, the broken back wall's box spans the mirror's hole, and a mesh whose box "
+                     "meets the frustum may still show no pixel - hidden, back-facing or outside the mirror's "
+                     "polygon)";
         }
         s << ". Frame " << fmt(on->frame_ms) << " ms with culling, " << fmt(off->frame_ms) << " ms without; MAE "
           << fmt(on->mae) << " / " << fmt(off->mae) << " (the same pixels: tests/sample/test_knobs.cpp).\n";
@@ -934,7 +936,7 @@ std::string md_text(const std::vector<PathData> &paths, const Options &o, const 
          "D3DFMT_D32F_LOCKABLE, reversed-Z D32F = near/far swapped in the fitted projection, depth cleared to 0, "
          "GREATEREQUAL), 4x multisampling of the reflection target (`reflection_multisample`, through the shim's "
          "`D3DXCompatRenderToSurfaceMultiSample`; the D3D8 API itself: " << msaa << "), also at fixed sizes "
-         "256/512/1024 (MSAA × size). **refl. draws**: `FrameStats::reflection_draw_calls` (the shim's "
+         "256 and 512 (MSAA × size). **refl. draws**: `FrameStats::reflection_draw_calls` (the shim's "
          "`D3DXCompatGetDrawCallCount` around the pass), median over the poses (range); the reference rows count "
          "their stencil, reflected-scene and mirror-depth draws.\n"
       << "- **Error**: the VCP frame against the reference method's frame (same pose, same scene-texture filter) "

@@ -301,6 +301,28 @@ HRESULT MirrorApp::InitDeviceObjects()
         }
         g->vertex_count = UINT(m.vertices.size());
         g->triangle_count = UINT(m.indices.size() / 3);
+        // One plane, one facing? Then from behind it every triangle is culled
+        // (D3DCULL_CCW; scene.h: (v1 - v0) x (v2 - v0) points to the front).
+        g->planar = g->triangle_count > 0;
+        D3DXVECTOR3 n0(0, 0, 0);
+        for (UINT t = 0; t < g->triangle_count && g->planar; ++t) {
+            const D3DXVECTOR3 &a = m.vertices[m.indices[3 * t]].position, &b = m.vertices[m.indices[3 * t + 1]].position,
+                              &c = m.vertices[m.indices[3 * t + 2]].position;
+            D3DXVECTOR3 e1 = b - a, e2 = c - a, n;
+            D3DXVec3Cross(&n, &e1, &e2);
+            if (D3DXVec3Length(&n) < 1e-12f) continue; // degenerate: draws nothing
+            D3DXVec3Normalize(&n, &n);
+            if (D3DXVec3Length(&n0) == 0) {
+                n0 = n;
+                g->front = D3DXPLANE(n.x, n.y, n.z, -D3DXVec3Dot(&n, &a));
+            }
+            g->planar = D3DXVec3Dot(&n, &n0) > 0.99999f;
+        }
+        const D3DXVECTOR3 diagonal = g->hi - g->lo;
+        const float extent = D3DXVec3Length(&diagonal);
+        for (const Vertex &v : m.vertices)
+            g->planar = g->planar && std::fabs(D3DXPlaneDotCoord(&g->front, &v.position)) <= 1e-5f * (1 + extent);
+        g->planar = g->planar && D3DXVec3Length(&n0) > 0;
         if (!g->vertex_count || !g->triangle_count) return S_OK;
         HRESULT h2 = device_->CreateVertexBuffer(UINT(m.vertices.size() * sizeof(Vertex)), D3DUSAGE_WRITEONLY,
                                                  kSceneFvf, D3DPOOL_MANAGED, &g->vb);
@@ -577,7 +599,8 @@ HRESULT MirrorApp::EnsureReflectionTarget(UINT size, bool mips, DepthFormat dept
 // `tolerance` (plane, world units) or 1e-4 w (frustum) of the boundary, so
 // that culling never changes a pixel.
 std::vector<bool> MirrorApp::CullReflection(const D3DXPLANE &plane, const D3DXMATRIX &view,
-                                            const D3DXMATRIX &projection, double tolerance) const
+                                            const D3DXMATRIX &projection, const D3DXVECTOR3 &eye,
+                                            double tolerance) const
 {
     D3DXMATRIX m;
     D3DXMatrixMultiply(&m, &view, &projection);
@@ -607,6 +630,11 @@ std::vector<bool> MirrorApp::CullReflection(const D3DXPLANE &plane, const D3DXMA
         }
         cull[i] = !in_front;
         for (int k = 0; k < 6; ++k) cull[i] = cull[i] || outside[k] == 8;
+        if (g.planar) { // the virtual camera behind a one-sided planar mesh: every triangle back-facing
+            const D3DXPLANE &f = g.front;
+            const double ex = double(eye.x) + origin_.x, ey = double(eye.y) + origin_.y, ez = double(eye.z) + origin_.z;
+            cull[i] = cull[i] || f.a * ex + f.b * ey + f.c * ez + f.d < -tolerance;
+        }
     }
     return cull;
 }
@@ -739,7 +767,7 @@ HRESULT MirrorApp::RenderMirror()
         // Culling: only the meshes the virtual camera can see through the mirror.
         std::vector<bool> cull;
         if (view_.reflection_culling)
-            cull = CullReflection(plane, rendered.view, rendered.projection,
+            cull = CullReflection(plane, rendered.view, rendered.projection, camera.vcp,
                                   1e-4 * (polygon.size + std::fabs(double(camera.distance.distance))));
         D3DVIEWPORT8 vp = {0, 0, size, size, 0.0f, 1.0f};
         if (FAILED(hr = render_to_surface_->BeginScene(reflection_surface_, &vp)))

@@ -141,6 +141,8 @@ private:
         IDirect3DTexture8 *texture = nullptr; // not owned (textures_)
         const Mesh *mesh = nullptr;
         D3DXVECTOR3 lo{0, 0, 0}, hi{0, 0, 0}; // world-space bounding box (InitDeviceObjects)
+        bool planar = false;                  // all triangles in one plane, facing one way (a wall):
+        D3DXPLANE front{0, 0, 0, 0};          // their front side (dot >= 0: front faces visible)
     };
 
     // Drawing helpers.
@@ -156,9 +158,10 @@ private:
     HRESULT RenderReference();  // reflected world + clip plane + stencil
     HRESULT RenderNoMirror();   // the scene alone (ViewSettings::draw_mirror = false)
     // Reflection-pass culling: which meshes lie wholly behind the mirror
-    // plane (setup space) or outside the frustum of view x projection.
+    // plane (setup space), outside the frustum of view x projection, or are
+    // planar and face away from the virtual camera at eye (setup space).
     std::vector<bool> CullReflection(const D3DXPLANE &plane, const D3DXMATRIX &view, const D3DXMATRIX &projection,
-                                     double tolerance) const;
+                                     const D3DXVECTOR3 &eye, double tolerance) const;
     HRESULT DrawMirrorBack(const D3DXMATRIX &world);
     HRESULT EnsureReflectionTarget(UINT size, bool mips, DepthFormat depth, D3DMULTISAMPLE_TYPE samples); // step 1
 
