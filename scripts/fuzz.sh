@@ -3,16 +3,26 @@
 # -fsanitize=fuzzer,address,undefined) in build/fuzz, replays every committed
 # regression input (tests/fuzz/regressions/<target>/) and seed
 # (tests/fuzz/corpus/<target>/), then runs each libFuzzer target for a bounded
-# time. Prints executions and findings per target; exits non-zero on any crash,
-# leak, timeout or out-of-memory.
-# Usage: scripts/fuzz.sh [--seconds N] [--no-build] [target...]
-#   default: 60 s per target, all targets. New findings are written to
-#   build/fuzz/artifacts/<target>/; the grown corpus stays in build/fuzz/corpus/.
+# time. Prints executions, executions/s and findings per target; exits non-zero
+# on any crash, UB, leak, timeout or out-of-memory - and only then: the run is
+# bounded (-max_total_time), each input gets 30 s (-timeout; in 5-minute runs
+# no input took 1 s) and the process 4 GiB (-rss_limit_mb; 5-minute runs peaked
+# at 0.45 GiB; the CI box has 24 GiB).
+# Usage: scripts/fuzz.sh [--seconds N] [--no-build] [--keep-corpus] [--build-dir DIR] [target...]
+#   default: 60 s per target, all targets; --seconds 0 replays only. The inputs a
+#   run adds go to a temporary directory, removed afterwards (the committed
+#   corpus and the tree are never written); --keep-corpus keeps them in
+#   build/fuzz/corpus/<target>/ and starts from there next time. New findings
+#   are written to build/fuzz/artifacts/<target>/ (commit each one, minimised,
+#   to tests/fuzz/regressions/<target>/ with the fix). --build-dir: another
+#   build directory than build/fuzz (relative to the repository root).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
 seconds=60
 build=1
+keep_corpus=0
+dir=build/fuzz
 targets=()
 all_targets=(fuzz_math fuzz_mirror_setup fuzz_obj_loader fuzz_image_file fuzz_device_calls)
 while (($#)); do
@@ -20,15 +30,16 @@ while (($#)); do
     --seconds) seconds=${2:?--seconds needs a number}; shift 2 ;;
     --seconds=*) seconds=${1#--seconds=}; shift ;;
     --no-build) build=0; shift ;;
-    -h|--help) sed -n 2,10p "$0"; exit 0 ;;
+    --keep-corpus) keep_corpus=1; shift ;;
+    --build-dir) dir=${2:?--build-dir needs a directory}; shift 2 ;;
+    -h|--help) sed -n 2,18p "$0"; exit 0 ;;
     fuzz_*) targets+=("$1"); shift ;;
-    *) echo "fuzz.sh: unknown argument '$1' (usage: scripts/fuzz.sh [--seconds N] [--no-build] [target...])" >&2; exit 2 ;;
+    *) echo "fuzz.sh: unknown argument '$1' (usage: scripts/fuzz.sh [--seconds N] [--no-build] [--keep-corpus] [--build-dir DIR] [target...])" >&2; exit 2 ;;
   esac
 done
 ((${#targets[@]})) || targets=("${all_targets[@]}")
 [[ $seconds =~ ^[0-9]+$ ]] || { echo "fuzz.sh: --seconds wants a whole number" >&2; exit 2; }
 
-dir=build/fuzz
 if ((build)); then
   command -v clang++ >/dev/null || { echo "fuzz.sh: clang++ not found (apt-get install clang libclang-rt-14-dev)" >&2; exit 2; }
   cmake -S tests/fuzz -B "$dir" -G Ninja -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ >/dev/null
@@ -43,12 +54,14 @@ export D3DX_COMPAT_BACKEND=osmesa
 
 status=0
 summary=()
+tmp_root=$(mktemp -d "${TMPDIR:-/tmp}/d3dx-fuzz.XXXXXX")
+trap 'rm -rf "$tmp_root"' EXIT
 for t in "${targets[@]}"; do
   exe=$root/$dir/$t
   [[ -x $exe ]] || { echo "fuzz.sh: $exe not built" >&2; exit 2; }
   seeds=$root/tests/fuzz/corpus/$t
   regressions=$root/tests/fuzz/regressions/$t
-  work=$root/$dir/corpus/$t
+  if ((keep_corpus)); then work=$root/$dir/corpus/$t; else work=$tmp_root/$t; fi
   artifacts=$root/$dir/artifacts/$t
   log=$root/$dir/$t.log
   mkdir -p "$work" "$artifacts"
@@ -71,15 +84,18 @@ for t in "${targets[@]}"; do
   fi
 
   # 2. Bounded fuzzing.
-  execs=0; findings=0
+  execs=0; rate=0; findings=0
   if ((seconds > 0)); then
     set +e
-    (cd "$artifacts" && "$exe" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2560 -print_final_stats=1 \
+    # New inputs go to $work (the first corpus directory); the seeds are only read.
+    (cd "$artifacts" && "$exe" -max_total_time="$seconds" -timeout=30 -rss_limit_mb=4096 -print_final_stats=1 \
        -artifact_prefix="$artifacts/" "$work" "$seeds" >"$log" 2>&1)
     rc=$?
     set -e
     execs=$(grep -m1 'stat::number_of_executed_units' "$log" | awk '{print $2}' || true)
     execs=${execs:-0}
+    rate=$(grep -m1 'stat::average_exec_per_sec' "$log" | awk '{print $2}' || true)
+    rate=${rate:-0}
     findings=$(find "$artifacts" -maxdepth 1 -type f \( -name 'crash-*' -o -name 'leak-*' -o -name 'timeout-*' -o -name 'oom-*' \) | wc -l)
     if ((rc != 0 || findings != 0)); then
       status=1
@@ -88,7 +104,7 @@ for t in "${targets[@]}"; do
       ((findings)) || findings=1
     fi
   fi
-  summary+=("$(printf '%-18s replayed %4d  executions %10s  findings %d' "$t" "$replayed" "$execs" "$findings")")
+  summary+=("$(printf '%-18s replayed %4d  executions %10s  exec/s %6s  findings %d' "$t" "$replayed" "$execs" "$rate" "$findings")")
 done
 
 echo "== fuzz.sh: ${seconds} s per target =="

@@ -3,13 +3,15 @@
 # whole suite twice: a normal RelWithDebInfo build, then one built with
 # -fsanitize=address,undefined; then valgrind memcheck over the math/device
 # tests of the first build, and the libFuzzer targets (clang build): committed
-# regression inputs and seeds replayed, plus N seconds of fuzzing per target
-# (default 0: CI stays deterministic; issue 7 asks for ~60).
+# regression inputs and seeds replayed, then N seconds of fuzzing per target
+# (default 60, as issue 7 asks; --fuzz-seconds 0 replays only). The fuzz run
+# writes new inputs to a temporary directory, never to the tree; only a real
+# finding (crash, UB, leak, hang > 30 s, > 4 GiB) fails it (scripts/fuzz.sh).
 # Usage: scripts/test.sh [--no-sanitize] [--fuzz-seconds N]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 sanitize=1
-fuzz_seconds=0
+fuzz_seconds=60
 usage="usage: scripts/test.sh [--no-sanitize] [--fuzz-seconds N]"
 while (($#)); do
   case "$1" in
