@@ -54,8 +54,10 @@ HRESULT WINAPI D3DXCompatRenderToSurfaceAutoGenMips(ID3DXRenderToSurface *rts, B
  * path, the swap chain and CreateRenderTarget refuse MSAA). While type is
  * D3DMULTISAMPLE_2_SAMPLES..16_SAMPLES, BeginScene renders into multisampled
  * colour and depth(-stencil) renderbuffers of the description's formats and
- * EndScene resolves the colour into the destination surface (then regenerates
- * mips if AutoGenMips is on); depth/stencil is not resolved.
+ * EndScene resolves the colour of the BeginScene viewport into the destination
+ * surface (then regenerates mips if AutoGenMips is on); depth/stencil is not
+ * resolved. The renderbuffers persist between scenes: viewport pixels a scene
+ * neither clears nor draws keep their previous content, not the surface's.
  * D3DMULTISAMPLE_NONE turns it off (the default). D3DERR_INVALIDCALL for NULL,
  * a value that is not a D3DMULTISAMPLE_TYPE, or a call while a scene is open;
  * D3DERR_NOTAVAILABLE when GL cannot multisample the formats at that count

@@ -4,6 +4,11 @@
 // viewport, binds the surface (or a temporary render target copied into a
 // non-render-target surface at EndScene) with its own depth buffer or none,
 // and EndScene restores everything, GL bindings included.
+// Extension (headless.h): with multisampling on, the scene renders into
+// multisampled colour/depth renderbuffers attached to the same FBO over the
+// surfaces the device bound there, and EndScene resolves the colour into the
+// target by glBlitNamedFramebuffer (then forgets the FBO's attachment cache so
+// that the device re-attaches its surfaces next time).
 #pragma once
 
 #include <GL/glcorearb.h>
@@ -29,6 +34,9 @@ public:
 
     // headless.h extension: regenerate the mip chain at EndScene (off by default).
     void set_auto_gen_mips(bool enable) { auto_gen_mips_ = enable; }
+    // headless.h extension: D3DMULTISAMPLE_NONE or 2..16 samples (checked against GL).
+    HRESULT set_multisample(D3DMULTISAMPLE_TYPE type);
+    D3DMULTISAMPLE_TYPE multisample() const { return samples_; }
     GLuint framebuffer_object() const { return fbo_; }
 
 protected:
@@ -43,12 +51,21 @@ private:
     void restore_device_state();
     void release_scene_objects();
     void release_framebuffer();
+    // The multisampled renderbuffers of samples_ (desc_'s size and formats),
+    // checked complete and cleared; NOTAVAILABLE with a message if GL cannot.
+    HRESULT allocate_multisample(const char *fn);
+    void release_multisample();
+    void attach_multisample();
+    void resolve_multisample();
 
     Device8 *device_;
     D3DXRTS_DESC desc_;
     GLuint fbo_ = 0;
     bool in_scene_ = false;
     bool auto_gen_mips_ = false;
+    D3DMULTISAMPLE_TYPE samples_ = D3DMULTISAMPLE_NONE;
+    GLuint msaa_color_ = 0, msaa_depth_ = 0; // renderbuffers while samples_ != NONE
+    GLuint resolve_fbo_ = 0;                 // draw framebuffer of the resolve (target attached only then)
 
     // Open scene only:
     Surface8 *surface_ = nullptr;        // AddRef'd destination
@@ -58,6 +75,9 @@ private:
     IDirect3DSurface8 *saved_depth_stencil_ = nullptr;
     D3DVIEWPORT8 saved_viewport_ = {};
     GLuint saved_fbo_ = 0;
+    bool msaa_scene_ = false;         // fbo_ holds the multisampled renderbuffers
+    Surface8 *resolve_target_ = nullptr; // surface_ or temp_target_ (not a reference of its own)
+    D3DVIEWPORT8 scene_viewport_ = {};   // the region resolved
 };
 
 } // namespace d3dx_compat
