@@ -487,6 +487,40 @@ TEST_F(RenderToSurfaceMsaaTest, FourSamplesResolveTheEdgeToCoverageFractions)
     EXPECT_EQ(rts->Release(), 0u);
 }
 
+TEST_F(RenderToSurfaceMsaaTest, WorksWithoutADepthBuffer)
+{
+    // DepthStencil FALSE: a colour renderbuffer only. Mutation caught: a depth
+    // renderbuffer required (BeginScene fails) or left attached from the device's state.
+    ID3DXRenderToSurface *rts = nullptr;
+    ASSERT_EQ(D3DXCreateRenderToSurface(device_, 32, 32, D3DFMT_A8R8G8B8, FALSE, D3DFMT_UNKNOWN, &rts), D3D_OK);
+    ASSERT_EQ(D3DXCompatRenderToSurfaceMultiSample(rts, D3DMULTISAMPLE_4_SAMPLES), D3D_OK);
+    IDirect3DTexture8 *tex = nullptr;
+    ASSERT_EQ(device_->CreateTexture(32, 32, 1, D3DUSAGE_RENDERTARGET, D3DFMT_A8R8G8B8, D3DPOOL_DEFAULT, &tex), D3D_OK);
+    IDirect3DSurface8 *dst = nullptr;
+    tex->GetSurfaceLevel(0, &dst);
+    ASSERT_EQ(rts->BeginScene(dst, nullptr), D3D_OK);
+    IDirect3DSurface8 *ds = reinterpret_cast<IDirect3DSurface8 *>(0x1);
+    EXPECT_EQ(device_->GetDepthStencilSurface(&ds), D3DERR_NOTFOUND);
+    ASSERT_EQ(device_->Clear(0, nullptr, D3DCLEAR_TARGET, 0x00000000, 1.0f, 0), D3D_OK);
+    ASSERT_EQ(device_->SetVertexShader(kFvfRhw), D3D_OK);
+    ASSERT_EQ(device_->SetRenderState(D3DRS_CULLMODE, D3DCULL_NONE), D3D_OK);
+    const RhwVertex v[3] = {
+        {-8, -8, 0.5f, 1, 0xffffffff}, {40, -8, 0.5f, 1, 0xffffffff}, {-8, 35.3f, 0.5f, 1, 0xffffffff}};
+    EXPECT_EQ(device_->DrawPrimitiveUP(D3DPT_TRIANGLELIST, 1, v, sizeof v[0]), D3D_OK);
+    ASSERT_EQ(rts->EndScene(), D3D_OK);
+    int intermediate = 0, alpha_matches = 0;
+    for (DWORD p : read_all(dst)) {
+        const DWORD g = (p >> 8) & 0xff;
+        intermediate += g != 0 && g != 255;
+        alpha_matches += (p >> 24) == g; // alpha is resolved like the colour (0 -> 255)
+    }
+    EXPECT_GE(intermediate, 20);
+    EXPECT_EQ(alpha_matches, 32 * 32);
+    dst->Release();
+    EXPECT_EQ(tex->Release(), 0u);
+    EXPECT_EQ(rts->Release(), 0u);
+}
+
 TEST_F(RenderToSurfaceMsaaTest, ResolvesIntoNonRenderTargetsAndRegeneratesMips)
 {
     // A MANAGED texture (temporary target, resolved then copied) with a mip
