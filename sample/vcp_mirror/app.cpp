@@ -580,10 +580,8 @@ HRESULT MirrorApp::EnsureReflectionTarget(UINT size, bool mips, DepthFormat dept
                                               &render_to_surface_)))
         return fail(std::string("D3DXCreateRenderToSurface(depth ") + to_string(depth) + ")", hr), hr;
     if (mips) D3DXCompatRenderToSurfaceAutoGenMips(render_to_surface_, TRUE); // D3DX8 leaves lower levels stale
-    if (samples != D3DMULTISAMPLE_NONE) // D3DXCompatRenderToSurfaceMultiSample: not in the shim yet
-        return fail("multisampling the reflection target (" + std::to_string(int(samples)) + " samples)",
-                    D3DERR_NOTAVAILABLE),
-               D3DERR_NOTAVAILABLE;
+    if (samples != D3DMULTISAMPLE_NONE && FAILED(hr = D3DXCompatRenderToSurfaceMultiSample(render_to_surface_, samples)))
+        return fail("D3DXCompatRenderToSurfaceMultiSample(" + std::to_string(int(samples)) + " samples)", hr), hr;
     reflection_size_ = size;
     reflection_mips_ = mips;
     reflection_depth_ = depth;
