@@ -10,10 +10,15 @@
 //    inside a scene, EndScene outside one, locking a locked surface/level,
 //    unlocking an unlocked one, RTS EndScene without BeginScene, RTS BeginScene twice;
 //  - successful creators/getters return a non-NULL object;
-//  - at the end of each input, after unbinding (SetTexture NULL, the original
-//    render target) and releasing every reference held, the device's refcount
-//    is back to its baseline (resources hold the device: nothing leaked), and a
-//    Clear + read-back still works (state consistent).
+//  - Reset with random present parameters (invalid ones included): refused
+//    when the model knows the parameters are invalid, D3DERR_INVALIDCALL while
+//    the harness holds a D3DPOOL_DEFAULT resource, an implicit surface or an
+//    open RTS scene, and otherwise D3D_OK with the new back-buffer size and a
+//    full viewport;
+//  - at the end of each input, after releasing every reference held, a Reset
+//    to the original 64x64 parameters succeeds (it also unbinds everything),
+//    the device's refcount is back to its baseline (resources hold the device:
+//    nothing leaked), and a Clear + read-back still works (state consistent).
 #include <d3d8.h>
 #include <d3dx8core.h>
 #include <headless.h>
@@ -65,36 +70,42 @@ HRESULT ck(HRESULT hr, const char *what)
         if (hr_ != D3DERR_INVALIDCALL) fail("misuse not refused: " #expr, hr_); \
     } while (0)
 
+D3DPRESENT_PARAMETERS original_parameters()
+{
+    D3DPRESENT_PARAMETERS pp = {};
+    pp.BackBufferWidth = 64;
+    pp.BackBufferHeight = 64;
+    pp.BackBufferFormat = D3DFMT_X8R8G8B8;
+    pp.BackBufferCount = 1;
+    pp.SwapEffect = D3DSWAPEFFECT_DISCARD;
+    pp.Windowed = TRUE;
+    pp.EnableAutoDepthStencil = TRUE;
+    pp.AutoDepthStencilFormat = D3DFMT_D24S8;
+    return pp;
+}
+
 struct Device {
     IDirect3D8 *d3d = nullptr;
     IDirect3DDevice8 *dev = nullptr;
-    IDirect3DSurface8 *rt0 = nullptr, *ds0 = nullptr; // the original bindings (held for the process)
     ULONG baseline = 0;
+    UINT max_size = 0;
     Device()
     {
         D3DXCompatSetBackend(D3DX_COMPAT_BACKEND_OSMESA);
         d3d = Direct3DCreate8(D3D_SDK_VERSION);
         if (!d3d) fail("Direct3DCreate8");
-        D3DPRESENT_PARAMETERS pp = {};
-        pp.BackBufferWidth = 64;
-        pp.BackBufferHeight = 64;
-        pp.BackBufferFormat = D3DFMT_X8R8G8B8;
-        pp.BackBufferCount = 1;
-        pp.SwapEffect = D3DSWAPEFFECT_DISCARD;
-        pp.Windowed = TRUE;
-        pp.EnableAutoDepthStencil = TRUE;
-        pp.AutoDepthStencilFormat = D3DFMT_D24S8;
+        D3DPRESENT_PARAMETERS pp = original_parameters();
         if (FAILED(d3d->CreateDevice(D3DADAPTER_DEFAULT, D3DDEVTYPE_HAL, nullptr, D3DCREATE_SOFTWARE_VERTEXPROCESSING,
                                      &pp, &dev)))
             fail("CreateDevice");
-        if (FAILED(dev->GetRenderTarget(&rt0)) || FAILED(dev->GetDepthStencilSurface(&ds0))) fail("original targets");
+        D3DCAPS8 caps;
+        if (FAILED(dev->GetDeviceCaps(&caps))) fail("GetDeviceCaps");
+        max_size = caps.MaxTextureWidth;
         dev->AddRef();
         baseline = dev->Release();
     }
     ~Device()
     {
-        rt0->Release();
-        ds0->Release();
         dev->Release();
         d3d->Release();
     }
@@ -107,6 +118,7 @@ struct Handle {
     IUnknown *group;        // lifetime group: the texture for a level, else obj
     IDirect3DTexture8 *tex; // for Kind::texture and levels
     int level;              // level index for a level surface, -1 otherwise
+    bool blocks_reset;      // D3DPOOL_DEFAULT (or an implicit surface): Reset must refuse while held
 };
 struct Lock {
     IUnknown *group;
@@ -171,9 +183,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     auto locked = [&](IUnknown *g, int level) {
         return std::find_if(locks.begin(), locks.end(), [&](const Lock &l) { return l.group == g && l.level == level; });
     };
-    auto add_surface = [&](IDirect3DSurface8 *s) {
+    // Render targets, depth-stencil surfaces and what the device's getters
+    // return (implicit or app render targets / depth-stencils) block Reset;
+    // image surfaces do not.
+    auto add_surface = [&](IDirect3DSurface8 *s, bool blocks_reset) {
         CHECK(s != nullptr);
-        handles.push_back(Handle{Kind::surface, s, s, nullptr, -1});
+        handles.push_back(Handle{Kind::surface, s, s, nullptr, -1, blocks_reset});
     };
     auto rts_inside = [&](ID3DXRenderToSurface *o) -> bool & {
         for (auto &p : rts_state)
@@ -183,7 +198,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     };
 
     for (int call = 0; call < 64 && r.more(); ++call) {
-        const uint8_t op = r.u8() % 24;
+        const uint8_t op = r.u8() % 25;
         switch (op) {
         case 0: { // CreateTexture
             UINT w = r.dim(), h = r.dim(), levels = r.u8() % 5;
@@ -193,7 +208,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             IDirect3DTexture8 *t = nullptr;
             if (SUCCEEDED(CALL(dev->CreateTexture(w, h, levels, usage, f, pool, &t)))) {
                 CHECK(t != nullptr);
-                handles.push_back(Handle{Kind::texture, t, t, t, -1});
+                handles.push_back(Handle{Kind::texture, t, t, t, -1, pool == D3DPOOL_DEFAULT});
             }
             break;
         }
@@ -202,21 +217,21 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             D3DFORMAT f = color_format(r.u8());
             BOOL lockable = r.u8() & 1;
             IDirect3DSurface8 *s = nullptr;
-            if (SUCCEEDED(CALL(dev->CreateRenderTarget(w, h, f, D3DMULTISAMPLE_NONE, lockable, &s)))) add_surface(s);
+            if (SUCCEEDED(CALL(dev->CreateRenderTarget(w, h, f, D3DMULTISAMPLE_NONE, lockable, &s)))) add_surface(s, true);
             break;
         }
         case 2: { // CreateDepthStencilSurface
             UINT w = r.dim(), h = r.dim();
             D3DFORMAT f = (r.u8() & 1) ? D3DFMT_D16 : color_format(r.u8());
             IDirect3DSurface8 *s = nullptr;
-            if (SUCCEEDED(CALL(dev->CreateDepthStencilSurface(w, h, f, D3DMULTISAMPLE_NONE, &s)))) add_surface(s);
+            if (SUCCEEDED(CALL(dev->CreateDepthStencilSurface(w, h, f, D3DMULTISAMPLE_NONE, &s)))) add_surface(s, true);
             break;
         }
         case 3: { // CreateImageSurface
             UINT w = r.dim(), h = r.dim();
             D3DFORMAT f = color_format(r.u8());
             IDirect3DSurface8 *s = nullptr;
-            if (SUCCEEDED(CALL(dev->CreateImageSurface(w, h, f, &s)))) add_surface(s);
+            if (SUCCEEDED(CALL(dev->CreateImageSurface(w, h, f, &s)))) add_surface(s, false);
             break;
         }
         case 4: { // GetSurfaceLevel
@@ -226,7 +241,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             IDirect3DSurface8 *s = nullptr;
             if (SUCCEEDED(CALL(t->tex->GetSurfaceLevel(level, &s)))) {
                 CHECK(s != nullptr);
-                handles.push_back(Handle{Kind::surface, s, t->tex, t->tex, (int)level});
+                handles.push_back(Handle{Kind::surface, s, t->tex, t->tex, (int)level, t->blocks_reset});
             }
             break;
         }
@@ -238,7 +253,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             case 1: hr = CALL(dev->GetRenderTarget(&s)); break;
             default: hr = CALL(dev->GetDepthStencilSurface(&s)); break;
             }
-            if (SUCCEEDED(hr) && s) add_surface(s);
+            if (SUCCEEDED(hr) && s) add_surface(s, true);
             break;
         }
         case 6: { // AddRef a held object
@@ -381,7 +396,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             ID3DXRenderToSurface *o = nullptr;
             if (SUCCEEDED(CALL(D3DXCreateRenderToSurface(dev, w, h, f, depth, df, &o)))) {
                 CHECK(o != nullptr);
-                handles.push_back(Handle{Kind::rts, o, o, nullptr, -1});
+                handles.push_back(Handle{Kind::rts, o, o, nullptr, -1, false});
             }
             break;
         }
@@ -445,6 +460,67 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             CALL((r.u8() & 1) ? o->OnLostDevice() : o->OnResetDevice());
             break;
         }
+        case 24: { // Reset with random present parameters
+            D3DPRESENT_PARAMETERS pp = original_parameters();
+            auto size = [&]() -> UINT {
+                const uint8_t b = r.u8();
+                return b % 16 == 0 ? 0 : b % 16 == 1 ? D.max_size + 1 + b : 1 + b % 64;
+            };
+            pp.BackBufferWidth = size();
+            pp.BackBufferHeight = size();
+            static const D3DFORMAT bb_formats[] = {D3DFMT_X8R8G8B8, D3DFMT_A8R8G8B8, D3DFMT_UNKNOWN, D3DFMT_R5G6B5,
+                                                   (D3DFORMAT)12345};
+            pp.BackBufferFormat = bb_formats[r.u8() % 5];
+            pp.BackBufferCount = r.u8() % 5;
+            pp.MultiSampleType = (r.u8() % 8 == 0) ? D3DMULTISAMPLE_2_SAMPLES : D3DMULTISAMPLE_NONE;
+            pp.SwapEffect = (D3DSWAPEFFECT)(r.u8() % 6);
+            pp.EnableAutoDepthStencil = r.u8() & 1;
+            static const D3DFORMAT ds_formats[] = {D3DFMT_D16, D3DFMT_D24S8, D3DFMT_D24X8, D3DFMT_A8R8G8B8,
+                                                   (D3DFORMAT)0};
+            pp.AutoDepthStencilFormat = ds_formats[r.u8() % 5];
+            pp.Flags = (r.u8() & 1) ? D3DPRESENTFLAG_LOCKABLE_BACKBUFFER : 0;
+            const bool valid =
+                pp.BackBufferWidth >= 1 && pp.BackBufferWidth <= D.max_size && pp.BackBufferHeight >= 1 &&
+                pp.BackBufferHeight <= D.max_size &&
+                (pp.BackBufferFormat == D3DFMT_X8R8G8B8 || pp.BackBufferFormat == D3DFMT_A8R8G8B8 ||
+                 pp.BackBufferFormat == D3DFMT_UNKNOWN) &&
+                pp.BackBufferCount <= 1 && pp.MultiSampleType == D3DMULTISAMPLE_NONE &&
+                pp.SwapEffect >= D3DSWAPEFFECT_DISCARD && pp.SwapEffect <= D3DSWAPEFFECT_COPY_VSYNC &&
+                (!pp.EnableAutoDepthStencil || pp.AutoDepthStencilFormat == D3DFMT_D16 ||
+                 pp.AutoDepthStencilFormat == D3DFMT_D24S8 || pp.AutoDepthStencilFormat == D3DFMT_D24X8);
+            const bool blocked =
+                std::any_of(handles.begin(), handles.end(), [](const Handle &h) { return h.blocks_reset; }) ||
+                std::any_of(rts_state.begin(), rts_state.end(), [](const std::pair<ID3DXRenderToSurface *, bool> &p) {
+                    return p.second;
+                });
+            const D3DPRESENT_PARAMETERS asked = pp;
+            const HRESULT hr = CALL(dev->Reset(&pp));
+            if (!valid) {
+                if (SUCCEEDED(hr)) fail("Reset accepted invalid present parameters", hr);
+                if (std::memcmp(&pp, &asked, sizeof pp) != 0) fail("a refused Reset wrote the parameters back");
+            } else if (blocked) {
+                if (hr != D3DERR_INVALIDCALL) fail("Reset with default-pool resources held not refused", hr);
+            } else {
+                if (hr != D3D_OK) fail("Reset refused valid parameters with nothing held", hr);
+                in_scene = false; // Reset ends the device's scene
+                CHECK(pp.BackBufferCount == 1);
+                IDirect3DSurface8 *bb = nullptr;
+                CHECK(SUCCEEDED(dev->GetBackBuffer(0, D3DBACKBUFFER_TYPE_MONO, &bb)));
+                D3DSURFACE_DESC d;
+                CHECK(SUCCEEDED(bb->GetDesc(&d)));
+                bb->Release();
+                CHECK(d.Width == asked.BackBufferWidth && d.Height == asked.BackBufferHeight);
+                D3DVIEWPORT8 vp;
+                CHECK(SUCCEEDED(dev->GetViewport(&vp)));
+                CHECK(vp.X == 0 && vp.Y == 0 && vp.Width == d.Width && vp.Height == d.Height);
+                IDirect3DSurface8 *ds = nullptr;
+                const HRESULT dhr = dev->GetDepthStencilSurface(&ds);
+                CHECK(asked.EnableAutoDepthStencil ? dhr == D3D_OK : dhr == D3DERR_NOTFOUND);
+                if (ds) ds->Release();
+                CHECK(dev->TestCooperativeLevel() == D3D_OK);
+            }
+            break;
+        }
         }
     }
 
@@ -462,12 +538,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         else
             CALL(static_cast<IDirect3DSurface8 *>(l.via)->UnlockRect());
     }
-    for (DWORD st = 0; st < 8; ++st) dev->SetTexture(st, nullptr);
-    if (FAILED(dev->SetRenderTarget(D.rt0, D.ds0))) fail("restoring the original render target");
-    D3DVIEWPORT8 vp = {0, 0, 64, 64, 0.0f, 1.0f};
-    if (FAILED(dev->SetViewport(&vp))) fail("restoring the viewport");
     for (auto &h : handles) h.obj->Release();
     handles.clear();
+    // Nothing held any more: Reset must succeed, and it drops every binding.
+    D3DPRESENT_PARAMETERS pp = original_parameters();
+    const HRESULT reset_hr = dev->Reset(&pp);
+    if (reset_hr != D3D_OK) fail("Reset after releasing everything", reset_hr);
     dev->AddRef();
     const ULONG now = dev->Release();
     if (now != D.baseline) {
@@ -477,9 +553,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     }
     // Still working: Clear the original target and read a pixel back.
     if (FAILED(dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0xff336699u, 1.0f, 0))) fail("Clear after the sequence");
-    IDirect3DSurface8 *img = nullptr;
+    IDirect3DSurface8 *img = nullptr, *bb = nullptr;
     if (FAILED(dev->CreateImageSurface(64, 64, D3DFMT_X8R8G8B8, &img))) fail("CreateImageSurface after the sequence");
-    if (FAILED(dev->CopyRects(D.rt0, nullptr, 0, img, nullptr))) fail("CopyRects after the sequence");
+    if (FAILED(dev->GetBackBuffer(0, D3DBACKBUFFER_TYPE_MONO, &bb))) fail("GetBackBuffer after the sequence");
+    if (FAILED(dev->CopyRects(bb, nullptr, 0, img, nullptr))) fail("CopyRects after the sequence");
+    bb->Release();
     D3DLOCKED_RECT lr;
     if (FAILED(img->LockRect(&lr, nullptr, D3DLOCK_READONLY))) fail("LockRect after the sequence");
     const DWORD px = static_cast<const DWORD *>(lr.pBits)[0];
