@@ -462,12 +462,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         }
         case 24: { // Reset with random present parameters
             D3DPRESENT_PARAMETERS pp = original_parameters();
-            auto size = [&]() -> UINT {
+            auto extent = [&]() -> UINT {
                 const uint8_t b = r.u8();
                 return b % 16 == 0 ? 0 : b % 16 == 1 ? D.max_size + 1 + b : 1 + b % 64;
             };
-            pp.BackBufferWidth = size();
-            pp.BackBufferHeight = size();
+            pp.BackBufferWidth = extent();
+            pp.BackBufferHeight = extent();
             static const D3DFORMAT bb_formats[] = {D3DFMT_X8R8G8B8, D3DFMT_A8R8G8B8, D3DFMT_UNKNOWN, D3DFMT_R5G6B5,
                                                    (D3DFORMAT)12345};
             pp.BackBufferFormat = bb_formats[r.u8() % 5];
