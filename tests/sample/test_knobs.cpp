@@ -290,19 +290,60 @@ TEST(VcpMirrorKnobs, EveryDepthFormatStaysWithinTheReferenceBound)
     }
 }
 
+namespace {
+// Which pixels changed between two frames: outside the mirror, inside it,
+// and inside it where the first frame is flat (its 5x5 neighbourhood spans
+// <= 24/255 in every channel, i.e. no edge nearby).
+struct Change {
+    size_t inside = 0, flat = 0, outside = 0;
+};
+Change changed_pixels(const Image &plain, const Image &other, const Image &mask)
+{
+    Change c;
+    const int W = int(plain.width), H = int(plain.height);
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+            const size_t i = size_t(y) * size_t(W) + size_t(x);
+            if (plain.argb[i] == other.argb[i]) continue;
+            if (!(mask.argb[i] & 0xFFFFFFu)) {
+                ++c.outside;
+                continue;
+            }
+            ++c.inside;
+            int lo[3] = {255, 255, 255}, hi[3] = {0, 0, 0};
+            for (int dy = -2; dy <= 2; ++dy)
+                for (int dx = -2; dx <= 2; ++dx) {
+                    const int xx = std::min(W - 1, std::max(0, x + dx)), yy = std::min(H - 1, std::max(0, y + dy));
+                    const uint32_t p = plain.at(uint32_t(xx), uint32_t(yy));
+                    const int ch[3] = {vcp::red(p), vcp::green(p), vcp::blue(p)};
+                    for (int k = 0; k < 3; ++k) {
+                        lo[k] = std::min(lo[k], ch[k]);
+                        hi[k] = std::max(hi[k], ch[k]);
+                    }
+                }
+            const int range = std::max(hi[0] - lo[0], std::max(hi[1] - lo[1], hi[2] - lo[2]));
+            c.flat += range <= 24;
+        }
+    return c;
+}
+} // namespace
+
 // 4x multisampling of the reflection target runs, stays within the bound, and
 // changes only pixels at edges: nothing outside the mirror, and inside it only
-// where the unmultisampled picture has an edge nearby (its 5x5 neighbourhood
-// spans > 24/255). Mutation caught: a resolve that shifts or blurs the whole
-// texture (or no multisampling at all: nothing changes) fails.
+// where the unmultisampled picture has an edge nearby (at most 2 % of the
+// changed pixels in flat areas). Mutations caught: multisampling not applied
+// (nothing changes); a texture shifted as a whole - here half a texel, the
+// TestHooks::no_texel_bias frame, standing in for a resolve into the wrong
+// rectangle - changes flat areas too (checked below).
 TEST(VcpMirrorKnobs, Msaa4xChangesEdgePixelsOnly)
 {
     std::string why;
     MirrorApp *app = app_for(SceneKind::room, &why);
     if (!app) GTEST_SKIP() << why;
-    ViewSettings v = poses()[0].v, m = v;
+    ViewSettings v = poses()[0].v, m = v, shifted = v;
     m.reflection_multisample = D3DMULTISAMPLE_4_SAMPLES;
-    Image plain, msaa, ref, mask;
+    shifted.hooks.no_texel_bias = true;
+    Image plain, msaa, shift, ref, mask;
     FrameStats st;
     ASSERT_TRUE(render(app, v, &plain, &st)) << app->error();
     if (!app->render_view(m, &st)) {
@@ -311,43 +352,22 @@ TEST(VcpMirrorKnobs, Msaa4xChangesEdgePixelsOnly)
         FAIL() << e;
     }
     ASSERT_TRUE(app->read_back_buffer(&msaa));
+    ASSERT_TRUE(render(app, shifted, &shift, &st));
     ViewSettings rv = v;
     rv.method = vcp::Method::reference;
     ASSERT_TRUE(render(app, rv, &ref, &st));
     ASSERT_TRUE(app->render_mirror_mask(v, &mask));
-    size_t changed = 0, changed_flat = 0, changed_outside = 0;
-    const int W = int(plain.width), H = int(plain.height);
-    for (int y = 0; y < H; ++y)
-        for (int x = 0; x < W; ++x) {
-            const size_t i = size_t(y) * size_t(W) + size_t(x);
-            if (plain.argb[i] == msaa.argb[i]) continue;
-            if (!(mask.argb[i] & 0xFFFFFFu)) {
-                ++changed_outside;
-                continue;
-            }
-            ++changed;
-            int lo[3] = {255, 255, 255}, hi[3] = {0, 0, 0};
-            for (int dy = -2; dy <= 2; ++dy)
-                for (int dx = -2; dx <= 2; ++dx) {
-                    const int xx = std::min(W - 1, std::max(0, x + dx)), yy = std::min(H - 1, std::max(0, y + dy));
-                    const uint32_t c = plain.at(uint32_t(xx), uint32_t(yy));
-                    const int ch[3] = {vcp::red(c), vcp::green(c), vcp::blue(c)};
-                    for (int k = 0; k < 3; ++k) {
-                        lo[k] = std::min(lo[k], ch[k]);
-                        hi[k] = std::max(hi[k], ch[k]);
-                    }
-                }
-            const int range = std::max(hi[0] - lo[0], std::max(hi[1] - lo[1], hi[2] - lo[2]));
-            changed_flat += range <= 24;
-        }
+    const Change c = changed_pixels(plain, msaa, mask), cs = changed_pixels(plain, shift, mask);
     const ImageDifference d = vcp::compare_images(msaa, ref, mask);
     const ImageDifference nb = vcp::compare_images_neighbourhood(msaa, ref, mask, 1);
     std::printf("[msaa 4x] %zu of %zu mirror pixels changed (%zu in flat areas), %zu outside; vs reference: MAE "
                 "%.3f, 3x3 MAE %.3f\n",
-                changed, vcp::mask_pixels(mask), changed_flat, changed_outside, d.mae, nb.mae);
-    EXPECT_GT(changed, 20u) << "4x multisampling should change the reflection's edges";
-    EXPECT_EQ(changed_outside, 0u);
-    EXPECT_LE(changed_flat, changed / 50) << "pixels away from edges changed";
+                c.inside, vcp::mask_pixels(mask), c.flat, c.outside, d.mae, nb.mae);
+    std::printf("[msaa mutation: texture shifted half a texel] %zu changed, %zu in flat areas\n", cs.inside, cs.flat);
+    EXPECT_GT(c.inside, 20u) << "4x multisampling should change the reflection's edges";
+    EXPECT_EQ(c.outside, 0u);
+    EXPECT_LE(c.flat, c.inside / 50) << "pixels away from edges changed";
+    EXPECT_GT(cs.flat, cs.inside / 50) << "the edge-only criterion should reject a shifted texture";
     EXPECT_TRUE(within_reference_bound(d, nb));
 }
 
