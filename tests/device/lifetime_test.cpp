@@ -9,7 +9,9 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 #include <unistd.h>
+#include <vector>
 
 #include "backend/gl_backend.h"
 #include "device/diagnostics.h"
@@ -195,6 +197,19 @@ TEST(DeviceLifetime, TenThousandDevicesLeaveGlObjectsRssAndFileDescriptorsFlat)
         EXPECT_LT(growth, 4096) << "RSS grew by " << growth << " KiB";
     }
     EXPECT_EQ(d3d->Release(), 0u);
+}
+
+TEST_F(DeviceTest, HundredThousandRefusedCallsKeepTheMessageRecordBounded)
+{
+    // Catches: every refused call's message being kept forever (it was: ~110
+    // bytes of heap per call, 11 MB per 100,000, found by fuzz_device_calls'
+    // growing RSS); the record keeps only the latest 2,048..4,096 messages.
+    d3dx_compat::clear_reported_messages();
+    for (int i = 0; i < 100000; ++i) ASSERT_EQ(device_->EndScene(), D3DERR_INVALIDCALL);
+    const std::vector<std::string> kept = d3dx_compat::reported_messages();
+    EXPECT_GE(kept.size(), 2048u);
+    EXPECT_LE(kept.size(), 4096u);
+    EXPECT_NE(kept.back().find("IDirect3DDevice8::EndScene"), std::string::npos) << "the latest is kept";
 }
 
 TEST(DeviceLifetime, ReleasingADeviceFreesAllItsGlObjects)

@@ -9,6 +9,7 @@
 namespace d3dx_compat {
 namespace {
 
+constexpr size_t kKeptMessages = 4096;
 std::mutex g_mutex;
 std::set<std::string> g_printed;
 std::vector<std::string> g_reported;
@@ -32,6 +33,10 @@ HRESULT report(const std::string &message, HRESULT hr)
 {
     std::lock_guard<std::mutex> lock(g_mutex);
     g_reported.push_back(message);
+    // Only the latest ones are kept: an app repeating a refused call every
+    // frame must not grow memory without bound (about 110 bytes per call).
+    if (g_reported.size() > kKeptMessages)
+        g_reported.erase(g_reported.begin(), g_reported.begin() + static_cast<long>(kKeptMessages / 2));
     if (g_printed.insert(message).second) std::fprintf(stderr, "%s\n", message.c_str());
     return hr;
 }

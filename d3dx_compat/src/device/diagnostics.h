@@ -18,7 +18,8 @@ HRESULT report_invalid_call(const char *function, const char *why, HRESULT hr = 
 // CreateDevice failure cause for D3DXCompatGetLastError().
 void set_last_error(const std::string &message);
 
-// Test hooks: every message reported so far (also the ones not printed again).
+// Test hooks: the messages reported so far (also the ones not printed again;
+// the latest 2,048 to 4,096 of them: the record is bounded).
 std::vector<std::string> reported_messages();
 void clear_reported_messages();
 
