@@ -40,6 +40,9 @@ if ((sanitize)); then
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
   export LSAN_OPTIONS=suppressions=$PWD/scripts/lsan.supp:print_suppressions=0
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+  # The 10,000-device loop (tests/device/lifetime_test.cpp) creates a GL context
+  # per device: 200 take 24 s under ASan, so this pass runs 1,000 (pass 1 all 10,000).
+  export D3DX_COMPAT_DEVICE_LOOP=1000
   run_suite build/asan -DD3DX_COMPAT_SANITIZE=address,undefined -DD3DX_COMPAT_BUILD_BENCH=OFF
 fi
 
