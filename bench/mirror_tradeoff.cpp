@@ -448,6 +448,9 @@ bool finish_frame(MirrorApp *app, IDirect3DSurface8 *pixel)
 ViewSettings configure(const Config &k, ViewSettings v)
 {
     v.method = k.kind == Kind::reference ? vcp::Method::reference : vcp::Method::vcp;
+    // This sweep predates the LOD-matched default: one scene filter inside and
+    // outside the mirror, no LOD bias in the reflection pass.
+    v.reflection_lod_match = false;
     if (k.kind == Kind::vcp) {
         v.rt_size = k.rt_size;
         apply_filter(k.filter, &v);
@@ -456,6 +459,7 @@ ViewSettings configure(const Config &k, ViewSettings v)
     } else {
         v.scene_anisotropy = k.scene_anisotropy;
     }
+    v.reflection_anisotropy = v.scene_anisotropy;
     return v;
 }
 

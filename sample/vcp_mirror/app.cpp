@@ -68,7 +68,8 @@ const char *to_string(Method m) { return m == Method::vcp ? "vcp" : "reference";
 std::string FrameStats::line() const
 {
     char texture[32] = "none";
-    if (texture_size) std::snprintf(texture, sizeof texture, "%ux%u", texture_size, texture_size);
+    if (texture_size)
+        std::snprintf(texture, sizeof texture, "%ux%u", texture_size, texture_height ? texture_height : texture_size);
     char b[256];
     std::snprintf(b, sizeof b, "frame %.2f ms, reflection %.2f ms, texture %s, mirror %.*f px, %s", frame_ms,
                   reflection_ms, texture, footprint_px < 10 ? 2 : 0, footprint_px, mirror.c_str());
@@ -424,11 +425,14 @@ HRESULT MirrorApp::SetMeshStates(const GpuMesh &g)
     const DWORD address = mat.texture_wraps ? D3DTADDRESS_WRAP : D3DTADDRESS_CLAMP;
     device_->SetTextureStageState(0, D3DTSS_ADDRESSU, address);
     device_->SetTextureStageState(0, D3DTSS_ADDRESSV, address);
-    // Anisotropic minification keeps the grazing floor from aliasing, in the
-    // reflection texture as on the screen.
-    const bool aniso = view_.scene_anisotropy > 1;
+    // Anisotropic minification keeps the grazing floor from aliasing on the
+    // screen. Inside the mirror (both methods) reflection_anisotropy: the VCP
+    // texture can take over a screen pixel's mip level (the LOD bias), not an
+    // anisotropic footprint, so trilinear there by default (docs/sample.md).
+    const DWORD anisotropy = in_reflection_ ? view_.reflection_anisotropy : view_.scene_anisotropy;
+    const bool aniso = anisotropy > 1;
     device_->SetTextureStageState(0, D3DTSS_MINFILTER, aniso ? D3DTEXF_ANISOTROPIC : D3DTEXF_LINEAR);
-    if (aniso) device_->SetTextureStageState(0, D3DTSS_MAXANISOTROPY, view_.scene_anisotropy);
+    if (aniso) device_->SetTextureStageState(0, D3DTSS_MAXANISOTROPY, anisotropy);
     return S_OK;
 }
 
@@ -485,20 +489,22 @@ HRESULT MirrorApp::DrawMirrorBack(const D3DXMATRIX &world)
 }
 
 // Step 1: a D3DUSAGE_RENDERTARGET texture and an ID3DXRenderToSurface of its size.
-HRESULT MirrorApp::EnsureReflectionTarget(UINT size, bool mips)
+HRESULT MirrorApp::EnsureReflectionTarget(UINT width, UINT height, bool mips)
 {
-    if (reflection_texture_ && reflection_size_ == size && reflection_mips_ == mips) return S_OK;
+    if (reflection_texture_ && reflection_size_ == width && reflection_height_ == height && reflection_mips_ == mips)
+        return S_OK;
     InvalidateDeviceObjects();
-    HRESULT hr = device_->CreateTexture(size, size, mips ? 0 : 1, D3DUSAGE_RENDERTARGET, D3DFMT_X8R8G8B8, D3DPOOL_DEFAULT,
-                                        &reflection_texture_);
+    HRESULT hr = device_->CreateTexture(width, height, mips ? 0 : 1, D3DUSAGE_RENDERTARGET, D3DFMT_X8R8G8B8,
+                                        D3DPOOL_DEFAULT, &reflection_texture_);
     if (FAILED(hr)) return fail("CreateTexture(D3DUSAGE_RENDERTARGET)", hr), hr;
     if (FAILED(hr = reflection_texture_->GetSurfaceLevel(0, &reflection_surface_)))
         return fail("GetSurfaceLevel", hr), hr;
-    if (FAILED(hr = D3DXCreateRenderToSurface(device_, size, size, D3DFMT_X8R8G8B8, TRUE, D3DFMT_D24S8,
+    if (FAILED(hr = D3DXCreateRenderToSurface(device_, width, height, D3DFMT_X8R8G8B8, TRUE, D3DFMT_D24S8,
                                               &render_to_surface_)))
         return fail("D3DXCreateRenderToSurface", hr), hr;
     if (mips) D3DXCompatRenderToSurfaceAutoGenMips(render_to_surface_, TRUE); // D3DX8 leaves lower levels stale
-    reflection_size_ = size;
+    reflection_size_ = width;
+    reflection_height_ = height;
     reflection_mips_ = mips;
     return S_OK;
 }
@@ -541,11 +547,23 @@ HRESULT MirrorApp::RenderMirror()
     if (camera.status == MirrorStatus::ok && footprint_.visibility == Visibility::off_screen)
         stats_.mirror = "skipped: mirror off screen";
 
-    // Step 1: the render target - a texture of the requested or the
-    // footprint's size (--rt-size auto), with an ID3DXRenderToSurface.
-    const UINT size = view_.rt_size ? view_.rt_size
-                                    : std::min(4096u, footprint_.suggested_texture_size * std::max(1u, view_.auto_oversample));
-    if (reflect && FAILED(hr = EnsureReflectionTarget(size, view_.reflection_mips))) return hr;
+    // Step 1: the render target - a texture of the requested size or, for
+    // --rt-size auto, auto_oversample texels per screen pixel along each of
+    // its axes (the virtual camera's x and y in the mirror plane, step 10's
+    // up), with an ID3DXRenderToSurface.
+    const UINT oversample = std::max(1u, view_.auto_oversample);
+    const TextureFit fit = fit_texture_to_footprint(
+        mirror, normal, choose_view_up(eye, eye - normal, world_up, mirror_up_vector(mirror, normal)).up, real_view_,
+        real_projection_, width_, height_, oversample, 4096);
+    UINT size = view_.rt_size, size_h = view_.rt_size;
+    if (!view_.rt_size && fit.valid) size = fit.width, size_h = fit.height;
+    else if (!view_.rt_size) { // no grid point visible (a sliver on screen): the bounding box's larger side
+        const float side =
+            std::max(1.0f, std::max(footprint_.max_x - footprint_.min_x, footprint_.max_y - footprint_.min_y));
+        size = size_h = std::min(4096u, UINT(std::ceil(oversample * side)));
+    }
+    const double texels_per_pixel = fit.valid ? std::sqrt(size / fit.pixels_x * (size_h / fit.pixels_y)) : oversample;
+    if (reflect && FAILED(hr = EnsureReflectionTarget(size, size_h, view_.reflection_mips))) return hr;
 
     // Step 2: the reflection matrix of the mirror plane.
     camera.reflection = step2_reflection_matrix(plane);
@@ -602,18 +620,29 @@ HRESULT MirrorApp::RenderMirror()
 
     if (reflect) {
         const auto t_reflection = std::chrono::steady_clock::now();
-        D3DVIEWPORT8 vp = {0, 0, size, size, 0.0f, 1.0f};
+        D3DVIEWPORT8 vp = {0, 0, size, size_h, 0.0f, 1.0f};
         if (FAILED(hr = render_to_surface_->BeginScene(reflection_surface_, &vp)))
             return fail("ID3DXRenderToSurface::BeginScene", hr), hr;
         device_->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, kClearColor, 1.0f, 0);
         device_->SetTransform(D3DTS_VIEW, &rendered.view);
         device_->SetTransform(D3DTS_PROJECTION, &rendered.projection);
+        // A texel covers 1/texels_per_pixel of a screen pixel: the LOD bias
+        // makes the scene textures take the mip level the real view would.
+        const float lod_bias =
+            view_.reflection_lod_match && texels_per_pixel > 0 ? float(std::log2(texels_per_pixel)) : 0.0f;
+        DWORD bias_bits, zero_bits = 0;
+        std::memcpy(&bias_bits, &lod_bias, sizeof bias_bits);
+        device_->SetTextureStageState(0, D3DTSS_MIPMAPLODBIAS, bias_bits);
+        in_reflection_ = true;
         hr = DrawScene(world_, nullptr); // no winding flip: an ordinary det +1 camera
+        in_reflection_ = false;
+        device_->SetTextureStageState(0, D3DTSS_MIPMAPLODBIAS, zero_bits);
         const HRESULT end = render_to_surface_->EndScene();
         if (FAILED(hr)) return hr;
         if (FAILED(end)) return fail("ID3DXRenderToSurface::EndScene", end), end;
         stats_.reflection_ms = ms_since(t_reflection);
         stats_.texture_size = size;
+        stats_.texture_height = size_h;
         if (footprint_.pixel_area < 1) stats_.mirror = "ok (mirror smaller than a pixel)";
         else if (footprint_.visibility == Visibility::partial) stats_.mirror = "ok (mirror partly off screen)";
     }
@@ -627,7 +656,7 @@ HRESULT MirrorApp::RenderMirror()
         // The mirror, textured through the virtual camera: camera-space
         // position x D3DTS_TEXTURE0, divided by w (D3D8 projective texturing).
         const bool bias = !hooks.no_texel_bias; // the device emulates D3D8 pixel centres (docs/fixed-function.md)
-        const D3DXMATRIX tex = camera_space_texture_transform(camera, real_view_, bias ? size : 0, bias ? size : 0);
+        const D3DXMATRIX tex = camera_space_texture_transform(camera, real_view_, bias ? size : 0, bias ? size_h : 0);
         device_->SetRenderState(D3DRS_LIGHTING, FALSE);
         device_->SetTexture(0, reflection_texture_);
         device_->SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_SELECTARG1);
@@ -713,7 +742,9 @@ HRESULT MirrorApp::RenderReference()
         device_->SetClipPlane(0, keep_behind);
         device_->SetRenderState(D3DRS_CLIPPLANEENABLE, D3DCLIPPLANE0);
         device_->SetRenderState(D3DRS_CULLMODE, D3DCULL_CW);
+        in_reflection_ = true;
         hr = DrawScene(identity, &reflection);
+        in_reflection_ = false;
         device_->SetRenderState(D3DRS_CULLMODE, D3DCULL_CCW);
         device_->SetRenderState(D3DRS_CLIPPLANEENABLE, 0);
         device_->SetRenderState(D3DRS_STENCILENABLE, FALSE);

@@ -53,10 +53,13 @@ struct ViewSettings {
     Rotation rotation = Rotation::basis;
     Precision precision = Precision::camera_relative;
     float far_plane = 100;
-    bool reflection_bilinear = true; // the reflection texture's MIN/MAGFILTER: LINEAR, else POINT
+    bool reflection_bilinear = false; // the reflection texture's MIN/MAGFILTER: LINEAR, else POINT (the nearest texel)
     bool reflection_mips = false;    // a mip chain for the reflection texture (d3dx_compat extension), trilinear
-    UINT auto_oversample = 1;        // --rt-size auto: the footprint's power of two times this
+    UINT auto_oversample = 4;        // --rt-size auto: texels per screen pixel along each texture axis
+                                     // (fit_texture_to_footprint)
+    bool reflection_lod_match = true; // the reflection pass biases the scene textures' LOD by log2(texels per pixel)
     DWORD scene_anisotropy = 16;     // the scene textures' MINFILTER ANISOTROPIC with this MAXANISOTROPY (<= 1: LINEAR)
+    DWORD reflection_anisotropy = 1; // the same inside the mirror, both methods (docs/sample.md: why 1 = trilinear)
     TestHooks hooks;
 };
 
@@ -64,7 +67,8 @@ struct ViewSettings {
 struct FrameStats {
     double frame_ms = 0;
     double reflection_ms = 0;
-    UINT texture_size = 0;      // 0: no reflection texture this frame
+    UINT texture_size = 0;      // width; 0: no reflection texture this frame
+    UINT texture_height = 0;
     double footprint_px = 0;    // the mirror's on-screen area
     std::string mirror;         // "ok", "skipped: camera behind the mirror", ...
     std::string line() const;   // one line for stdout
@@ -93,6 +97,7 @@ public:
 
     const std::string &error() const { return error_; }
     const Scene &scene() const { return scene_; }
+    const MirrorFootprint &footprint() const { return footprint_; } // the last FrameMove's
     IDirect3DDevice8 *device() const { return device_; }
     std::string renderer() const;
 
@@ -126,7 +131,7 @@ private:
     HRESULT RenderMirror();     // the article's steps 1-11 (the VCP method)
     HRESULT RenderReference();  // reflected world + clip plane + stencil
     HRESULT DrawMirrorBack(const D3DXMATRIX &world);
-    HRESULT EnsureReflectionTarget(UINT size, bool mips); // step 1
+    HRESULT EnsureReflectionTarget(UINT width, UINT height, bool mips); // step 1
 
     bool fail(const std::string &what, HRESULT hr);
 
@@ -145,11 +150,12 @@ private:
     IDirect3DTexture8 *reflection_texture_ = nullptr;
     IDirect3DSurface8 *reflection_surface_ = nullptr;
     ID3DXRenderToSurface *render_to_surface_ = nullptr;
-    UINT reflection_size_ = 0;
+    UINT reflection_size_ = 0, reflection_height_ = 0;
     bool reflection_mips_ = false;
 
     // Per frame (FrameMove).
     ViewSettings view_;
+    bool in_reflection_ = false; // drawing the reflected scene (either method): reflection_anisotropy
     Vec3d origin_;              // setup-space origin (the eye for camera-relative)
     D3DXMATRIX world_;          // to_setup_space(identity, origin)
     D3DXMATRIX real_view_, real_projection_;

@@ -10,6 +10,7 @@
 #include <cfloat>
 #include <cmath>
 #include <cstring>
+#include <utility>
 
 namespace vcp {
 namespace {
@@ -837,6 +838,87 @@ MirrorFootprint mirror_footprint(const std::vector<D3DXVECTOR3> &mirror, const D
     while (size < max_size && double(size) < side) size *= 2;
     f.suggested_texture_size = std::min(size, std::max<UINT>(max_size, 1));
     return f;
+}
+
+TextureFit fit_texture_to_footprint(const std::vector<D3DXVECTOR3> &mirror, const D3DXVECTOR3 &unit_normal,
+                                    const D3DXVECTOR3 &up, const D3DXMATRIX &view, const D3DXMATRIX &projection,
+                                    UINT width, UINT height, double oversample, UINT max_size)
+{
+    TextureFit fit;
+    if (mirror.size() < 3 || width == 0 || height == 0 || !(oversample > 0) || max_size == 0) return fit;
+    // The texture's axes: step 10's view x and y (LookAtLH: x = unit(up x z), y = z x x, z = the normal).
+    const V3<double> n{unit_normal.x, unit_normal.y, unit_normal.z}, u0{up.x, up.y, up.z};
+    V3<double> ax = cross(u0, n);
+    if (!(length(ax) > 0)) return fit;
+    ax = {ax.x / length(ax), ax.y / length(ax), ax.z / length(ax)};
+    const V3<double> ay = cross(n, ax);
+    // The polygon in (x, y) plane coordinates and its extents along the axes.
+    std::vector<std::pair<double, double>> poly;
+    double x0 = DBL_MAX, x1 = -DBL_MAX, y0 = DBL_MAX, y1 = -DBL_MAX;
+    V3<double> origin{mirror[0].x, mirror[0].y, mirror[0].z};
+    for (const D3DXVECTOR3 &p : mirror) {
+        const V3<double> d = sub(V3<double>{p.x, p.y, p.z}, origin);
+        poly.emplace_back(dot(d, ax), dot(d, ay));
+        x0 = std::min(x0, poly.back().first), x1 = std::max(x1, poly.back().first);
+        y0 = std::min(y0, poly.back().second), y1 = std::max(y1, poly.back().second);
+    }
+    if (!(x1 > x0) || !(y1 > y0)) return fit;
+    D3DXMATRIX vp;
+    D3DXMatrixMultiply(&vp, &view, &projection);
+    auto transform = [&vp](const V3<double> &p, double w, double h[4]) {
+        for (int c = 0; c < 4; ++c) h[c] = p.x * vp.m[0][c] + p.y * vp.m[1][c] + p.z * vp.m[2][c] + w * vp.m[3][c];
+    };
+    auto inside = [&poly](double x, double y) { // crossing number: any simple polygon
+        bool in = false;
+        for (size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+            const auto &a = poly[i], &b = poly[j];
+            if ((a.second > y) != (b.second > y) &&
+                x < a.first + (y - a.second) * (b.first - a.first) / (b.second - a.second))
+                in = !in;
+        }
+        return in;
+    };
+    // Screen pixels per metre along direction a at point p: d(screen)/dt of p + t a.
+    auto density = [&](const double h[4], const V3<double> &a) {
+        double g[4];
+        transform(a, 0, g);
+        const double sx = 0.5 * width * (g[0] * h[3] - h[0] * g[3]) / (h[3] * h[3]);
+        const double sy = -0.5 * height * (g[1] * h[3] - h[1] * g[3]) / (h[3] * h[3]);
+        return std::hypot(sx, sy);
+    };
+    const int n_grid = 32;
+    std::vector<double> dx, dy;
+    for (int j = 0; j < n_grid; ++j)
+        for (int i = 0; i < n_grid; ++i) {
+            const double x = x0 + (x1 - x0) * (i + 0.5) / n_grid, y = y0 + (y1 - y0) * (j + 0.5) / n_grid;
+            if (!inside(x, y)) continue;
+            const V3<double> p{origin.x + x * ax.x + y * ay.x, origin.y + x * ax.y + y * ay.y,
+                               origin.z + x * ax.z + y * ay.z};
+            double h[4];
+            transform(p, 1, h);
+            // visible: inside the D3D clip volume (-w <= x, y <= w, 0 <= z <= w)
+            if (!(h[3] > 0) || std::fabs(h[0]) > h[3] || std::fabs(h[1]) > h[3] || h[2] < 0 || h[2] > h[3]) continue;
+            dx.push_back(density(h, ax));
+            dy.push_back(density(h, ay));
+        }
+    if (dx.empty()) return fit;
+    auto median = [](std::vector<double> &v) {
+        std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+        return v[v.size() / 2];
+    };
+    const double px = median(dx) * (x1 - x0), py = median(dy) * (y1 - y0); // the mirror's extent in pixels
+    auto texels = [&](double pixels) {
+        const double t = std::ceil(oversample * pixels - 1e-9);
+        return UINT(std::max(1.0, std::min(double(max_size), t)));
+    };
+    fit.valid = true;
+    fit.samples = int(dx.size());
+    fit.pixels_x = px;
+    fit.pixels_y = py;
+    fit.width = texels(px);
+    fit.height = texels(py);
+    fit.texels_per_pixel = std::sqrt(fit.width / std::max(px, 1e-30) * (fit.height / std::max(py, 1e-30)));
+    return fit;
 }
 
 } // namespace vcp

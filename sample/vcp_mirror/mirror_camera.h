@@ -246,6 +246,28 @@ struct MirrorFootprint {
 MirrorFootprint mirror_footprint(const std::vector<D3DXVECTOR3> &mirror, const D3DXMATRIX &view,
                                  const D3DXMATRIX &projection, UINT width, UINT height, UINT max_size = 2048);
 
+// --rt-size auto: the reflection texture's width and height matched to the
+// mirror's on-screen pixel density along the texture's own axes (the virtual
+// camera's x and -y, which lie in the mirror plane: x = unit(up x normal) with
+// `up` from choose_view_up, as step 10's LookAt builds them). Over a 32 x 32
+// grid of points of the polygon that are visible on screen, the median of the
+// screen pixels per metre along each axis, times the mirror's extent along it,
+// times `oversample` (texels per screen pixel), rounded up, clamped to
+// [1, max_size]. texels_per_pixel is the density the clamped size gives
+// (geometric mean of the two axes at those medians): log2 of it is the LOD bias
+// that makes the scene textures in the reflection pass pick the mip level the
+// real view would. valid = false (and 1 x 1) when no grid point is visible.
+struct TextureFit {
+    bool valid = false;
+    UINT width = 1, height = 1;
+    double texels_per_pixel = 0;
+    double pixels_x = 0, pixels_y = 0; // the mirror's extent along the axes in screen pixels (at the medians)
+    int samples = 0; // visible grid points used
+};
+TextureFit fit_texture_to_footprint(const std::vector<D3DXVECTOR3> &mirror, const D3DXVECTOR3 &unit_normal,
+                                    const D3DXVECTOR3 &up, const D3DXMATRIX &view, const D3DXMATRIX &projection,
+                                    UINT width, UINT height, double oversample, UINT max_size);
+
 } // namespace vcp
 
 #endif // VCP_MIRROR_MIRROR_CAMERA_H

@@ -493,4 +493,53 @@ TEST(MirrorFootprint, VisibilityAreaAndAutoSize)
     EXPECT_TRUE(std::isfinite(tiny.pixel_area));
 }
 
+// --rt-size auto: the texture's texels per screen pixel along the mirror's own
+// axes. A 2 m x 1 m mirror facing the camera at 519.6/100 m, 800 x 600, 60 deg
+// vertical fov: 100 px per metre, so 200 x 100 px. Catches: measuring along the
+// screen's x/y instead of the mirror's axes (the rolled camera), taking the
+// clipped on-screen box instead of the whole mirror (the half-visible one), a
+// square or power-of-two size, oversample not applied.
+TEST(MirrorFootprint, TextureFitFollowsThePixelDensityAlongTheMirrorsAxes)
+{
+    const float d = 300.0f / std::tan(D3DX_PI / 6) / 100.0f; // 100 px per metre at this distance
+    const std::vector<D3DXVECTOR3> m = {{1, -0.5f, d}, {-1, -0.5f, d}, {-1, 0.5f, d}, {1, 0.5f, d}};
+    const D3DXVECTOR3 n(0, 0, -1), up(0, 1, 0);
+    D3DXMATRIX proj;
+    D3DXMatrixPerspectiveFovLH(&proj, D3DX_PI / 3, 4.0f / 3, 0.1f, 100.0f);
+    auto fit = [&](D3DXVECTOR3 eye, D3DXVECTOR3 at, D3DXVECTOR3 cam_up, double oversample, UINT max_size = 4096) {
+        D3DXMATRIX view;
+        D3DXMatrixLookAtLH(&view, &eye, &at, &cam_up);
+        return vcp::fit_texture_to_footprint(m, n, up, view, proj, 800, 600, oversample, max_size);
+    };
+    const vcp::TextureFit one = fit({0, 0, 0}, {0, 0, 1}, up, 1);
+    ASSERT_TRUE(one.valid);
+    EXPECT_NEAR(one.width, 200.0, 1.0);
+    EXPECT_NEAR(one.height, 100.0, 1.0);
+    EXPECT_NEAR(one.pixels_x, 200.0, 0.5);
+    EXPECT_NEAR(one.texels_per_pixel, 1.0, 0.01);
+    EXPECT_GT(one.samples, 500); // the whole 32 x 32 grid is inside the rectangle and on screen
+    const vcp::TextureFit four = fit({0, 0, 0}, {0, 0, 1}, up, 4);
+    EXPECT_NEAR(four.width, 800.0, 2.0);
+    EXPECT_NEAR(four.height, 400.0, 2.0);
+    EXPECT_NEAR(four.texels_per_pixel, 4.0, 0.02);
+    // A rolled camera sees the mirror just as large along its own axes.
+    const vcp::TextureFit rolled = fit({0, 0, 0}, {0, 0, 1}, {std::sin(0.5f), std::cos(0.5f), 0}, 4);
+    EXPECT_NEAR(rolled.width, 800.0, 2.0);
+    EXPECT_NEAR(rolled.height, 400.0, 2.0);
+    // Half of it off screen (the screen is 8 m wide at the mirror; the camera 4 m to the side): the same
+    // density, the whole mirror's extent.
+    const vcp::TextureFit half = fit({-4, 0, 0}, {-4, 0, 1}, up, 4);
+    ASSERT_TRUE(half.valid);
+    EXPECT_LT(half.samples, one.samples);
+    EXPECT_NEAR(half.width, 800.0, 2.0);
+    EXPECT_NEAR(half.height, 400.0, 2.0);
+    // Clamped to the largest texture; texels_per_pixel says what the clamp leaves.
+    const vcp::TextureFit clamped = fit({0, 0, 0}, {0, 0, 1}, up, 4, 256);
+    EXPECT_EQ(clamped.width, 256u);
+    EXPECT_EQ(clamped.height, 256u);
+    EXPECT_NEAR(clamped.texels_per_pixel, std::sqrt(256.0 / 200 * 256.0 / 100), 0.02);
+    // Behind the camera: nothing visible, no size.
+    EXPECT_FALSE(fit({0, 0, 0}, {0, 0, -1}, up, 4).valid);
+}
+
 } // namespace

@@ -177,20 +177,19 @@ std::string describe(const char *name, const PoseResult &r)
 {
     char b[320];
     std::snprintf(b, sizeof b,
-                  "%-16s mirror %6zu px, texture %4u: per pixel MAE %.3f/255, within 16/255 %.4f, max %3d | 3x3: "
+                  "%-16s mirror %6zu px, texture %4ux%-4u: per pixel MAE %.3f/255, within 16/255 %.4f, max %3d | 3x3: "
                   "MAE %.3f, within 16 %.4f",
-                  name, r.d.pixels, r.vcp.texture_size, r.d.mae, r.d.within16, r.d.max_difference, r.nb.mae,
-                  r.nb.within16);
+                  name, r.d.pixels, r.vcp.texture_size, r.vcp.texture_height, r.d.mae, r.d.within16, r.d.max_difference,
+                  r.nb.mae, r.nb.within16);
     return b;
 }
 
-// Issue 5 asks, per pixel, MAE <= 2/255 and >= 99 % within 16/255. Measured
-// (docs/sample.md), bilinear resampling of the floor's sharp pattern through
-// the mirror's homography alone costs more than that per pixel, so the bounds
-// asserted are: with a one-pixel tolerance (the reference's 3x3 range) MAE <=
-// 2/255 and >= 97.5 % within 16/255; per pixel MAE <= 3.5/255 and >= 90 %.
+// Issue 5's bound, per pixel: MAE <= 2/255 and >= 99 % of the pixels within
+// 16/255 (max channel difference).
+bool meets_issue_bound(const ImageDifference &d) { return d.pixels > 0 && d.mae <= 2.0 && d.within16 >= 0.99; }
+// A looser form with a one-pixel tolerance (the reference's 3x3 range; MAE <=
+// 2/255, >= 97.5 % within 16/255): the mutations of test 3 must fail even this.
 bool passes(const ImageDifference &nb) { return nb.pixels > 0 && nb.mae <= 2.0 && nb.within16 >= 0.975; }
-bool passes_strict_loose(const ImageDifference &d) { return d.pixels > 0 && d.mae <= 3.5 && d.within16 >= 0.90; }
 
 // ---- independent double-precision camera (test 2) ----
 struct V3 {
@@ -342,27 +341,64 @@ void check_all_poses(const char *config, void (*configure)(ViewSettings *), bool
 }
 } // namespace
 
-// The default: one render-target level, --rt-size auto, as a DX8 program does it.
+// The default (--rt-size auto: 4 texels per screen pixel along each texture
+// axis, the scene textures' LOD biased by log2 4 in the reflection pass,
+// trilinear scene textures inside the mirror, the reflection point-sampled):
+// issue 5's bound per pixel at all nine poses (docs/sample.md, "Results").
+// Measured mutations it catches (worst pose): the previous default (the power
+// of two >= the on-screen box, bilinear, anisotropic reflections: MAE 3.19,
+// 90.7 % at rolled25), no LOD bias (11.5, 69 % at elevated), anisotropic
+// scene textures in the mirror (6.9, 80 % at elevated), bilinear instead of
+// point sampling (98.55 % at far), 1 or 2 texels per pixel (3.75, 92.8 % /
+// 2.29, 97.0 %), a half-texel error in the texture transform.
 TEST(VcpMirrorVerification, VcpMatchesReferenceAtNinePoses)
 {
     check_all_poses(
-        "default", [](ViewSettings *) {},
-        [](const PoseResult &r) { return passes(r.nb) && passes_strict_loose(r.d); });
+        "default", [](ViewSettings *) {}, [](const PoseResult &r) { return meets_issue_bound(r.d); });
 }
 
-// With a mip chain on the reflection texture (the shim's AutoGenMips
-// extension), twice the footprint and anisotropic sampling, issue 5's own
-// bounds hold everywhere with a one-pixel tolerance.
-TEST(VcpMirrorVerification, VcpWithReflectionMipsMeetsIssueBoundsWithinOnePixel)
+// Why the default needs each of its parts (docs/sample.md): the VCP path
+// samples the scene twice - into the texture, then the texture on screen - and
+// reproduces the reference's one sampling per pixel only when the texture's
+// samples lie within a fraction of a pixel of the screen's (oversampling +
+// point sampling) and each texel filters the scene textures as the screen
+// pixel would (the LOD bias; an anisotropic footprint cannot be carried over
+// that way). Without the LOD bias, or with anisotropic scene textures inside
+// the mirror, or at one texel per pixel, the per-pixel bound fails at the
+// views with the floor's pattern in the mirror - while the same settings stay
+// within a pixel or two of the reference (they are slower/blurrier, not wrong).
+// Catches: a knob that does nothing (the variant would pass).
+TEST(VcpMirrorVerification, EachPartOfTheDefaultIsNeededPerPixel)
 {
-    check_all_poses(
-        "mips", [](ViewSettings *v) {
-            v->reflection_mips = true;
-            v->auto_oversample = 2;
-        },
-        [](const PoseResult &r) {
-            return r.nb.mae <= 2.0 && r.nb.within16 >= 0.99 && r.d.mae <= 4.5 && r.d.within16 >= 0.90;
-        });
+    struct Variant {
+        const char *name;
+        void (*configure)(ViewSettings *);
+    };
+    const Variant variants[] = {
+        {"no LOD bias", [](ViewSettings *v) { v->reflection_lod_match = false; }},
+        {"anisotropic scene textures in the mirror", [](ViewSettings *v) { v->reflection_anisotropy = 16; }},
+        {"1 texel per pixel, bilinear", [](ViewSettings *v) {
+             v->auto_oversample = 1;
+             v->reflection_bilinear = true;
+         }},
+    };
+    for (const Variant &var : variants) {
+        int failing = 0;
+        for (const Pose &p : poses()) {
+            if (std::string(p.name) != "figure11" && std::string(p.name) != "elevated") continue;
+            std::string why;
+            MirrorApp *app = app_for(p.scene, &why);
+            if (!app) GTEST_SKIP() << why;
+            ViewSettings v = p.v;
+            var.configure(&v);
+            PoseResult r;
+            ASSERT_TRUE(run_pose(app, v, &r)) << app->error();
+            std::printf("[part %s] %s\n", var.name, describe(p.name, r).c_str());
+            failing += meets_issue_bound(r.d) ? 0 : 1;
+            EXPECT_LE(r.nb.mae, 6.0) << var.name << ": " << describe(p.name, r); // still the right picture
+        }
+        EXPECT_GE(failing, 1) << var.name << " should miss the per-pixel bound somewhere";
+    }
 }
 
 // ---- 2. analytic: the marker's reflection ----
@@ -637,7 +673,7 @@ TEST(VcpMirrorEdges, MirrorPartlyOffScreenIsStillRight)
     ASSERT_TRUE(run_pose(app, v, &r)) << app->error();
     std::printf("[pose] %s\n", describe("partial", r).c_str());
     EXPECT_EQ(r.vcp.mirror, "ok (mirror partly off screen)");
-    EXPECT_TRUE(passes(r.nb)) << describe("partial", r);
+    EXPECT_TRUE(meets_issue_bound(r.d)) << describe("partial", r);
 }
 
 TEST(VcpMirrorEdges, ArticleRotationMatchesTheReferenceForTheUprightMirror)
@@ -648,7 +684,7 @@ TEST(VcpMirrorEdges, ArticleRotationMatchesTheReferenceForTheUprightMirror)
     PoseResult r;
     ASSERT_TRUE(run_pose(app, v, &r)) << app->error();
     std::printf("[pose] %s\n", describe("article_rotation", r).c_str());
-    EXPECT_TRUE(passes(r.nb)) << describe("article_rotation", r);
+    EXPECT_TRUE(meets_issue_bound(r.d)) << describe("article_rotation", r);
 }
 
 TEST(VcpMirrorEdges, FixedTextureSizesAreReported)
@@ -666,29 +702,248 @@ TEST(VcpMirrorEdges, FixedTextureSizesAreReported)
     }
 }
 
-// The speed/accuracy table of docs/sample.md (not part of the suite: run with
-// --gtest_also_run_disabled_tests --gtest_filter=*Table*).
+// The accuracy table of docs/sample.md (not part of the suite: run with
+// --gtest_also_run_disabled_tests --gtest_filter=*Table*): the default, each
+// of its ingredients undone, the previous default, and fixed sizes.
 TEST(VcpMirrorTradeOff, DISABLED_TextureSizeAndFilterTable)
 {
+    struct Variant {
+        const char *name;
+        void (*configure)(ViewSettings *);
+    };
+    const Variant variants[] = {
+        {"default", [](ViewSettings *) {}},
+        {"bilinear", [](ViewSettings *v) { v->reflection_bilinear = true; }},
+        {"no-lod-match", [](ViewSettings *v) { v->reflection_lod_match = false; }},
+        {"aniso16-in-mirror", [](ViewSettings *v) { v->reflection_anisotropy = 16; }},
+        {"oversample1-bilinear", [](ViewSettings *v) {
+             v->auto_oversample = 1;
+             v->reflection_bilinear = true;
+         }},
+        {"oversample2", [](ViewSettings *v) { v->auto_oversample = 2; }},
+        {"oversample3", [](ViewSettings *v) { v->auto_oversample = 3; }},
+        {"oversample6", [](ViewSettings *v) { v->auto_oversample = 6; }},
+        {"previous-default", [](ViewSettings *v) { // pow2 of the on-screen box, bilinear, aniso 16 everywhere
+             v->rt_size = 1;                          // replaced below by the footprint's power of two
+             v->reflection_bilinear = true;
+             v->reflection_lod_match = false;
+             v->reflection_anisotropy = 16;
+         }},
+        {"no-half-texel-bias", [](ViewSettings *v) { v->hooks.no_texel_bias = true; }},
+        {"rt-256", [](ViewSettings *v) { v->rt_size = 256; }},
+        {"rt-1024", [](ViewSettings *v) { v->rt_size = 1024; }},
+    };
+    for (const Variant &var : variants)
+        for (const Pose &p : poses()) {
+            std::string why;
+            MirrorApp *app = app_for(p.scene, &why);
+            if (!app) GTEST_SKIP() << why;
+            ViewSettings v = p.v;
+            var.configure(&v);
+            if (v.rt_size == 1) { // the previous default: the power of two >= the mirror's clipped on-screen box
+                FrameStats s;
+                ViewSettings probe = p.v;
+                probe.method = vcp::Method::reference;
+                ASSERT_TRUE(app->render_view(probe, &s));
+                const vcp::MirrorFootprint f = app->footprint();
+                v.rt_size = f.suggested_texture_size;
+            }
+            PoseResult r;
+            ASSERT_TRUE(run_pose(app, v, &r));
+            char name[64];
+            std::snprintf(name, sizeof name, "%s %s", var.name, p.name);
+            std::printf("[table] %s, reflection %.2f ms\n", describe(name, r).c_str(), r.vcp.reflection_ms);
+        }
+}
+
+// ---- where the per-pixel error comes from (not part of the suite) ----
+namespace {
+double lum(uint32_t c) { return 0.299 * vcp::red(c) + 0.587 * vcp::green(c) + 0.114 * vcp::blue(c); }
+// Channel c of img bilinearly at (x, y) (pixel centres at integers), clamped.
+double bilinear(const Image &img, int ch, double x, double y)
+{
+    x = std::max(0.0, std::min(double(img.width - 1), x));
+    y = std::max(0.0, std::min(double(img.height - 1), y));
+    const int x0 = std::min(int(img.width) - 2, int(x)), y0 = std::min(int(img.height) - 2, int(y));
+    const double fx = x - x0, fy = y - y0;
+    auto c = [&](int xx, int yy) {
+        const uint32_t p = img.at(uint32_t(xx), uint32_t(yy));
+        return double(ch == 0 ? vcp::red(p) : ch == 1 ? vcp::green(p) : vcp::blue(p));
+    };
+    return (1 - fy) * ((1 - fx) * c(x0, y0) + fx * c(x0 + 1, y0)) +
+           fy * ((1 - fx) * c(x0, y0 + 1) + fx * c(x0 + 1, y0 + 1));
+}
+bool masked(const Image &m, int x, int y)
+{
+    return x >= 0 && y >= 0 && x < int(m.width) && y < int(m.height) && (m.at(uint32_t(x), uint32_t(y)) & 0xFFFFFF);
+}
+bool interior(const Image &m, int x, int y, int r)
+{
+    for (int dy = -r; dy <= r; ++dy)
+        for (int dx = -r; dx <= r; ++dx)
+            if (!masked(m, x + dx, y + dy)) return false;
+    return true;
+}
+// MAE of a against b shifted by (dx, dy) (b sampled at x + dx, y + dy) over the mask's interior.
+double shifted_mae(const Image &a, const Image &b, const Image &m, double dx, double dy, double *within16 = nullptr)
+{
+    double sum = 0;
+    size_t n = 0, ok = 0;
+    for (int y = 0; y < int(a.height); ++y)
+        for (int x = 0; x < int(a.width); ++x) {
+            if (!interior(m, x, y, 2)) continue;
+            const uint32_t p = a.at(uint32_t(x), uint32_t(y));
+            const double ch[3] = {double(vcp::red(p)), double(vcp::green(p)), double(vcp::blue(p))};
+            double worst = 0;
+            for (int c = 0; c < 3; ++c) {
+                const double e = std::fabs(ch[c] - std::round(bilinear(b, c, x + dx, y + dy)));
+                sum += e;
+                worst = std::max(worst, e);
+            }
+            ok += worst <= 16 ? 1 : 0;
+            ++n;
+        }
+    if (within16) *within16 = n ? double(ok) / n : 0;
+    return n ? sum / (3.0 * n) : 0;
+}
+// Least-squares displacement d with vcp(x) ~ ref(x + d) over the pixels of a region.
+void gradient_shift(const Image &v, const Image &r, const Image &m, int x0, int y0, int x1, int y1, double *dx,
+                    double *dy, size_t *count)
+{
+    double gxx = 0, gxy = 0, gyy = 0, bx = 0, by = 0;
+    size_t n = 0;
+    for (int y = std::max(1, y0); y < std::min(int(v.height) - 1, y1); ++y)
+        for (int x = std::max(1, x0); x < std::min(int(v.width) - 1, x1); ++x) {
+            if (!interior(m, x, y, 2)) continue;
+            const double gx = 0.5 * (lum(r.at(x + 1, y)) - lum(r.at(x - 1, y)));
+            const double gy = 0.5 * (lum(r.at(x, y + 1)) - lum(r.at(x, y - 1)));
+            const double e = lum(v.at(x, y)) - lum(r.at(x, y));
+            gxx += gx * gx;
+            gxy += gx * gy;
+            gyy += gy * gy;
+            bx += gx * e;
+            by += gy * e;
+            ++n;
+        }
+    const double det = gxx * gyy - gxy * gxy;
+    *dx = det > 0 ? (gyy * bx - gxy * by) / det : 0;
+    *dy = det > 0 ? (gxx * by - gxy * bx) / det : 0;
+    *count = n;
+}
+} // namespace
+
+// Where the per-pixel error of the default comes from, per pose (the analysis
+// of docs/sample.md): (1) a systematic sub-pixel displacement - the best
+// whole-picture shift of the reference (1/8 px steps) and least-squares shifts
+// per block; the reference against itself moved by 1/4 and 1/2 px, for scale;
+// (2) the pixels off by > 16/255 split into the mirror's border (<= 2 px),
+// edges of the reference (3x3 luminance range > 32) and the rest. Run with
+// --gtest_also_run_disabled_tests --gtest_filter=*ErrorAnatomy*;
+// VCP_ANATOMY_DIR=DIR writes vcp / reference / error pictures and a x4 crop
+// per pose (error: grey = |difference| x 8, red border, yellow edge, green rest).
+TEST(VcpMirrorTradeOff, DISABLED_ErrorAnatomy)
+{
+    const char *dir = std::getenv("VCP_ANATOMY_DIR");
     for (const Pose &p : poses()) {
         std::string why;
         MirrorApp *app = app_for(p.scene, &why);
         if (!app) GTEST_SKIP() << why;
-        for (int mode = 0; mode < 4; ++mode)
-            for (UINT n : {0u, 64u, 128u, 256u, 512u, 1024u}) {
-                const bool bilinear = mode != 1;
-                ViewSettings v = p.v;
-                v.rt_size = n;
-                v.reflection_bilinear = bilinear;
-                v.reflection_mips = mode >= 2;
-                v.auto_oversample = mode == 3 ? 2 : 1;
-                PoseResult r;
-                ASSERT_TRUE(run_pose(app, v, &r));
-                char name[64];
-                std::snprintf(name, sizeof name, "%s %s %s", p.name,
-                              mode == 0 ? "linear" : mode == 1 ? "point" : mode == 2 ? "mips" : "mips-x2",
-                              n ? std::to_string(n).c_str() : "auto");
-                std::printf("[table] %s, reflection %.2f ms\n", describe(name, r).c_str(), r.vcp.reflection_ms);
+        PoseResult r;
+        ASSERT_TRUE(run_pose(app, p.v, &r));
+        // 1. a systematic displacement: brute force over 1/8 px, and least squares per 4x4 block.
+        double best = 1e9, bdx = 0, bdy = 0;
+        for (int iy = -6; iy <= 6; ++iy)
+            for (int ix = -6; ix <= 6; ++ix) {
+                const double e = shifted_mae(r.vcp_image, r.reference_image, r.mask, ix / 8.0, iy / 8.0);
+                if (e < best) best = e, bdx = ix / 8.0, bdy = iy / 8.0;
             }
+        double w0, wb;
+        const double e0 = shifted_mae(r.vcp_image, r.reference_image, r.mask, 0, 0, &w0);
+        shifted_mae(r.vcp_image, r.reference_image, r.mask, bdx, bdy, &wb);
+        double gdx, gdy;
+        size_t gn;
+        gradient_shift(r.vcp_image, r.reference_image, r.mask, 0, 0, int(kW), int(kH), &gdx, &gdy, &gn);
+        // sensitivity: the reference against itself moved by 1/4 and 1/2 px
+        double wq, wh;
+        const double eq = shifted_mae(r.reference_image, r.reference_image, r.mask, 0.25, 0, &wq);
+        const double eh = shifted_mae(r.reference_image, r.reference_image, r.mask, 0.5, 0, &wh);
+        std::printf("[anatomy %s] interior MAE %.3f w16 %.4f; best shift (%.3f, %.3f) -> MAE %.3f w16 %.4f; lsq "
+                    "shift (%.3f, %.3f); ref vs ref+0.25px MAE %.3f w16 %.4f, +0.5px %.3f %.4f\n",
+                    p.name, e0, w0, bdx, bdy, best, wb, gdx, gdy, eq, wq, eh, wh);
+        // per-block least-squares shift over the mirror's bounding box
+        int mx0 = int(kW), my0 = int(kH), mx1 = 0, my1 = 0;
+        for (int y = 0; y < int(kH); ++y)
+            for (int x = 0; x < int(kW); ++x)
+                if (masked(r.mask, x, y)) {
+                    mx0 = std::min(mx0, x), my0 = std::min(my0, y);
+                    mx1 = std::max(mx1, x + 1), my1 = std::max(my1, y + 1);
+                }
+        std::string blocks;
+        for (int by = 0; by < 3; ++by)
+            for (int bx = 0; bx < 3; ++bx) {
+                const int x0 = mx0 + (mx1 - mx0) * bx / 3, x1 = mx0 + (mx1 - mx0) * (bx + 1) / 3;
+                const int y0 = my0 + (my1 - my0) * by / 3, y1 = my0 + (my1 - my0) * (by + 1) / 3;
+                char b[64];
+                gradient_shift(r.vcp_image, r.reference_image, r.mask, x0, y0, x1, y1, &gdx, &gdy, &gn);
+                std::snprintf(b, sizeof b, " (%+.2f,%+.2f)#%zu", gdx, gdy, gn);
+                blocks += b;
+            }
+        std::printf("[anatomy %s] block shifts 3x3:%s\n", p.name, blocks.c_str());
+        // 3. where the pixels off by > 16 are: the mirror's border (<= 2 px), on an edge of
+        //    the reference (3x3 range > 32), or elsewhere.
+        size_t bad = 0, border = 0, edge = 0, flat = 0, total = 0;
+        double sum_border = 0, sum_edge = 0, sum_flat = 0;
+        Image err = r.vcp_image;
+        for (int y = 0; y < int(kH); ++y)
+            for (int x = 0; x < int(kW); ++x) {
+                const uint32_t a = r.vcp_image.at(x, y), b = r.reference_image.at(x, y);
+                const int d = std::max({std::abs(vcp::red(a) - vcp::red(b)), std::abs(vcp::green(a) - vcp::green(b)),
+                                        std::abs(vcp::blue(a) - vcp::blue(b))});
+                const double s = (std::abs(vcp::red(a) - vcp::red(b)) + std::abs(vcp::green(a) - vcp::green(b)) +
+                                  std::abs(vcp::blue(a) - vcp::blue(b))) / 3.0;
+                const uint32_t g = uint32_t(std::min(255, d * 8));
+                err.argb[size_t(y) * kW + x] = masked(r.mask, x, y) ? 0xFF000000u | g << 16 | g << 8 | g : 0xFF000040u;
+                if (!masked(r.mask, x, y)) continue;
+                ++total;
+                double lo = 255, hi = 0;
+                for (int dy = -1; dy <= 1; ++dy)
+                    for (int dx = -1; dx <= 1; ++dx) {
+                        const int xx = std::max(0, std::min(int(kW) - 1, x + dx));
+                        const int yy = std::max(0, std::min(int(kH) - 1, y + dy));
+                        lo = std::min(lo, lum(r.reference_image.at(xx, yy)));
+                        hi = std::max(hi, lum(r.reference_image.at(xx, yy)));
+                    }
+                const bool is_border = !interior(r.mask, x, y, 2), is_edge = hi - lo > 32;
+                (is_border ? sum_border : is_edge ? sum_edge : sum_flat) += s;
+                if (d <= 16) continue;
+                ++bad;
+                if (is_border) ++border;
+                else if (is_edge) ++edge;
+                else ++flat;
+                err.argb[size_t(y) * kW + x] = is_border ? 0xFFFF0000u : is_edge ? 0xFFFFFF00u : 0xFF00FF00u;
+            }
+        std::printf("[anatomy %s] %zu px, %zu off by > 16: border %zu, reference edge %zu, elsewhere %zu; MAE share: "
+                    "border %.3f, edge %.3f, flat %.3f (of %.3f)\n",
+                    p.name, total, bad, border, edge, flat, sum_border / total, sum_edge / total, sum_flat / total,
+                    r.d.mae);
+        if (dir) {
+            app->save_image(r.vcp_image, std::string(dir) + "/" + p.name + "_vcp.png");
+            app->save_image(r.reference_image, std::string(dir) + "/" + p.name + "_ref.png");
+            app->save_image(err, std::string(dir) + "/" + p.name + "_err.png");
+            // a x4 crop of a 100 x 60 window at the mirror's centre-bottom: vcp | reference
+            const int cw = 100, chh = 60, z = 4;
+            const int cx0 = std::max(0, std::min(int(kW) - cw, (mx0 + mx1) / 2 - cw / 2));
+            const int cy0 = std::max(0, std::min(int(kH) - chh, my1 - chh - 4));
+            Image crop;
+            crop.width = uint32_t(2 * cw * z + 4);
+            crop.height = uint32_t(chh * z);
+            crop.argb.assign(size_t(crop.width) * crop.height, 0xFFFF00FFu);
+            for (int y = 0; y < chh * z; ++y)
+                for (int x = 0; x < cw * z; ++x) {
+                    crop.argb[size_t(y) * crop.width + x] = r.vcp_image.at(cx0 + x / z, cy0 + y / z);
+                    crop.argb[size_t(y) * crop.width + cw * z + 4 + x] = r.reference_image.at(cx0 + x / z, cy0 + y / z);
+                }
+            app->save_image(crop, std::string(dir) + "/" + p.name + "_crop.png");
+        }
     }
 }
