@@ -776,7 +776,9 @@ std::string md_text(const std::vector<PathData> &paths, const Options &o, const 
       << "- **Draw calls in the reflection pass**: not counted — the public API (FrameStats, the D3D8 shim's "
          "`D3DXCompatGetPresentCount`) exposes no draw counter; by construction (`DrawScene`) the pass issues one "
          "draw per scene mesh. It would need a `FrameStats::reflection_draw_calls` field.\n"
-      << "- The `auto_oversample` knob is left at 1 (auto = the power of two ≥ the mirror's on-screen box).\n";
+      << "- `auto` rows use vcp_mirror_app's auto size (`fit_texture_to_footprint`, `auto_oversample` = 4 texels "
+         "per pixel per axis) with the row's filter; every row without the reflection pass's LOD bias and with one "
+         "scene filter inside and outside the mirror (docs/sample.md describes the default that adds both).\n";
     if (!plotted) s << "- `tradeoff.png`: gnuplot was not found; the plot was not drawn.\n";
     return s.str();
 }

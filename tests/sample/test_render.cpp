@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -750,9 +751,18 @@ TEST(VcpMirrorTradeOff, DISABLED_TextureSizeAndFilterTable)
             }
             PoseResult r;
             ASSERT_TRUE(run_pose(app, v, &r));
+            // the VCP frame's wall time, read back (the GL work finished): the best of 3
+            double best_ms = 1e30;
+            for (int k = 0; k < 3; ++k) {
+                const auto t0 = std::chrono::steady_clock::now();
+                Image img;
+                ASSERT_TRUE(app->render_view(v, nullptr) && app->read_back_buffer(&img));
+                best_ms = std::min(best_ms,
+                                   std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+            }
             char name[64];
             std::snprintf(name, sizeof name, "%s %s", var.name, p.name);
-            std::printf("[table] %s, reflection %.2f ms\n", describe(name, r).c_str(), r.vcp.reflection_ms);
+            std::printf("[table] %s, frame %.2f ms\n", describe(name, r).c_str(), best_ms);
         }
 }
 
