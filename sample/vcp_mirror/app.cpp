@@ -628,8 +628,9 @@ HRESULT MirrorApp::RenderMirror()
         device_->SetTransform(D3DTS_PROJECTION, &rendered.projection);
         // A texel covers 1/texels_per_pixel of a screen pixel: the LOD bias
         // makes the scene textures take the mip level the real view would.
-        const float lod_bias =
-            view_.reflection_lod_match && texels_per_pixel > 0 ? float(std::log2(texels_per_pixel)) : 0.0f;
+        const float lod_bias = view_.reflection_lod_match && texels_per_pixel > 0
+                                   ? float(std::min(16.0, std::max(-16.0, std::log2(texels_per_pixel))))
+                                   : 0.0f; // clamped: a degenerate density never gives inf
         DWORD bias_bits, zero_bits = 0;
         std::memcpy(&bias_bits, &lod_bias, sizeof bias_bits);
         device_->SetTextureStageState(0, D3DTSS_MIPMAPLODBIAS, bias_bits);
