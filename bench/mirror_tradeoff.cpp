@@ -536,6 +536,9 @@ ViewSettings configure(const Config &k, ViewSettings v)
 {
     v.method = k.kind == Kind::reference ? vcp::Method::reference : vcp::Method::vcp;
     v.draw_mirror = k.kind != Kind::no_mirror;
+    // This sweep predates the LOD-matched default: one scene filter inside and
+    // outside the mirror, no LOD bias in the reflection pass.
+    v.reflection_lod_match = false;
     if (k.kind == Kind::vcp) {
         v.rt_size = k.rt_size;
         apply_filter(k.filter, &v);
@@ -547,6 +550,7 @@ ViewSettings configure(const Config &k, ViewSettings v)
     } else {
         v.scene_anisotropy = k.scene_anisotropy;
     }
+    v.reflection_anisotropy = v.scene_anisotropy;
     return v;
 }
 
@@ -968,7 +972,9 @@ std::string md_text(const std::vector<PathData> &paths, const Options &o, const 
     s << "- Knob combinations beyond one factor at a time (and MSAA × size); depth *precision* itself (z-fighting "
          "of close surfaces) is docs/stability.md's subject — here the depth format only shows in the mirror's "
          "pixels.\n"
-      << "- The `auto_oversample` knob is left at 1 (auto = the power of two ≥ the mirror's on-screen box).\n";
+      << "- `auto` rows use vcp_mirror_app's auto size (`fit_texture_to_footprint`, `auto_oversample` = 4 texels "
+         "per pixel per axis) with the row's filter; every row without the reflection pass's LOD bias and with one "
+         "scene filter inside and outside the mirror (docs/sample.md describes the default that adds both).\n";
     if (!plotted) s << "- `tradeoff.png`: gnuplot was not found; the plot was not drawn.\n";
     return s.str();
 }
