@@ -106,9 +106,17 @@ struct Config {
     bool culling = ViewSettings{}.reflection_culling;
     vcp::DepthFormat depth = ViewSettings{}.reflection_depth;
     D3DMULTISAMPLE_TYPE msaa = ViewSettings{}.reflection_multisample;
+    // The previous --rt-size auto default (before issue 5's per-pixel fit): the
+    // power of two >= the mirror's on-screen box (MirrorFootprint's
+    // suggested_texture_size), bilinear, no LOD bias, the scene's anisotropic
+    // filter inside the mirror too - for a vcp row; for a reference row, the
+    // reference drawn with anisotropic scene textures inside the mirror (the
+    // old auto row's error is measured against that one).
+    bool old_auto = false;
     std::string name() const
     {
         char b[200];
+        if (kind == Kind::vcp && old_auto) return "vcp auto (old: power of two, bilinear, x1)";
         switch (kind) {
         case Kind::reference:
             return scene_anisotropy > 1 ? "reference" : "reference (scene textures LINEAR)";
@@ -169,7 +177,8 @@ struct PathData {
     std::vector<Image> masks;             // per pose
     std::vector<double> visible_meshes;   // per pose: meshes with a pixel in the mirror (reference, ID colours)
     size_t scene_meshes = 0;
-    std::map<DWORD, std::vector<Image>> reference_images; // per scene_anisotropy
+    std::map<DWORD, std::vector<Image>> reference_images; // per reference_key()
+    std::vector<UINT> old_auto_size;      // per pose: the previous auto default's power of two
     std::vector<Result> results;
 };
 
@@ -401,16 +410,20 @@ std::vector<Config> configs(const Options &o)
     }
     const std::vector<UINT> sizes = o.quick ? std::vector<UINT>{256, 0} : std::vector<UINT>{64, 128, 256, 512, 1024, 2048, 0};
     const std::vector<Filter> filters =
-        o.quick ? std::vector<Filter>{Filter::bilinear}
+        o.quick ? std::vector<Filter>{Filter::point}
                 : std::vector<Filter>{Filter::point, Filter::bilinear, Filter::trilinear, Filter::aniso16};
     for (Filter f : filters)
         for (UINT s : sizes) add_vcp("size_filter", s, f, Precision::camera_relative, Rotation::basis);
-    add_vcp("precision", 0, Filter::bilinear, Precision::float32, Rotation::basis);
-    if (!o.quick) add_vcp("precision", 0, Filter::bilinear, Precision::float64, Rotation::basis);
-    if (!o.quick) add_vcp("rotation", 0, Filter::bilinear, Precision::camera_relative, Rotation::article);
-    // The reflection-pass knobs, one at a time around the default (auto, bilinear).
+    // The previous auto default, for the trade of the new one (accuracy vs time).
+    add_vcp("old_auto", 0, Filter::bilinear, Precision::camera_relative, Rotation::basis);
+    c.back().old_auto = true;
+    const Filter def = ViewSettings{}.reflection_bilinear ? Filter::bilinear : Filter::point;
+    add_vcp("precision", 0, def, Precision::float32, Rotation::basis);
+    if (!o.quick) add_vcp("precision", 0, def, Precision::float64, Rotation::basis);
+    if (!o.quick) add_vcp("rotation", 0, def, Precision::camera_relative, Rotation::article);
+    // The reflection-pass knobs, one at a time around the default (auto, point).
     auto knob = [&](const std::string &group) -> Config & {
-        add_vcp(group, 0, Filter::bilinear, Precision::camera_relative, Rotation::basis);
+        add_vcp(group, 0, def, Precision::camera_relative, Rotation::basis);
         return c.back();
     };
     knob("culling").culling = !ViewSettings{}.reflection_culling;
@@ -532,13 +545,14 @@ bool finish_frame(MirrorApp *app, IDirect3DSurface8 *pixel)
     return SUCCEEDED(hr);
 }
 
-ViewSettings configure(const Config &k, ViewSettings v)
+// old_size: the pose's power of two for an old_auto row.
+ViewSettings configure(const Config &k, ViewSettings v, UINT old_size = 0)
 {
     v.method = k.kind == Kind::reference ? vcp::Method::reference : vcp::Method::vcp;
     v.draw_mirror = k.kind != Kind::no_mirror;
-    // This sweep predates the LOD-matched default: one scene filter inside and
-    // outside the mirror, no LOD bias in the reflection pass.
-    v.reflection_lod_match = false;
+    // Every row keeps vcp_mirror_app's defaults for the LOD bias
+    // (reflection_lod_match) and the scene filter inside the mirror
+    // (reflection_anisotropy, both methods), except the old-auto rows.
     if (k.kind == Kind::vcp) {
         v.rt_size = k.rt_size;
         apply_filter(k.filter, &v);
@@ -547,12 +561,23 @@ ViewSettings configure(const Config &k, ViewSettings v)
         v.reflection_culling = k.culling;
         v.reflection_depth = k.depth;
         v.reflection_multisample = k.msaa;
+        if (k.old_auto) {
+            v.rt_size = std::max(1u, old_size);
+            v.reflection_bilinear = true;
+            v.reflection_mips = false;
+        }
     } else {
         v.scene_anisotropy = k.scene_anisotropy;
     }
-    v.reflection_anisotropy = v.scene_anisotropy;
+    if (k.old_auto) {
+        v.reflection_lod_match = false;
+        v.reflection_anisotropy = v.scene_anisotropy;
+    }
     return v;
 }
+
+// Which reference images a vcp row is measured against.
+DWORD reference_key(const Config &k) { return k.scene_anisotropy * 2 + (k.old_auto ? 1 : 0); }
 
 // The error pass: each pose rendered once and read back (also the warm-up);
 // records the texture size each pose uses.
@@ -562,10 +587,10 @@ bool error_pass(MirrorApp *app, const Config &k, PathData *path, Result *r, std:
     double nb_abs = 0;
     size_t nb_pixels = 0;
     const bool compare = k.kind == Kind::vcp;
-    const std::vector<Image> *refs = compare ? &path->reference_images.at(k.scene_anisotropy) : nullptr;
+    const std::vector<Image> *refs = compare ? &path->reference_images.at(reference_key(k)) : nullptr;
     for (size_t i = 0; i < path->spec.poses.size(); ++i) {
         FrameStats st;
-        if (!app->render_view(configure(k, path->spec.poses[i]), &st)) {
+        if (!app->render_view(configure(k, path->spec.poses[i], path->old_auto_size[i]), &st)) {
             if (k.kind == Kind::vcp && k.msaa != D3DMULTISAMPLE_NONE) { // the device may refuse multisampling
                 r->status = "unsupported: " + app->error();
                 return true;
@@ -627,7 +652,7 @@ struct Timer {
 bool timing_round(Timer *t, const Config &k, const PathData &path, Result *r, std::string *error)
 {
     for (size_t i = 0; i < path.spec.poses.size(); ++i) {
-        const ViewSettings v = configure(k, path.spec.poses[i]);
+        const ViewSettings v = configure(k, path.spec.poses[i], path.old_auto_size[i]);
         FrameStats st;
         const UINT size = r->pose_texture[i];
         if (size && size != t->last_size) {
@@ -665,14 +690,16 @@ bool prepare(MirrorApp *app, PathData *path, const std::vector<Config> &cs, std:
         path->coverage_min = std::min(path->coverage_min, c);
         path->coverage_max = std::max(path->coverage_max, c);
         path->masks.push_back(std::move(mask));
+        path->old_auto_size.push_back(app->footprint().suggested_texture_size);
     }
     path->coverage = sum / double(path->spec.poses.size());
     for (const Config &k : cs) {
-        if (k.kind != Kind::vcp || path->reference_images.count(k.scene_anisotropy)) continue;
-        std::vector<Image> &refs = path->reference_images[k.scene_anisotropy];
+        if (k.kind != Kind::vcp || path->reference_images.count(reference_key(k))) continue;
+        std::vector<Image> &refs = path->reference_images[reference_key(k)];
         Config rk;
         rk.kind = Kind::reference;
         rk.scene_anisotropy = k.scene_anisotropy;
+        rk.old_auto = k.old_auto;
         for (const ViewSettings &v0 : path->spec.poses) {
             Image img;
             if (!app->render_view(configure(rk, v0), nullptr) || !app->read_back_buffer(&img))
@@ -686,12 +713,12 @@ bool prepare(MirrorApp *app, PathData *path, const std::vector<Config> &cs, std:
 void mark_pareto(std::vector<Result> *rs)
 {
     for (Result &a : *rs) {
-        if (!a.has_error || std::isnan(a.frame_ms)) continue;
+        if (!a.has_error || std::isnan(a.frame_ms) || a.config.old_auto) continue; // own reference
         a.pareto = true;
         for (const Result &b : *rs) {
             // Only within a scene-texture family: the trilinear rows (LINEAR scene textures) are measured
             // against a different reference and draw a cheaper scene.
-            if (&a == &b || !b.has_error || std::isnan(b.frame_ms)) continue;
+            if (&a == &b || !b.has_error || std::isnan(b.frame_ms) || b.config.old_auto) continue;
             if ((a.config.scene_anisotropy > 1) != (b.config.scene_anisotropy > 1)) continue;
             if (b.frame_ms <= a.frame_ms && b.mae <= a.mae && (b.frame_ms < a.frame_ms || b.mae < a.mae)) {
                 a.pareto = false;
@@ -793,17 +820,37 @@ std::string goals_text(const std::vector<PathData> &paths)
 {
     std::ostringstream s;
     for (const PathData &p : paths) {
-        const Result *autor = find(p, "vcp auto bilinear camera_relative basis");
+        const Result *autor = find(p, "vcp auto point camera_relative basis");
+        // Noise: rows that differ only in the setup arithmetic draw the same pixels.
+        std::vector<double> same;
+        for (const Result &r : p.results)
+            if (r.config.kind == Kind::vcp && r.config.rt_size == 0 && r.config.filter == Filter::point &&
+                !r.config.old_auto && r.config.msaa == D3DMULTISAMPLE_NONE && r.status == "ok" && r.config.culling)
+                same.push_back(r.frame_ms);
+        // Their spread, relative to their median: a time ratio closer to 1 than this is within the noise.
+        const double noise = same.size() > 1 ? (*std::max_element(same.begin(), same.end()) -
+                                                *std::min_element(same.begin(), same.end())) /
+                                                   median(same)
+                                             : 0;
         s << "- **" << p.spec.name << "** (mirror " << fmt(100 * p.coverage, 1) << " % of the screen on average, "
           << fmt(100 * p.coverage_min, 1) << "–" << fmt(100 * p.coverage_max, 1) << " %): ";
         if (autor) {
             const bool acc = autor->mae <= 2.0, fast = autor->vs_no_mirror <= 1.3;
-            s << "`auto` (bilinear, the default) MAE " << fmt(autor->mae) << "/255 (" << (acc ? "≤" : ">")
+            s << "`auto` (the default: fitted per axis, 4 texels per pixel, point, LOD bias, trilinear inside) MAE " << fmt(autor->mae) << "/255 (" << (acc ? "≤" : ">")
               << " 2: " << (acc ? "met" : "**not met**") << "), frame " << fmt(autor->vs_no_mirror)
               << "× the no-mirror frame (";
             if (p.coverage > 0.25) s << "the 1.3× goal applies only where the mirror covers ≤ 25 % of the screen)";
-            else s << (fast ? "≤" : ">") << " 1.3: " << (fast ? "met" : "**not met**") << ")";
-            s << "; " << fmt(autor->vs_reference) << "× the reference's frame time. Speed at equal accuracy: ";
+            else
+                s << (fast ? "≤" : ">") << " 1.3: " << (fast ? "met" : "**not met**")
+                  << (std::fabs(autor->vs_no_mirror / 1.3 - 1) < noise ? ", within the noise of the same-pixel rows below"
+                                                                      : "")
+                  << ")";
+            s << "; " << fmt(autor->vs_reference) << "× the reference's frame time";
+            if (const Result *old = find(p, "vcp auto (old: power of two, bilinear, x1)"))
+                s << " (the previous auto default: MAE " << fmt(old->mae) << " against its own reference, "
+                  << fmt(old->frame_ms) << " ms vs " << fmt(autor->frame_ms) << " ms now, "
+                  << fmt(old->vs_no_mirror) << "× the no-mirror frame)";
+            s << ". Speed at equal accuracy: ";
         }
         // The fastest VCP configuration at the reference's accuracy bound (MAE <= 2/255), per scene-texture
         // family, against the reference drawn with the same scene textures.
@@ -813,7 +860,7 @@ std::string goals_text(const std::vector<PathData> &paths)
             if (!fref) continue;
             const Result *best = nullptr;
             for (const Result &r : p.results)
-                if (r.config.kind == Kind::vcp && (r.config.scene_anisotropy <= 1) == linear && r.has_error &&
+                if (r.config.kind == Kind::vcp && !r.config.old_auto && (r.config.scene_anisotropy <= 1) == linear && r.has_error &&
                     r.mae <= 2.0 && (!best || r.frame_ms < best->frame_ms))
                     best = &r;
             s << (linear ? " With LINEAR scene textures (the trilinear rows): " : "");
@@ -821,30 +868,31 @@ std::string goals_text(const std::vector<PathData> &paths)
                 s << "the fastest VCP configuration with MAE ≤ 2/255 is `" << best->config.name() << "` at "
                   << fmt(best->frame_ms) << " ms vs the reference's " << fmt(fref->frame_ms) << " ms ("
                   << (best->frame_ms < fref->frame_ms ? "faster" : "**not faster**") << ", "
-                  << fmt(best->vs_reference) << "× its time).";
+                  << fmt(best->vs_reference) << "× its time"
+                  << (std::fabs(best->frame_ms / fref->frame_ms - 1) < noise ? ", within the noise below" : "")
+                  << ").";
             else
                 s << "no VCP configuration reaches MAE ≤ 2/255, so \"faster than the reference at equal accuracy\" "
                      "is **not met**.";
         }
-        // Noise: rows that differ only in the setup arithmetic draw the same pixels.
-        std::vector<double> same;
-        for (const Result &r : p.results)
-            if (r.config.kind == Kind::vcp && r.config.rt_size == 0 && r.config.filter == Filter::bilinear &&
-                r.config.msaa == D3DMULTISAMPLE_NONE && r.status == "ok" && r.config.culling)
-                same.push_back(r.frame_ms);
         if (same.size() > 1)
-            s << " (Noise: the " << same.size() << " auto/bilinear rows that differ only in setup arithmetic, depth "
+            s << " (Noise: the " << same.size() << " auto/point rows that differ only in setup arithmetic, depth "
               << "format or "
               << "rotation, i.e. draw the same pixels, span " << fmt(*std::min_element(same.begin(), same.end()))
-              << "–" << fmt(*std::max_element(same.begin(), same.end())) << " ms.)";
+              << "–" << fmt(*std::max_element(same.begin(), same.end())) << " ms";
+        if (same.size() > 1)
+            if (const Result *none = find(p, "no mirror"))
+                s << ", " << fmt(*std::min_element(same.begin(), same.end()) / none->frame_ms) << "–"
+                  << fmt(*std::max_element(same.begin(), same.end()) / none->frame_ms) << "× the no-mirror frame";
+        if (same.size() > 1) s << ".)";
         s << "\n";
     }
     // Culling: what the pass draws against what the mirror shows.
     for (const PathData &p : paths) {
         const Result *on = nullptr, *off = nullptr;
         for (const Result &r : p.results)
-            if (r.config.kind == Kind::vcp && r.config.rt_size == 0 && r.config.filter == Filter::bilinear &&
-                r.config.precision == Precision::camera_relative && r.config.rotation == Rotation::basis &&
+            if (r.config.kind == Kind::vcp && r.config.rt_size == 0 && r.config.filter == Filter::point &&
+                !r.config.old_auto && r.config.precision == Precision::camera_relative && r.config.rotation == Rotation::basis &&
                 r.config.depth == ViewSettings{}.reflection_depth && r.config.msaa == ViewSettings{}.reflection_multisample) {
                 if (r.config.culling) on = &r;
                 else off = &r;
@@ -876,7 +924,7 @@ std::string goals_text(const std::vector<PathData> &paths)
     }
     // The other knobs against the default row, per path.
     for (const PathData &p : paths) {
-        const Result *def = find(p, "vcp auto bilinear camera_relative basis");
+        const Result *def = find(p, "vcp auto point camera_relative basis");
         if (!def) continue;
         s << "- **Depth format and MSAA, " << p.spec.name << "** (against the default `auto` row: "
           << vcp::to_string(ViewSettings{}.reflection_depth) << ", MSAA "
@@ -894,7 +942,7 @@ std::string goals_text(const std::vector<PathData> &paths)
             s << "MAE " << fmt(r.mae) << " (3×3 " << fmt(r.mae_3x3) << "), " << fmt(r.frame_ms) << " ms";
             if (r.config.rt_size) {
                 char plain[96];
-                std::snprintf(plain, sizeof plain, "vcp %u bilinear camera_relative basis", r.config.rt_size);
+                std::snprintf(plain, sizeof plain, "vcp %u point camera_relative basis", r.config.rt_size);
                 if (const Result *q = find(p, plain))
                     s << " (without MSAA: MAE " << fmt(q->mae) << ", " << fmt(q->frame_ms) << " ms)";
             }
@@ -934,7 +982,7 @@ std::string md_text(const std::vector<PathData> &paths, const Options &o, const 
          "row **no mirror, matte wall in its place** (the mirror moved 1000 m below the floor, a plain lit grey "
          "quad of its polygon in its place) is what a wall there would cost, for comparison only. Neither is a pose "
          "looking away from the mirror.\n"
-      << "- **Reflection-pass knobs**, one at a time around the default `auto` bilinear row: culling "
+      << "- **Reflection-pass knobs**, one at a time around the default `auto` point row: culling "
          "(`reflection_culling`, default on: world-space boxes of the meshes against the mirror plane and the "
          "virtual camera's frustum), the depth format (`reflection_depth`: D16, D24S8, D32F = "
          "D3DFMT_D32F_LOCKABLE, reversed-Z D32F = near/far swapped in the fitted projection, depth cleared to 0, "
@@ -949,11 +997,18 @@ std::string md_text(const std::vector<PathData> &paths, const Options &o, const 
          "(`compare_images_neighbourhood`, a one-pixel tolerance, as docs/sample.md). The reference rows are "
          "exact by definition (0). **Pareto**: no other row drawing the same scene textures is both faster and "
          "more accurate (frame ms, MAE); the LINEAR-scene rows (trilinear) form their own front.\n"
-      << "- Filters: point = `reflection_bilinear=false`; bilinear = the default; trilinear = `reflection_mips` "
+      << "- Filters: point = `reflection_bilinear=false` (the default); bilinear = `reflection_bilinear=true`; trilinear = `reflection_mips` "
          "with `scene_anisotropy=1` — vcp_mirror_app ties the reflection's trilinear/anisotropic choice to the "
          "scene textures' filter, so these rows use LINEAR scene textures (much cheaper on llvmpipe than its "
          "software anisotropic filtering) and are compared with a reference and a no-mirror frame drawn the same "
-         "way; aniso16 = `reflection_mips` with ANISOTROPIC, MAXANISOTROPY 16 (the default scene filter).\n"
+         "way; aniso16 = `reflection_mips` with ANISOTROPIC, MAXANISOTROPY 16 (the default scene filter). Every row "
+         "(both methods) keeps vcp_mirror_app's defaults for the reflection pass's LOD bias "
+         "(`reflection_lod_match`: log2 of the texels per pixel) and the scene textures inside the mirror "
+         "(`reflection_anisotropy` = 1, trilinear), except **vcp auto (old: power of two, bilinear, x1)**: the "
+         "previous auto default (the power of two >= the mirror's on-screen box, about 1 texel per pixel, "
+         "bilinear, no LOD bias, 16x anisotropic scene textures inside the mirror too), whose error is measured "
+         "against a reference drawn with 16x inside the mirror as well (its ratios: against this run's reference "
+         "and no-mirror rows; not on the Pareto fronts).\n"
       << "- Timing notes: `FrameStats::frame_ms` ends after `Present` and agrees with the finished-frame wall "
          "time; `FrameStats::reflection_ms` ends at `ID3DXRenderToSurface::EndScene`, before llvmpipe has "
          "rasterized the pass, so for point/bilinear it is mostly submission time (with mips it includes the mip "
@@ -973,8 +1028,8 @@ std::string md_text(const std::vector<PathData> &paths, const Options &o, const 
          "of close surfaces) is docs/stability.md's subject — here the depth format only shows in the mirror's "
          "pixels.\n"
       << "- `auto` rows use vcp_mirror_app's auto size (`fit_texture_to_footprint`, `auto_oversample` = 4 texels "
-         "per pixel per axis) with the row's filter; every row without the reflection pass's LOD bias and with one "
-         "scene filter inside and outside the mirror (docs/sample.md describes the default that adds both).\n";
+         "per pixel per axis, clamped at 4096) with the row's filter; other `auto_oversample` values are in "
+         "docs/sample.md's variant table, not here.\n";
     if (!plotted) s << "- `tradeoff.png`: gnuplot was not found; the plot was not drawn.\n";
     return s.str();
 }
@@ -1026,8 +1081,8 @@ bool plot(const std::vector<PathData> &paths, const std::string &png_path)
             if (!n) continue;
             g << base << "_" << se.filter << " << EOD\n" << d.str() << "EOD\n";
             plots[pi].push_back(base + "_" + se.filter + " using 1:2 with points " + se.style + " title '" + se.title + "'");
-            if (se.filter == "bilinear")
-                plots[pi].push_back(base + "_bilinear using 1:2:3 with labels offset 0,0.8 font 'sans,8' notitle");
+            if (se.filter == "point")
+                plots[pi].push_back(base + "_point using 1:2:3 with labels offset 0,0.8 font 'sans,8' notitle");
         }
         std::ostringstream d;
         size_t n = 0;
@@ -1039,7 +1094,7 @@ bool plot(const std::vector<PathData> &paths, const std::string &png_path)
         if (n) {
             g << base << "_other << EOD\n" << d.str() << "EOD\n";
             plots[pi].push_back(base + "_other using 1:2 with points pt 2 ps 1.5 lc rgb '#d62728' title "
-                                       "'other knobs (auto, or MSAA x size)'");
+                                       "'other knobs (auto, or MSAA x size; old auto labelled)'");
         }
     }
     const std::string tmp = png_path + ".tmp.png";
@@ -1072,6 +1127,10 @@ bool plot(const std::vector<PathData> &paths, const std::string &png_path)
         char title[200];
         std::snprintf(title, sizeof title, "%s (mirror %.1f%% of the screen)", p.spec.name.c_str(), 100 * p.coverage);
         g << "set title '" << title << "'\n";
+        if (const Result *old = find(p, "vcp auto (old: power of two, bilinear, x1)"))
+            if (old->has_error && !std::isnan(old->frame_ms))
+                g << "set label 'old auto' at " << fmt(old->frame_ms, 3) << ", " << fmt(old->mae, 3)
+                  << " right offset -0.8,0 font 'sans,8' tc rgb '#d62728'\n";
         if (plots[pi].empty()) {
             g << "plot 2 notitle\n";
             continue;
