@@ -907,6 +907,8 @@ TextureFit fit_texture_to_footprint(const std::vector<D3DXVECTOR3> &mirror, cons
         return v[v.size() / 2];
     };
     const double px = median(dx) * (x1 - x0), py = median(dy) * (y1 - y0); // the mirror's extent in pixels
+    // Non-finite or zero extents (degenerate matrices, a mirror seen edge-on): no fit; the caller falls back.
+    if (!std::isfinite(px) || !std::isfinite(py) || !(px > 0) || !(py > 0)) return fit;
     auto texels = [&](double pixels) {
         const double t = std::ceil(oversample * pixels - 1e-9);
         return UINT(std::max(1.0, std::min(double(max_size), t)));

@@ -7,7 +7,8 @@
 //    camera-space variant) and the projected mirror vertices is finite; the
 //    view's 3x3 is orthonormal within 1e-3 and its last column is (0,0,0,1);
 //    project_to_texture is finite for vertices in front of the VCP;
-//    mirror_footprint of the setup never yields NaN and a texture size in [1, max].
+//    mirror_footprint of the setup never yields NaN and a texture size in [1, max];
+//    fit_texture_to_footprint: valid only with finite positive extents, sizes in [1, max].
 #include "mirror_camera.h"
 
 #include <cmath>
@@ -169,6 +170,16 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         CHECK(!std::isnan(fp.pixel_area));
         CHECK(!std::isnan(fp.min_x) && !std::isnan(fp.max_x) && !std::isnan(fp.min_y) && !std::isnan(fp.max_y));
         CHECK(fp.suggested_texture_size >= 1 && fp.suggested_texture_size <= 2048);
+        // fit_texture_to_footprint (--rt-size auto): valid -> sizes in [1, max], positive finite extents and a
+        // texels-per-pixel ratio that is not NaN (it becomes the reflection pass's LOD bias).
+        const vcp::TextureFit fit = vcp::fit_texture_to_footprint(cam.mirror, D3DXVECTOR3(cam.plane.a, cam.plane.b, cam.plane.c), cam.up.up,
+                                                                  real_view, real_proj, 640, 480, 4.0, 4096);
+        if (fit.valid) {
+            CHECK(fit.width >= 1 && fit.width <= 4096 && fit.height >= 1 && fit.height <= 4096);
+            CHECK(std::isfinite(fit.pixels_x) && fit.pixels_x > 0 && std::isfinite(fit.pixels_y) && fit.pixels_y > 0);
+            CHECK(!std::isnan(fit.texels_per_pixel) && fit.texels_per_pixel > 0);
+            CHECK(fit.samples > 0);
+        }
     }
     // project_to_texture divides by w like D3DXVec3Project: finite wherever the
     // vertex is in front of the VCP (a vertex within the planarity tolerance may
