@@ -653,6 +653,11 @@ MirrorCamera compute_mirror_camera(const MirrorSetupInput &input)
         out.message = "compute_mirror_camera(): the mirror needs >= 3 finite, non-collinear vertices (zero area)";
         return out;
     }
+    if (!(out.polygon.size >= kMinFloatExtent)) {
+        out.status = MirrorStatus::degenerate_polygon;
+        out.message = "compute_mirror_camera(): the mirror is smaller than 1e-18 (float products underflow)";
+        return out;
+    }
     if (!out.polygon.planar) {
         out.status = MirrorStatus::non_planar_polygon;
         out.message = "compute_mirror_camera(): the mirror polygon is not planar (vertex " +
@@ -704,6 +709,10 @@ MirrorCamera compute_mirror_camera(const MirrorSetupInput &input)
         // far > near in double, equal once rounded to the float planes the camera reports
         status = out.status = MirrorStatus::far_not_beyond_near;
         out.message = "compute_mirror_camera(): far plane not beyond the near plane (camera distance) in float";
+    }
+    if (status == MirrorStatus::ok && !(out.near_plane >= float(kMinFloatExtent))) {
+        status = out.status = MirrorStatus::camera_in_plane;
+        out.message = "compute_mirror_camera(): the camera is closer than 1e-18 to the mirror plane; steps 5-11 skipped";
     }
     if (status == MirrorStatus::ok &&
         (!finite(out.view) || !orthonormal_view(out.view) || !finite(out.projection) ||

@@ -74,6 +74,12 @@ bool parse_precision(const std::string &text, Precision *out); // "float" | "dou
 // Far below the study's smallest distance (1e-6 sizes), above float noise of a
 // camera-relative setup (~1e-7 relative is where float32 d loses its sign).
 constexpr double kInPlaneEpsilon = 1e-7;
+// Absolute floor for the mirror size and the camera distance (world units): the
+// float setup multiplies two such lengths, and below sqrt(FLT_MIN) ~ 1.1e-19 the
+// product is denormal or zero (found by fuzz_mirror_setup: a 1e-41 mirror gave an
+// infinite texture coordinate). A smaller mirror is a degenerate polygon, a
+// smaller distance counts as "camera in the mirror plane".
+constexpr double kMinFloatExtent = 1e-18;
 // A vertex farther than this many mirror sizes from the best plane (plus float
 // rounding of the coordinates, see polygon_plane) makes the polygon non-planar.
 constexpr double kPlanarityTolerance = 1e-4;

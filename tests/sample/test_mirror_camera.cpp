@@ -397,6 +397,36 @@ TEST(MirrorCamera, DegenerateAndNonPlanarPolygons)
     EXPECT_EQ(vcp::compute_mirror_camera(far).status, S::far_not_beyond_near);
 }
 
+// Below kMinFloatExtent float products underflow: fuzz_mirror_setup's finding (a
+// 1e-41 mirror at the origin gave status ok with near 1.4e-45 and an infinite
+// texture coordinate; regression input tests/fuzz/regressions/fuzz_mirror_setup/).
+// Mutation caught: dropping either absolute check returns ok for these.
+TEST(MirrorCamera, MirrorsAndDistancesBelowTheFloatFloorAreRefused)
+{
+    using S = vcp::MirrorStatus;
+    for (vcp::Precision p : {vcp::Precision::float32, vcp::Precision::float64, vcp::Precision::camera_relative}) {
+        vcp::MirrorSetupInput tiny = input({{0, -2.69049305e-41, 8.96831017e-44}, {0, 2.20003859e-43, 0},
+                                            {8.68805048e-44, 0, 0}}, {0, 0, 0});
+        tiny.precision = p;
+        vcp::MirrorCamera c = vcp::compute_mirror_camera(tiny);
+        EXPECT_EQ(c.status, S::degenerate_polygon) << vcp::to_string(p);
+        EXPECT_NE(c.message.find("1e-18"), std::string::npos) << c.message;
+        // (Precision::float32 refuses a 1e-12 mirror already: its float plane has zero area.)
+        if (p == vcp::Precision::float32) continue;
+        // A 1e-12 mirror seen from 5e-19: beyond the relative in-plane epsilon
+        // (1e-7 sizes = 1.4e-19), below the absolute floor.
+        vcp::MirrorSetupInput close = input({{-5e-13, -5e-13, 0}, {5e-13, -5e-13, 0}, {5e-13, 5e-13, 0},
+                                             {-5e-13, 5e-13, 0}}, {0, 0, 5e-19});
+        close.precision = p;
+        c = vcp::compute_mirror_camera(close);
+        EXPECT_EQ(c.status, S::camera_in_plane) << vcp::to_string(p);
+        EXPECT_TRUE(std::isfinite(c.projection._11) && std::isfinite(c.view._11));
+        // The same mirror seen from 1e-12 is fine.
+        close.eye = {0, 0, 1e-12};
+        EXPECT_EQ(vcp::compute_mirror_camera(close).status, S::ok) << vcp::to_string(p);
+    }
+}
+
 // The three precisions agree near the origin; camera-relative works in
 // coordinates relative to the eye. Mutation caught: forgetting to add the
 // origin back to vcp_world, or not subtracting it from the mirror.
