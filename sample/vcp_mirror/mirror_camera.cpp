@@ -723,6 +723,22 @@ MirrorCamera compute_mirror_camera(const MirrorSetupInput &input)
                       std::to_string(out.near_plane) +
                       ")";
     }
+    if (out.status == MirrorStatus::ok) {
+        // The texture transforms multiply view x projection (and more): keep it
+        // well inside float range (found by fuzz_mirror_setup: a 6e-10 mirror seen
+        // from 1.6e26 overflowed texture_transform to inf). The study's extremes
+        // stay below 1e15.
+        D3DXMATRIX vp;
+        D3DXMatrixMultiply(&vp, &out.view, &out.projection);
+        bool in_range = true;
+        for (int i = 0; i < 4; ++i)
+            for (int j = 0; j < 4; ++j) in_range = in_range && std::fabs(vp.m[i][j]) <= 1e30f;
+        if (!in_range) {
+            status = out.status = MirrorStatus::numerical_failure;
+            out.message = "compute_mirror_camera(): view x projection leaves the float range (camera distance / "
+                          "mirror size too large)";
+        }
+    }
     if (out.status != MirrorStatus::ok) {
         identity(&out.projection);
         identity(&out.view);

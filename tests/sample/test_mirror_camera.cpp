@@ -411,6 +411,15 @@ TEST(MirrorCamera, MirrorsAndDistancesBelowTheFloatFloorAreRefused)
         vcp::MirrorCamera c = vcp::compute_mirror_camera(tiny);
         EXPECT_EQ(c.status, S::degenerate_polygon) << vcp::to_string(p);
         EXPECT_NE(c.message.find("1e-18"), std::string::npos) << c.message;
+        // A 1e-9 mirror seen from 1e26: view x projection would overflow float
+        // (fuzz_mirror_setup's second finding). Mutation caught: no range check -> ok.
+        vcp::MirrorSetupInput huge = input({{-5e-10, -5e-10, 0}, {5e-10, -5e-10, 0}, {5e-10, 5e-10, 0},
+                                            {-5e-10, 5e-10, 0}}, {0, 0, 1e26});
+        huge.precision = p;
+        huge.far_plane = 1e31;
+        c = vcp::compute_mirror_camera(huge);
+        EXPECT_NE(c.status, S::ok) << vcp::to_string(p);
+        EXPECT_TRUE(std::isfinite(vcp::texture_transform(c, 0, 0)._11)) << vcp::to_string(p);
         // (Precision::float32 refuses a 1e-12 mirror already: its float plane has zero area.)
         if (p == vcp::Precision::float32) continue;
         // A 1e-12 mirror seen from 5e-19: beyond the relative in-plane epsilon
