@@ -3,6 +3,7 @@
 // frame without a mirror, and their command-line flags. On the real device;
 // skipped with the reason when it cannot draw.
 #include "app.h"
+#include "drawing_available.h"
 #include "image.h"
 #include "options.h"
 
@@ -23,6 +24,8 @@ using vcp::MirrorApp;
 using vcp::ViewSettings;
 
 namespace {
+
+using vcp_test::drawing_unavailable_reason;
 
 const UINT kW = 640, kH = 480; // the VCP-vs-reference bounds of test_render.cpp hold at this size
 const uint32_t kClear = 0xFF101018u; // app.cpp's kClearColor (16, 16, 24)
@@ -55,34 +58,6 @@ vcp::Scene make_scene(SceneKind k)
     }
 }
 
-std::string drawing_unavailable_reason()
-{
-    static std::string reason = [] {
-        IDirect3D8 *d3d = Direct3DCreate8(D3D_SDK_VERSION);
-        if (!d3d) return std::string("Direct3DCreate8 failed");
-        D3DPRESENT_PARAMETERS pp = {};
-        pp.BackBufferWidth = pp.BackBufferHeight = 16;
-        pp.BackBufferFormat = D3DFMT_X8R8G8B8;
-        pp.BackBufferCount = 1;
-        pp.SwapEffect = D3DSWAPEFFECT_DISCARD;
-        pp.Windowed = TRUE;
-        pp.EnableAutoDepthStencil = TRUE;
-        pp.AutoDepthStencilFormat = D3DFMT_D24S8;
-        IDirect3DDevice8 *dev = nullptr;
-        std::string why;
-        if (FAILED(d3d->CreateDevice(D3DADAPTER_DEFAULT, D3DDEVTYPE_HAL, nullptr, D3DCREATE_SOFTWARE_VERTEXPROCESSING,
-                                     &pp, &dev))) {
-            why = std::string("no D3D8 device: ") + D3DXCompatGetLastError();
-        } else {
-            if (FAILED(dev->SetRenderState(D3DRS_LIGHTING, TRUE)) || FAILED(dev->SetVertexShader(D3DFVF_XYZ)))
-                why = "the device cannot draw yet (fixed-function drawing, issue 4)";
-            dev->Release();
-        }
-        d3d->Release();
-        return why;
-    }();
-    return reason;
-}
 
 std::map<int, std::unique_ptr<MirrorApp>> &apps_cache()
 {

@@ -4,6 +4,7 @@
 // bottom edge, golden images, and the edge cases. Skipped with the reason when
 // there is no GL device or the device cannot draw yet.
 #include "app.h"
+#include "drawing_available.h"
 #include "image.h"
 
 #include <d3dx8tex.h>
@@ -27,6 +28,8 @@ using vcp::ViewSettings;
 
 namespace {
 
+using vcp_test::drawing_unavailable_reason;
+
 // 640x480: at 320x240 the floor's F strokes are about a pixel wide in the
 // mirror and every comparison measures resampling of aliased texels.
 const UINT kW = std::getenv("VCP_TEST_W") ? UINT(std::atoi(std::getenv("VCP_TEST_W"))) : 640u;
@@ -44,35 +47,6 @@ vcp::Scene make_scene(SceneKind k)
     }
 }
 
-// Whether this machine's device can draw (fixed-function drawing, issue 4).
-std::string drawing_unavailable_reason()
-{
-    static std::string reason = [] {
-        IDirect3D8 *d3d = Direct3DCreate8(D3D_SDK_VERSION);
-        if (!d3d) return std::string("Direct3DCreate8 failed");
-        D3DPRESENT_PARAMETERS pp = {};
-        pp.BackBufferWidth = pp.BackBufferHeight = 16;
-        pp.BackBufferFormat = D3DFMT_X8R8G8B8;
-        pp.BackBufferCount = 1;
-        pp.SwapEffect = D3DSWAPEFFECT_DISCARD;
-        pp.Windowed = TRUE;
-        pp.EnableAutoDepthStencil = TRUE;
-        pp.AutoDepthStencilFormat = D3DFMT_D24S8;
-        IDirect3DDevice8 *dev = nullptr;
-        std::string why;
-        if (FAILED(d3d->CreateDevice(D3DADAPTER_DEFAULT, D3DDEVTYPE_HAL, nullptr, D3DCREATE_SOFTWARE_VERTEXPROCESSING,
-                                     &pp, &dev))) {
-            why = std::string("no D3D8 device: ") + D3DXCompatGetLastError();
-        } else {
-            if (FAILED(dev->SetRenderState(D3DRS_LIGHTING, TRUE)) || FAILED(dev->SetVertexShader(D3DFVF_XYZ)))
-                why = "the device cannot draw yet (fixed-function drawing, issue 4)";
-            dev->Release();
-        }
-        d3d->Release();
-        return why;
-    }();
-    return reason;
-}
 
 std::map<std::tuple<int, UINT, UINT>, std::unique_ptr<MirrorApp>> &apps_cache()
 {
