@@ -62,6 +62,7 @@ std::unique_ptr<GlBackend> GlBackend::create(std::string *error)
         return nullptr;
     }
     gl.GetIntegerv(GL_MAX_TEXTURE_SIZE, &backend->max_texture_size_);
+    gl.GetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &backend->max_renderbuffer_size_);
     return backend;
 }
 

@@ -40,6 +40,7 @@ public:
     const std::string &version() const { return version_; }
     const std::string &vendor() const { return vendor_; }
     int max_texture_size() const { return max_texture_size_; }
+    int max_renderbuffer_size() const { return max_renderbuffer_size_; }
 
     // Creation/deletion of GL names goes through these so that live counts stay exact.
     GLuint create_texture(GLenum target);
@@ -57,6 +58,7 @@ private:
     GlFunctions gl_;
     std::string renderer_, version_, vendor_;
     int max_texture_size_ = 0;
+    int max_renderbuffer_size_ = 0;
 };
 
 // Test hook: pretend the backend needs a higher GL version than 4.5 (0, 0 resets).

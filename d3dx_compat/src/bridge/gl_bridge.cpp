@@ -40,6 +40,17 @@ UINT d3d_pitch_from_width(D3DFORMAT format, UINT width)
     return (width * f.bytes_per_pixel + 3u) & ~3u;
 }
 
+uint64_t d3d_surface_bytes(D3DFORMAT format, uint64_t width, uint64_t height)
+{
+    GlPixelFormat f;
+    if (!gl_pixel_format_from_d3d(format, &f)) return 0;
+    // width, height < 2^32 and bytes_per_pixel <= 8: the pitch is < 2^36 and
+    // the product could pass 2^64 only for both sizes near 2^32; saturate.
+    const uint64_t pitch = (width * f.bytes_per_pixel + 3u) & ~uint64_t(3);
+    if (height && pitch > UINT64_MAX / height) return UINT64_MAX;
+    return pitch * height;
+}
+
 void gl_rgba_from_d3d_color(D3DCOLOR color, float out[4])
 {
     out[0] = static_cast<float>((color >> 16) & 0xff) / 255.0f;

@@ -12,6 +12,8 @@
 
 #include <GL/glcorearb.h>
 
+#include <cstdint>
+
 #include "d3d8types.h"
 
 namespace d3dx_compat {
@@ -31,7 +33,12 @@ bool d3d_format_is_supported_color(D3DFORMAT format);        // A8R8G8B8 X8R8G8B
 bool d3d_format_is_supported_depth_stencil(D3DFORMAT format); // D16 D24S8 D24X8 D32F_LOCKABLE
 // D3D pitch of a row: bytes per pixel * width rounded up to 4 bytes, which is
 // also GL's default pack/unpack alignment, so rows transfer unchanged.
+// Callers pass widths whose pitch fits a UINT (d3d_surface_bytes checked first).
 UINT d3d_pitch_from_width(D3DFORMAT format, UINT width);
+// pitch * height of a width x height surface, exact in 64 bits for any UINT
+// width and height (0 for formats outside the subset). Creation refuses what
+// does not fit a DWORD (D3DSURFACE_DESC::Size) before anything is allocated.
+uint64_t d3d_surface_bytes(D3DFORMAT format, uint64_t width, uint64_t height);
 
 // D3DCOLOR (0xAARRGGBB) to GL RGBA floats in [0, 1].
 void gl_rgba_from_d3d_color(D3DCOLOR color, float out[4]);

@@ -6,6 +6,7 @@
 #include "bridge/gl_bridge.h"
 #include "device/device8.h"
 #include "device/diagnostics.h"
+#include "device/resource_limits.h"
 #include "device/surface8.h"
 #include "device/texture8.h"
 #include "headless.h"
@@ -96,6 +97,18 @@ HRESULT RenderToSurface::set_multisample(D3DMULTISAMPLE_TYPE type)
     if (desc_.DepthStencil && (!gl_pixel_format_from_d3d(desc_.DepthStencilFormat, &depth) || !depth.depth))
         return report_invalid_call(fn, "the description's DepthStencilFormat is not a supported depth format");
     if (desc_.Width == 0 || desc_.Height == 0) return report_invalid_call(fn, "the description's size is zero");
+    // The device's size rules, per multisampled renderbuffer, before GL allocates.
+    const UINT max_size = static_cast<UINT>(device_->backend().max_renderbuffer_size());
+    if (desc_.Width > max_size || desc_.Height > max_size)
+        return report_invalid_call(fn, "the description's size is above GL_MAX_RENDERBUFFER_SIZE");
+    for (D3DFORMAT f : {desc_.Format, desc_.DepthStencil ? desc_.DepthStencilFormat : D3DFMT_UNKNOWN}) {
+        if (f == D3DFMT_UNKNOWN) continue;
+        const uint64_t bytes = d3d_surface_bytes(f, desc_.Width, desc_.Height);
+        const HRESULT sized = check_resource_bytes(
+            fn, ("a " + std::to_string(n) + "-sample renderbuffer").c_str(),
+            bytes > UINT64_MAX / n ? UINT64_MAX : bytes * n, D3DERR_OUTOFVIDEOMEMORY);
+        if (FAILED(sized)) return sized;
+    }
     device_->make_current();
     const GlFunctions &g = device_->gl();
     GLint max_samples = 0;

@@ -10,6 +10,7 @@
 #include "bridge/gl_bridge.h"
 #include "device/diagnostics.h"
 #include "device/direct3d8.h"
+#include "device/resource_limits.h"
 #include "device/surface8.h"
 #include "device/texture8.h"
 
@@ -29,6 +30,21 @@ D3DSURFACE_DESC surface_desc(UINT w, UINT h, D3DFORMAT format, DWORD usage, D3DP
     d.Width = w;
     d.Height = h;
     return d;
+}
+
+// "a 640x480 A8R8G8B8 surface" for size refusals.
+std::string describe(UINT w, UINT h, D3DFORMAT format, const char *kind)
+{
+    const char *name = format == D3DFMT_A8R8G8B8   ? "A8R8G8B8"
+                       : format == D3DFMT_X8R8G8B8 ? "X8R8G8B8"
+                       : format == D3DFMT_R5G6B5   ? "R5G6B5"
+                       : format == D3DFMT_A1R5G5B5 ? "A1R5G5B5"
+                       : format == D3DFMT_D16      ? "D16"
+                       : format == D3DFMT_D24S8    ? "D24S8"
+                       : format == D3DFMT_D24X8    ? "D24X8"
+                       : format == D3DFMT_D32F_LOCKABLE ? "D32F_LOCKABLE"
+                                                        : "format";
+    return "a " + std::to_string(w) + "x" + std::to_string(h) + " " + name + " " + kind;
 }
 
 } // namespace
@@ -97,6 +113,20 @@ HRESULT Device8::check_present_parameters(const char *fn, const D3DPRESENT_PARAM
         return report_unsupported(fn, "this AutoDepthStencilFormat", D3DERR_INVALIDCALL);
     if (max_texture_size && (p.BackBufferWidth > max_texture_size || p.BackBufferHeight > max_texture_size))
         return report_invalid_call(fn, "back buffer larger than GL_MAX_TEXTURE_SIZE");
+    // Before any GL object exists: the back buffer (and its depth-stencil) must fit.
+    HRESULT hr = check_resource_bytes(
+        fn, describe(p.BackBufferWidth, p.BackBufferHeight, p.BackBufferFormat, "back buffer").c_str(),
+        d3d_surface_bytes(p.BackBufferFormat, p.BackBufferWidth, p.BackBufferHeight), D3DERR_OUTOFVIDEOMEMORY);
+    if (FAILED(hr)) return hr;
+    if (p.EnableAutoDepthStencil) {
+        hr = check_resource_bytes(fn,
+                                  describe(p.BackBufferWidth, p.BackBufferHeight, p.AutoDepthStencilFormat,
+                                           "auto depth-stencil surface")
+                                      .c_str(),
+                                  d3d_surface_bytes(p.AutoDepthStencilFormat, p.BackBufferWidth, p.BackBufferHeight),
+                                  D3DERR_OUTOFVIDEOMEMORY);
+        if (FAILED(hr)) return hr;
+    }
     *out = p;
     return D3D_OK;
 }
@@ -432,6 +462,10 @@ HRESULT STDMETHODCALLTYPE Device8::CreateTexture(UINT Width, UINT Height, UINT L
     const UINT full = Texture8::full_chain_levels(Width, Height);
     if (Levels == 0) Levels = full;
     if (Levels > full) return report_invalid_call(fn, "more Levels than the full mip chain");
+    const HRESULT sized = check_resource_bytes(fn, describe(Width, Height, Format, "texture").c_str(),
+                                               d3d_texture_bytes(Format, Width, Height, Levels),
+                                               Pool == D3DPOOL_SYSTEMMEM ? E_OUTOFMEMORY : D3DERR_OUTOFVIDEOMEMORY);
+    if (FAILED(sized)) return sized;
     make_current();
     Texture8 *t = Texture8::create(this, Width, Height, Levels, Usage, Format, Pool);
     if (!t) return D3DERR_OUTOFVIDEOMEMORY;
@@ -450,6 +484,11 @@ HRESULT STDMETHODCALLTYPE Device8::CreateRenderTarget(UINT Width, UINT Height, D
     if (MultiSample != D3DMULTISAMPLE_NONE) return report_unsupported(fn, "multisampled render targets", D3DERR_NOTAVAILABLE);
     if (!d3d_format_is_supported_color(Format))
         return report_unsupported(fn, "this render-target format (supported: A8R8G8B8, X8R8G8B8, R5G6B5, A1R5G5B5)");
+    const UINT max_size = static_cast<UINT>(backend_->max_texture_size());
+    if (Width > max_size || Height > max_size) return report_invalid_call(fn, "size above GL_MAX_TEXTURE_SIZE");
+    const HRESULT sized = check_resource_bytes(fn, describe(Width, Height, Format, "render target").c_str(),
+                                               d3d_surface_bytes(Format, Width, Height), D3DERR_OUTOFVIDEOMEMORY);
+    if (FAILED(sized)) return sized;
     make_current();
     Surface8 *s = Surface8::create_standalone(
         this, Surface8::Role::render_target,
@@ -471,6 +510,11 @@ HRESULT STDMETHODCALLTYPE Device8::CreateDepthStencilSurface(UINT Width, UINT He
         return report_unsupported(fn, "multisampled depth-stencil surfaces", D3DERR_NOTAVAILABLE);
     if (!d3d_format_is_supported_depth_stencil(Format))
         return report_unsupported(fn, "this depth-stencil format (supported: D16, D24S8, D24X8, D32F_LOCKABLE)");
+    const UINT max_size = static_cast<UINT>(backend_->max_renderbuffer_size());
+    if (Width > max_size || Height > max_size) return report_invalid_call(fn, "size above GL_MAX_RENDERBUFFER_SIZE");
+    const HRESULT sized = check_resource_bytes(fn, describe(Width, Height, Format, "depth-stencil surface").c_str(),
+                                               d3d_surface_bytes(Format, Width, Height), D3DERR_OUTOFVIDEOMEMORY);
+    if (FAILED(sized)) return sized;
     make_current();
     Surface8 *s = Surface8::create_standalone(this, Surface8::Role::depth_stencil,
                                               surface_desc(Width, Height, Format, D3DUSAGE_DEPTHSTENCIL, D3DPOOL_DEFAULT),
@@ -489,6 +533,10 @@ HRESULT STDMETHODCALLTYPE Device8::CreateImageSurface(UINT Width, UINT Height, D
     if (!Width || !Height) return report_invalid_call(fn, "zero Width or Height");
     if (!d3d_format_is_supported_color(Format))
         return report_unsupported(fn, "this image-surface format (supported: A8R8G8B8, X8R8G8B8, R5G6B5, A1R5G5B5)");
+    // System memory: no GL limit, the DWORD and budget rules only.
+    const HRESULT sized = check_resource_bytes(fn, describe(Width, Height, Format, "image surface").c_str(),
+                                               d3d_surface_bytes(Format, Width, Height), E_OUTOFMEMORY);
+    if (FAILED(sized)) return sized;
     Surface8 *s = Surface8::create_standalone(this, Surface8::Role::image,
                                               surface_desc(Width, Height, Format, 0, D3DPOOL_SYSTEMMEM), true);
     if (!s) return E_OUTOFMEMORY;
@@ -531,7 +579,9 @@ HRESULT STDMETHODCALLTYPE Device8::CopyRects(IDirect3DSurface8 *pSourceSurface, 
         const POINT &p = points[i];
         if (r.left < 0 || r.top < 0 || r.left >= r.right || r.top >= r.bottom || r.right > sw || r.bottom > sh)
             return report_invalid_call(fn, "a source rectangle is empty or outside the source surface");
-        if (p.x < 0 || p.y < 0 || p.x + (r.right - r.left) > dw || p.y + (r.bottom - r.top) > dh)
+        // 64-bit: POINT {0x7FFFFFFF, ...} + width overflowed LONG and passed (issue 17).
+        if (p.x < 0 || p.y < 0 || int64_t(p.x) + (int64_t(r.right) - r.left) > dw ||
+            int64_t(p.y) + (int64_t(r.bottom) - r.top) > dh)
             return report_invalid_call(fn, "a destination rectangle is outside the destination surface");
     }
     for (size_t i = 0; i < rects.size(); ++i) Surface8::copy_rect(*src, rects[i], *dst, points[i]);
@@ -633,6 +683,9 @@ HRESULT STDMETHODCALLTYPE Device8::Clear(DWORD Count, CONST D3DRECT *pRects, DWO
         return report_invalid_call(fn, "D3DCLEAR_ZBUFFER/STENCIL without a depth-stencil surface");
     if ((Flags & D3DCLEAR_STENCIL) && !df.stencil)
         return report_invalid_call(fn, "D3DCLEAR_STENCIL on a depth format without stencil");
+    // The depth buffer's range is [0, 1]; NaN would reach GL (and clamp to 0).
+    if ((Flags & D3DCLEAR_ZBUFFER) && !(Z >= 0.0f && Z <= 1.0f))
+        return report_invalid_call(fn, "Z outside [0, 1] (or NaN) with D3DCLEAR_ZBUFFER");
     if (Flags == 0) return D3D_OK;
 
     // D3D8: the cleared area is each rectangle intersected with the viewport;
@@ -659,7 +712,7 @@ HRESULT STDMETHODCALLTYPE Device8::Clear(DWORD Count, CONST D3DRECT *pRects, DWO
     g.StencilMask(0xffffffffu);
     float rgba[4];
     gl_rgba_from_d3d_color(Color, rgba);
-    const float depth = std::min(std::max(Z, 0.0f), 1.0f);
+    const float depth = Z;
     const GLint stencil = static_cast<GLint>(Stencil & 0xff);
     for (const D3DRECT &r : rects) {
         const GlRect s = gl_scissor_from_d3d_rect(r);
@@ -686,6 +739,12 @@ HRESULT STDMETHODCALLTYPE Device8::SetViewport(CONST D3DVIEWPORT8 *pViewport)
     if (static_cast<uint64_t>(pViewport->X) + pViewport->Width > d.Width ||
         static_cast<uint64_t>(pViewport->Y) + pViewport->Height > d.Height)
         return report_invalid_call(fn, "the viewport is outside the render target");
+    // D3D8 documents the depth range as 0 <= MinZ <= MaxZ <= 1; GL would take
+    // NaN, values outside [0, 1] (clamped) and an inverted range silently.
+    const float z0 = pViewport->MinZ, z1 = pViewport->MaxZ;
+    if (!(z0 >= 0.0f && z0 <= 1.0f && z1 >= 0.0f && z1 <= 1.0f))
+        return report_invalid_call(fn, "MinZ and MaxZ must lie in [0, 1] (NaN is neither)");
+    if (z0 > z1) return report_invalid_call(fn, "MinZ > MaxZ");
     state_.viewport = *pViewport;
     dirty_ |= dirty_viewport;
     return D3D_OK;

@@ -13,6 +13,7 @@
 #include "device/device8.h"
 #include "device/diagnostics.h"
 #include "device/index_buffer8.h"
+#include "device/resource_limits.h"
 #include "device/surface8.h"
 #include "device/texture8.h"
 #include "device/vertex_buffer8.h"
@@ -503,6 +504,18 @@ HRESULT STDMETHODCALLTYPE Device8::SetLight(DWORD Index, CONST D3DLIGHT8 *pLight
     if (!pLight) return report_invalid_call(fn, "NULL pLight");
     if (pLight->Type < D3DLIGHT_POINT || pLight->Type > D3DLIGHT_DIRECTIONAL)
         return report_invalid_call(fn, "Type is not a D3DLIGHTTYPE");
+    // Every member after Type is a float; NaN and infinity would pass the range
+    // checks below (NaN compares false) and light every vertex with NaN.
+    {
+        const D3DLIGHT8 &l = *pLight;
+        const float members[] = {l.Diffuse.r,   l.Diffuse.g,   l.Diffuse.b,   l.Diffuse.a,    l.Specular.r,
+                                 l.Specular.g,  l.Specular.b,  l.Specular.a,  l.Ambient.r,    l.Ambient.g,
+                                 l.Ambient.b,   l.Ambient.a,   l.Position.x,  l.Position.y,   l.Position.z,
+                                 l.Direction.x, l.Direction.y, l.Direction.z, l.Range,        l.Falloff,
+                                 l.Attenuation0, l.Attenuation1, l.Attenuation2, l.Theta,     l.Phi};
+        for (float f : members)
+            if (!std::isfinite(f)) return report_invalid_call(fn, "a non-finite (NaN or infinite) member");
+    }
     // D3D8 documents Range >= 0, 0 <= Theta <= Phi <= pi.
     if (pLight->Type != D3DLIGHT_DIRECTIONAL && pLight->Range < 0.0f)
         return report_invalid_call(fn, "Range < 0 for a point or spot light");
@@ -820,6 +833,9 @@ HRESULT STDMETHODCALLTYPE Device8::CreateVertexBuffer(UINT Length, DWORD Usage, 
         const std::string err = ffp::validate_fvf(FVF);
         if (!err.empty()) return report_unsupported(fn, err.c_str());
     }
+    const HRESULT sized = check_resource_bytes(fn, "a vertex buffer", Length,
+                                               Pool == D3DPOOL_SYSTEMMEM ? E_OUTOFMEMORY : D3DERR_OUTOFVIDEOMEMORY);
+    if (FAILED(sized)) return sized;
     make_current();
     VertexBuffer8 *vb = VertexBuffer8::create(this, Length, Usage, FVF, Pool);
     if (!vb) return D3DERR_OUTOFVIDEOMEMORY;
@@ -841,6 +857,9 @@ HRESULT STDMETHODCALLTYPE Device8::CreateIndexBuffer(UINT Length, DWORD Usage, D
     const DWORD known = D3DUSAGE_WRITEONLY | D3DUSAGE_DYNAMIC | D3DUSAGE_SOFTWAREPROCESSING | D3DUSAGE_DONOTCLIP |
                         D3DUSAGE_POINTS | D3DUSAGE_RTPATCHES | D3DUSAGE_NPATCHES;
     if (Usage & ~known) return report_invalid_call(fn, "Usage has flags an index buffer cannot have");
+    const HRESULT sized = check_resource_bytes(fn, "an index buffer", Length,
+                                               Pool == D3DPOOL_SYSTEMMEM ? E_OUTOFMEMORY : D3DERR_OUTOFVIDEOMEMORY);
+    if (FAILED(sized)) return sized;
     make_current();
     IndexBuffer8 *ib = IndexBuffer8::create(this, Length, Usage, Format, Pool);
     if (!ib) return D3DERR_OUTOFVIDEOMEMORY;

@@ -45,8 +45,12 @@ HRESULT report(const std::string &message, HRESULT hr)
 
 HRESULT report_unsupported(const char *function, const char *what, HRESULT hr)
 {
-    return report(std::string("d3dx_compat: ") + function + ": " + what + " is not supported; returning " +
-                      hr_name(hr),
+    // Messages built elsewhere (the fixed-function key's) already end in "is
+    // not supported"; saying it twice read "... is not supported is not supported".
+    const std::string w = what;
+    const bool says_so = w.find("not supported") != std::string::npos;
+    return report(std::string("d3dx_compat: ") + function + ": " + w + (says_so ? "" : " is not supported") +
+                      "; returning " + hr_name(hr),
                   hr);
 }
 

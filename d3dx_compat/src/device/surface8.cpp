@@ -197,6 +197,10 @@ HRESULT STDMETHODCALLTYPE Surface8::LockRect(D3DLOCKED_RECT *pLockedRect, CONST 
 {
     static const char *const fn = "IDirect3DSurface8::LockRect";
     if (!pLockedRect) return report_invalid_call(fn, "NULL pLockedRect");
+    // D3D8's surface lock flags; anything else is refused (0xFFFFFFFF used to pass).
+    const DWORD known = D3DLOCK_READONLY | D3DLOCK_DISCARD | D3DLOCK_NOOVERWRITE | D3DLOCK_NOSYSLOCK |
+                        D3DLOCK_NO_DIRTY_UPDATE;
+    if (Flags & ~known) return report_invalid_call(fn, "unknown Flags");
     if (locked_) return report_invalid_call(fn, "the surface is already locked");
     if (storage_ == Storage::gl_renderbuffer)
         return report_unsupported(fn, "locking a depth-stencil surface");
