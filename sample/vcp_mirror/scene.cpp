@@ -6,11 +6,19 @@
 #include <tiny_obj_loader.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <exception>
-#include <fstream>
 #include <functional>
 #include <map>
+#include <sstream>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace vcp {
 namespace {
@@ -254,6 +262,13 @@ Mesh mirror_mesh(const Scene &scene)
 // ---- OBJ ----
 namespace {
 
+std::string num(double v)
+{
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
+}
+
 SceneLoad fail(const std::string &path, const std::string &what)
 {
     SceneLoad r;
@@ -344,19 +359,357 @@ void start_at_left_to_right(std::vector<D3DXVECTOR3> *mirror)
     std::rotate(mirror->begin(), mirror->begin() + best, mirror->end());
 }
 
-SceneLoad load_obj_scene_impl(const std::string &path)
+const char *file_kind(mode_t mode)
 {
-    {
-        std::ifstream probe(path.c_str());
-        if (!probe) return fail(path, "cannot open the file");
+    if (S_ISDIR(mode)) return "a directory";
+    if (S_ISFIFO(mode)) return "a FIFO";
+    if (S_ISCHR(mode)) return "a character device";
+    if (S_ISBLK(mode)) return "a block device";
+    if (S_ISSOCK(mode)) return "a socket";
+    return "not a plain file";
+}
+
+// ---- the strict pre-scan of the OBJ/MTL text ----
+// tinyobjloader reads numbers leniently ("nan" -> 0, "1.5x" -> 1.5), indices
+// with atoi (4294967301 -> 5) and face sizes into 8 bits; this scan refuses
+// what it would get wrong, with the line number. Lines split as tinyobjloader's
+// safeGetline does ("\n", "\r\n", "\r"), so the numbers match.
+
+// Splits `text` into lines; calls fn(line_number, line) until it returns false.
+template <typename Fn> bool for_each_line(const std::string &text, Fn fn)
+{
+    size_t line_no = 0, i = 0;
+    while (i < text.size()) {
+        size_t end = text.find_first_of("\r\n", i);
+        if (end == std::string::npos) end = text.size();
+        ++line_no;
+        if (!fn(line_no, text.substr(i, end - i))) return false;
+        i = end;
+        if (i < text.size() && text[i] == '\r') ++i, i += i < text.size() && text[i] == '\n';
+        else if (i < text.size()) ++i;
     }
+    return true;
+}
+
+// The line's whitespace-separated tokens up to a '#' comment.
+std::vector<std::string> tokens_of(const std::string &line)
+{
+    std::vector<std::string> out;
+    size_t i = 0;
+    while (true) {
+        i = line.find_first_not_of(" \t", i);
+        if (i == std::string::npos || line[i] == '#') break;
+        size_t end = line.find_first_of(" \t#", i);
+        if (end == std::string::npos) end = line.size();
+        out.push_back(line.substr(i, end - i));
+        i = end;
+    }
+    return out;
+}
+
+// A plain decimal: [+-](digits[.digits] | .digits)[(e|E)[+-]digits], finite as a
+// double (an underflow to 0 is a number).
+bool strict_number(const std::string &t, double *out)
+{
+    size_t i = 0, digits = 0;
+    if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
+    while (i < t.size() && t[i] >= '0' && t[i] <= '9') ++i, ++digits;
+    if (i < t.size() && t[i] == '.') {
+        ++i;
+        while (i < t.size() && t[i] >= '0' && t[i] <= '9') ++i, ++digits;
+    }
+    if (digits == 0) return false;
+    if (i < t.size() && (t[i] == 'e' || t[i] == 'E')) {
+        ++i;
+        if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
+        size_t e = 0;
+        while (i < t.size() && t[i] >= '0' && t[i] <= '9') ++i, ++e;
+        if (e == 0) return false;
+    }
+    if (i != t.size()) return false;
+    errno = 0;
+    const double v = std::strtod(t.c_str(), nullptr);
+    if (!std::isfinite(v)) return false;
+    if (out) *out = v;
+    return true;
+}
+
+// [+-]digits, at most 18 of them.
+bool strict_integer(const std::string &t, long long *out)
+{
+    size_t i = t.size() > 0 && (t[0] == '+' || t[0] == '-') ? 1 : 0;
+    if (i == t.size() || t.size() - i > 18) return false;
+    for (size_t k = i; k < t.size(); ++k)
+        if (t[k] < '0' || t[k] > '9') return false;
+    *out = std::strtoll(t.c_str(), nullptr, 10);
+    return true;
+}
+
+struct ObjScan {
+    std::vector<size_t> face_lines;       // the line of each face, in file order
+    std::map<std::string, size_t> mtllib; // mtllib file name -> its first line
+};
+
+bool scan_obj_text(const std::string &text, ObjScan *scan, std::string *error)
+{
+    if (text.find('\0') != std::string::npos) {
+        size_t line = 1 + size_t(std::count(text.begin(), text.begin() + text.find('\0'), '\n'));
+        *error = "line " + std::to_string(line) + ": a NUL byte (not an OBJ text file)";
+        return false;
+    }
+    // Pass 1: the file's counts (positive face indices may refer forward).
+    size_t total[3] = {0, 0, 0}; // v, vt, vn
+    for_each_line(text, [&](size_t, const std::string &line) {
+        std::vector<std::string> t = tokens_of(line);
+        if (t.empty()) return true;
+        if (t[0] == "v") ++total[0];
+        else if (t[0] == "vt") ++total[1];
+        else if (t[0] == "vn") ++total[2];
+        return true;
+    });
+    size_t so_far[3] = {0, 0, 0};
+    static const char *const kind_name[3] = {"vertex", "texture coordinate", "normal"};
+    return for_each_line(text, [&](size_t line_no, const std::string &line) {
+        auto bad = [&](const std::string &why) {
+            *error = "line " + std::to_string(line_no) + ": " + why;
+            return false;
+        };
+        const std::vector<std::string> t = tokens_of(line);
+        if (t.empty()) return true;
+        const std::string &key = t[0];
+        if (key == "v" || key == "vt" || key == "vn") {
+            const size_t n = t.size() - 1;
+            const size_t lo = key == "vt" ? 1 : 3, hi = key == "v" ? 7 : 3;
+            if (n < lo || n > hi)
+                return bad("'" + key + "' wants " + (lo == hi ? std::to_string(lo) : std::to_string(lo) + " to " +
+                                                                                         std::to_string(hi)) +
+                           " numbers, got " + std::to_string(n));
+            for (size_t k = 1; k < t.size(); ++k)
+                if (!strict_number(t[k], nullptr))
+                    return bad("'" + t[k] + "' is not a finite number (in '" + key + "')");
+            ++so_far[key == "v" ? 0 : key == "vt" ? 1 : 2];
+            return true;
+        }
+        if (key == "mtllib") {
+            for (size_t k = 1; k < t.size(); ++k) scan->mtllib.emplace(t[k], line_no);
+            return true;
+        }
+        if (key != "f") return true;
+        const size_t n = t.size() - 1;
+        if (n < 3) return bad("a face with " + std::to_string(n) + " vertices (at least 3)");
+        if (n > kMaxFaceVertices)
+            return bad("a face with " + std::to_string(n) + " vertices (at most " + std::to_string(kMaxFaceVertices) +
+                       "; split it, e.g. into triangles)");
+        for (size_t k = 1; k < t.size(); ++k) {
+            // i, i/j, i//k, i/j/k
+            std::vector<std::string> part;
+            size_t start = 0;
+            while (true) {
+                size_t slash = t[k].find('/', start);
+                part.push_back(t[k].substr(start, slash == std::string::npos ? std::string::npos : slash - start));
+                if (slash == std::string::npos) break;
+                start = slash + 1;
+            }
+            if (part.size() > 3 || (part.size() == 3 && part[2].empty()) || part[0].empty() ||
+                (part.size() == 2 && part[1].empty()))
+                return bad("face vertex '" + t[k] + "' is not i, i/j, i//k or i/j/k");
+            for (size_t c = 0; c < part.size(); ++c) {
+                if (part[c].empty()) continue; // i//k
+                const int kind = c == 0 ? 0 : c == 1 ? 1 : 2;
+                long long idx = 0;
+                if (!strict_integer(part[c], &idx))
+                    return bad("face " + std::string(kind_name[kind]) + " index '" + part[c] + "' is not an integer");
+                if (idx == 0) return bad("face " + std::string(kind_name[kind]) + " index 0 (OBJ counts from 1)");
+                if (idx > 0 && (unsigned long long)idx > total[kind])
+                    return bad("face " + std::string(kind_name[kind]) + " index " + part[c] + " is out of range (" +
+                               std::to_string(total[kind]) + " in the file)");
+                if (idx < 0 && (unsigned long long)(-idx) > so_far[kind])
+                    return bad("face " + std::string(kind_name[kind]) + " index " + part[c] + " is out of range (" +
+                               std::to_string(so_far[kind]) + " so far)");
+            }
+        }
+        scan->face_lines.push_back(line_no);
+        return true;
+    });
+}
+
+// Ka / Kd / Ke of an MTL: finite numbers (tinyobjloader reads "nan" as 0).
+bool scan_mtl_text(const std::string &text, std::string *error)
+{
+    if (text.find('\0') != std::string::npos) {
+        *error = "a NUL byte (not an MTL text file)";
+        return false;
+    }
+    return for_each_line(text, [&](size_t line_no, const std::string &line) {
+        const std::vector<std::string> t = tokens_of(line);
+        if (t.empty() || (t[0] != "Ka" && t[0] != "Kd" && t[0] != "Ke")) return true;
+        for (size_t k = 1; k < t.size(); ++k)
+            if (!strict_number(t[k], nullptr)) {
+                *error = "line " + std::to_string(line_no) + ": '" + t[k] + "' is not a finite number (in '" + t[0] + "')";
+                return false;
+            }
+        return true;
+    });
+}
+
+// tinyobjloader's mtllib hook: each MTL through read_mtl and scan_mtl_text; the
+// first refusal is kept (tinyobjloader only warns) and fails the load.
+class CheckedMtlReader : public tinyobj::MaterialReader {
+public:
+    CheckedMtlReader(const std::string &dir, const MtlReader &read, const ObjScan &scan)
+        : dir_(dir), read_(read), scan_(scan)
+    {
+    }
+    bool operator()(const std::string &name, std::vector<tinyobj::material_t> *materials,
+                    std::map<std::string, int> *material_map, std::string *warn, std::string *err) override
+    {
+        if (!error_.empty()) return false;
+        const std::string path = !name.empty() && name[0] == '/' ? name : dir_ + name;
+        auto it = scan_.mtllib.find(name);
+        const std::string where = "mtllib '" + name + "'" +
+                                  (it == scan_.mtllib.end() ? std::string() : " (line " + std::to_string(it->second) + ")");
+        std::string text, why;
+        if (!read_ || !read_(path, &text, &why)) {
+            error_ = where + ": " + (why.empty() ? path + ": cannot read it" : why);
+            return false;
+        }
+        if (!scan_mtl_text(text, &why)) {
+            error_ = where + ": " + path + ": " + why;
+            return false;
+        }
+        std::istringstream in(text);
+        tinyobj::LoadMtl(material_map, materials, &in, warn, err);
+        return true;
+    }
+    const std::string &error() const { return error_; }
+
+private:
+    std::string dir_;
+    const MtlReader &read_;
+    const ObjScan &scan_;
+    std::string error_;
+};
+
+// ---- polygons ----
+// A polygon's vertices projected onto its plane (Newell normal), as doubles.
+struct Polygon2 {
+    std::vector<double> x, y;
+};
+Polygon2 project(const std::vector<D3DXVECTOR3> &p, const Vec3d &n)
+{
+    // Any basis (ex, ey) of the plane with ex x ey = n.
+    Vec3d a = std::fabs(n.x) < 0.6 ? Vec3d{1, 0, 0} : Vec3d{0, 1, 0};
+    auto cr = [](const Vec3d &u, const Vec3d &v) {
+        return Vec3d{u.y * v.z - u.z * v.y, u.z * v.x - u.x * v.z, u.x * v.y - u.y * v.x};
+    };
+    Vec3d ex = cr(a, n);
+    const double l = std::sqrt(ex.x * ex.x + ex.y * ex.y + ex.z * ex.z);
+    ex = Vec3d{ex.x / l, ex.y / l, ex.z / l};
+    const Vec3d ey = cr(n, ex);
+    Polygon2 out;
+    for (const D3DXVECTOR3 &q : p) {
+        const double dx = double(q.x) - p[0].x, dy = double(q.y) - p[0].y, dz = double(q.z) - p[0].z;
+        out.x.push_back(dx * ex.x + dy * ex.y + dz * ex.z);
+        out.y.push_back(dx * ey.x + dy * ey.y + dz * ey.z);
+    }
+    return out;
+}
+
+// Convex (and simple): every turn has the same sign (or is straight), and the
+// turns add up to one full revolution. Repeated consecutive vertices are skipped.
+bool is_convex(const Polygon2 &p)
+{
+    std::vector<size_t> v; // without repeats
+    for (size_t i = 0; i < p.x.size(); ++i) {
+        const size_t j = v.empty() ? i : v.back();
+        if (v.empty() || p.x[i] != p.x[j] || p.y[i] != p.y[j]) v.push_back(i);
+    }
+    while (v.size() > 1 && p.x[v.front()] == p.x[v.back()] && p.y[v.front()] == p.y[v.back()]) v.pop_back();
+    const size_t n = v.size();
+    if (n < 3) return false;
+    double total = 0, positive = 0, negative = 0;
+    for (size_t i = 0; i < n; ++i) {
+        const size_t a = v[i], b = v[(i + 1) % n], c = v[(i + 2) % n];
+        const double e1x = p.x[b] - p.x[a], e1y = p.y[b] - p.y[a], e2x = p.x[c] - p.x[b], e2y = p.y[c] - p.y[b];
+        const double cross = e1x * e2y - e1y * e2x, dot = e1x * e2x + e1y * e2y;
+        const double turn = std::atan2(cross, dot);
+        total += turn;
+        const double scale = std::hypot(e1x, e1y) * std::hypot(e2x, e2y);
+        if (cross > 1e-9 * scale) positive += 1;
+        if (cross < -1e-9 * scale) negative += 1;
+        if (cross <= 1e-9 * scale && cross >= -1e-9 * scale && dot < 0) return false; // a spike back
+    }
+    if (positive > 0 && negative > 0) return false;
+    return std::fabs(std::fabs(total) - 2 * M_PI) < 1e-6;
+}
+
+double signed_area(const Polygon2 &p, const std::vector<size_t> &v)
+{
+    double a = 0;
+    for (size_t i = 0; i < v.size(); ++i) {
+        const size_t j = v[(i + 1) % v.size()];
+        a += p.x[v[i]] * p.y[j] - p.x[j] * p.y[v[i]];
+    }
+    return a / 2;
+}
+
+// Ear clipping of a simple polygon: triangles (indices into p) in the polygon's
+// own winding. false when no ear is left (self-intersecting).
+bool ear_clip(const Polygon2 &p, std::vector<uint32_t> *tris)
+{
+    std::vector<size_t> v;
+    for (size_t i = 0; i < p.x.size(); ++i) v.push_back(i);
+    const double s = signed_area(p, v) < 0 ? -1 : 1;
+    auto cross = [&p](size_t a, size_t b, size_t c) {
+        return (p.x[b] - p.x[a]) * (p.y[c] - p.y[a]) - (p.y[b] - p.y[a]) * (p.x[c] - p.x[a]);
+    };
+    double extent = 0;
+    for (size_t i = 0; i < p.x.size(); ++i) extent = std::max({extent, std::fabs(p.x[i]), std::fabs(p.y[i])});
+    const double eps = 1e-12 * extent * extent;
+    while (v.size() > 3) {
+        const size_t n = v.size();
+        bool clipped = false;
+        for (size_t i = 0; i < n && !clipped; ++i) {
+            const size_t a = v[(i + n - 1) % n], b = v[i], c = v[(i + 1) % n];
+            if (s * cross(a, b, c) <= eps) continue; // reflex or straight
+            bool empty = true;
+            for (size_t k = 0; k < n && empty; ++k) {
+                const size_t q = v[k];
+                if (q == a || q == b || q == c) continue;
+                if ((p.x[q] == p.x[a] && p.y[q] == p.y[a]) || (p.x[q] == p.x[b] && p.y[q] == p.y[b]) ||
+                    (p.x[q] == p.x[c] && p.y[q] == p.y[c]))
+                    continue;
+                empty = !(s * cross(a, b, q) >= -eps && s * cross(b, c, q) >= -eps && s * cross(c, a, q) >= -eps);
+            }
+            if (!empty) continue;
+            tris->insert(tris->end(), {uint32_t(a), uint32_t(b), uint32_t(c)});
+            v.erase(v.begin() + long(i));
+            clipped = true;
+        }
+        for (size_t i = 0; i < n && !clipped; ++i) { // a straight vertex: drop it (no area)
+            const size_t a = v[(i + n - 1) % n], b = v[i], c = v[(i + 1) % n];
+            if (std::fabs(cross(a, b, c)) <= eps) v.erase(v.begin() + long(i)), clipped = true;
+        }
+        if (!clipped) return false;
+    }
+    tris->insert(tris->end(), {uint32_t(v[0]), uint32_t(v[1]), uint32_t(v[2])});
+    return true;
+}
+
+SceneLoad load_obj_scene_impl(const std::string &path, const std::string &text, const MtlReader &read_mtl)
+{
+    ObjScan scan;
+    std::string why;
+    if (!scan_obj_text(text, &scan, &why)) return fail(path, why);
     tinyobj::attrib_t attrib;
     std::vector<tinyobj::shape_t> shapes;
     std::vector<tinyobj::material_t> materials;
     std::string warn, err;
     const std::string dir = directory_of(path);
-    bool ok = tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, path.c_str(), dir.empty() ? "./" : dir.c_str(),
-                               /*triangulate=*/false);
+    CheckedMtlReader mtl_reader(dir, read_mtl, scan);
+    std::istringstream in(text);
+    bool ok = tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &in, &mtl_reader, /*triangulate=*/false);
+    if (!mtl_reader.error().empty()) return fail(path, "MTL problem: " + mtl_reader.error());
     if (!ok) return fail(path, "malformed OBJ: " + first_line(err.empty() ? warn : err));
     if (!err.empty()) return fail(path, "malformed OBJ: " + first_line(err));
     if (warn.find("Failed to load material file") != std::string::npos ||
@@ -385,8 +738,15 @@ SceneLoad load_obj_scene_impl(const std::string &path)
 
     Scene scene;
     std::vector<std::vector<D3DXVECTOR3>> mirror_faces;
+    std::vector<std::string> mirror_face_lines; // "line N: " of each
     size_t mirror_shapes = 0;
     std::map<std::pair<size_t, int>, size_t> mesh_of; // (shape, material) -> mesh index
+    // tinyobjloader keeps every face (the scan refused those under 3 vertices) in
+    // file order across the shapes: face k is on scan.face_lines[k].
+    size_t face_number = 0;
+    auto face_where = [&scan](size_t k) {
+        return k < scan.face_lines.size() ? "line " + std::to_string(scan.face_lines[k]) + ": " : std::string();
+    };
     for (size_t si = 0; si < shapes.size(); ++si) {
         const tinyobj::shape_t &shape = shapes[si];
         const tinyobj::mesh_t &mesh = shape.mesh;
@@ -395,6 +755,7 @@ SceneLoad load_obj_scene_impl(const std::string &path)
         size_t offset = 0;
         for (size_t f = 0; f < mesh.num_face_vertices.size(); ++f) {
             const size_t count = mesh.num_face_vertices[f];
+            const std::string where = face_where(face_number++);
             if (count < 3) return fail(path, "a face with fewer than 3 vertices in '" + shape.name + "'");
             // OBJ's counter-clockwise front (right-handed view) and D3D's clockwise
             // front (left-handed view) are the same algebraic orientation, (v1-v0)x(v2-v0)
@@ -413,6 +774,7 @@ SceneLoad load_obj_scene_impl(const std::string &path)
             for (const tinyobj::index_t &i : idx) p.push_back(position(i.vertex_index));
             if (is_mirror) {
                 mirror_faces.push_back(p);
+                mirror_face_lines.push_back(where);
                 continue;
             }
             int material = f < mesh.material_ids.size() ? mesh.material_ids[f] : -1;
@@ -435,9 +797,21 @@ SceneLoad load_obj_scene_impl(const std::string &path)
                 scene.meshes.push_back(m);
             }
             Mesh &m = scene.meshes[it->second];
+            // Convex faces as a fan; concave ones ear-clipped in their plane (a fan
+            // would fill the notch).
+            PolygonPlane face_plane = p.size() > 3 ? polygon_plane(p) : PolygonPlane();
+            const Polygon2 flat = face_plane.valid ? project(p, face_plane.normal) : Polygon2();
+            std::vector<uint32_t> tris;
+            const bool convex = !face_plane.valid || is_convex(flat);
+            if (convex) {
+                for (uint32_t k = 1; k + 1 < idx.size(); ++k) tris.insert(tris.end(), {0, k, k + 1});
+            } else if (!ear_clip(flat, &tris)) {
+                return fail(path, where + "a self-intersecting face in '" + shape.name + "' (no triangulation)");
+            }
             D3DXVECTOR3 face_n = cross(p[1] - p[0], p[2] - p[0]);
             for (size_t k = 2; k < p.size() && D3DXVec3LengthSq(&face_n) == 0; ++k) face_n = cross(p[1] - p[0], p[k] - p[0]);
-            face_n = unit(face_n);
+            // A concave face's first corner may be a reflex one: its (Newell) plane normal.
+            face_n = convex ? unit(face_n) : to_d3dx(face_plane.normal);
             uint32_t base = uint32_t(m.vertices.size());
             for (const tinyobj::index_t &i : idx) {
                 Vertex v;
@@ -453,7 +827,7 @@ SceneLoad load_obj_scene_impl(const std::string &path)
                            : D3DXVECTOR2(0, 0);
                 m.vertices.push_back(v);
             }
-            for (uint32_t k = 1; k + 1 < idx.size(); ++k) m.indices.insert(m.indices.end(), {base, base + k, base + k + 1});
+            for (uint32_t t : tris) m.indices.push_back(base + t);
         }
     }
     if (mirror_shapes == 0 || mirror_faces.empty()) return fail(path, "no object or group named 'mirror'");
@@ -473,14 +847,36 @@ SceneLoad load_obj_scene_impl(const std::string &path)
             return fail(path, "the 'mirror' is not planar (a vertex " + std::to_string(worst) + " off its plane)");
         scene.mirror = convex_outline(all, first.normal, mirror_faces[0][1] - mirror_faces[0][0]);
         plane = polygon_plane(scene.mirror);
+        // The hull is the mirror only if the faces tile it: an L of triangles has
+        // less area than its hull (the hull would fill the notch), overlapping faces more.
+        double faces_area = 0;
+        for (const auto &f : mirror_faces) faces_area += polygon_plane(f).area;
+        if (plane.valid && std::fabs(faces_area - plane.area) > 1e-5 * plane.area)
+            return fail(path, "the triangulated 'mirror' is not convex or its faces overlap (faces' area " +
+                                  num(faces_area) + ", their convex outline's " + num(plane.area) + ")");
     } else {
         scene.mirror = mirror_faces[0];
     }
+    const std::string mirror_where = mirror_faces.size() == 1 ? mirror_face_lines[0] : std::string();
     start_at_left_to_right(&scene.mirror);
-    if (!plane.valid) return fail(path, "the 'mirror' polygon is degenerate (fewer than 3 non-collinear vertices)");
+    if (!plane.valid)
+        return fail(path, mirror_where + "the 'mirror' polygon is degenerate (fewer than 3 non-collinear vertices)");
     if (!plane.planar)
-        return fail(path, "the 'mirror' polygon is not planar (a vertex " + std::to_string(plane.planarity_error) +
-                              " off its plane)");
+        return fail(path, mirror_where + "the 'mirror' polygon is not planar (a vertex " +
+                              std::to_string(plane.planarity_error) + " off its plane)");
+    // The mirror is drawn as a fan and reflects as one plane region: concave or
+    // self-intersecting outlines would be filled in by both methods alike.
+    if (!is_convex(project(scene.mirror, plane.normal)))
+        return fail(path, mirror_where + "the 'mirror' polygon is not convex (or crosses itself): both methods "
+                                         "would draw it as a fan that fills the notch; give a convex polygon");
+    double reach = 0;
+    for (const D3DXVECTOR3 &p : scene.mirror) reach = std::max({reach, std::fabs(double(p.x)), std::fabs(double(p.y)), std::fabs(double(p.z))});
+    if (plane.size < kMinMirrorSize)
+        return fail(path, mirror_where + "mirror too small (size " + num(plane.size) + ", at least " + num(kMinMirrorSize) + ")");
+    if (plane.size < kMinMirrorRelativeSize * reach)
+        return fail(path, mirror_where + "mirror too small for its distance from the origin (size " +
+                              num(plane.size) + " at " + num(reach) +
+                              "; float coordinates need a size of at least 1e-6 x that distance)");
     // Camera and light from the bounds: look at the mirror along its normal.
     D3DXVECTOR3 lo(1e30f, 1e30f, 1e30f), hi(-1e30f, -1e30f, -1e30f), centre(0, 0, 0);
     for (size_t i = 0; i < nv; ++i) {
@@ -490,7 +886,11 @@ SceneLoad load_obj_scene_impl(const std::string &path)
     }
     for (const D3DXVECTOR3 &p : scene.mirror) centre += p / float(scene.mirror.size());
     scene.at = centre;
-    scene.eye = centre + float(2 * plane.size) * to_d3dx(plane.normal);
+    // Along the normal; within 30 degrees of horizontal tilted toward -z so that
+    // world up (--up's default) is not the view direction.
+    D3DXVECTOR3 view_back = to_d3dx(plane.normal);
+    if (std::fabs(plane.normal.y) > 0.866) view_back = unit(view_back + D3DXVECTOR3(0, 0, -0.75f));
+    scene.eye = centre + float(2 * plane.size) * view_back;
     Light light;
     light.position = D3DXVECTOR3((lo.x + hi.x) / 2, hi.y + 0.1f * (hi.y - lo.y) + 0.01f, (lo.z + hi.z) / 2);
     D3DXVECTOR3 diag = hi - lo;
@@ -551,6 +951,12 @@ Scene tilted_mirror_scene()
     return s;
 }
 
+const std::vector<std::string> &builtin_scene_names()
+{
+    static const std::vector<std::string> names = {":room", ":floor-mirror", ":tilted-mirror"};
+    return names;
+}
+
 bool builtin_scene(const std::string &name, Scene *out)
 {
     if (name == ":room") *out = default_scene();
@@ -560,10 +966,82 @@ bool builtin_scene(const std::string &name, Scene *out)
     return true;
 }
 
+bool read_regular_file(const std::string &path, uint64_t limit, std::string *text, std::string *error)
+{
+    text->clear();
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) {
+        *error = path + ": cannot open the file (" + std::strerror(errno) + ")";
+        return false;
+    }
+    struct FdCloser {
+        int fd;
+        ~FdCloser() { ::close(fd); }
+    } closer{fd};
+    struct stat st;
+    if (::fstat(fd, &st) != 0) {
+        *error = path + ": cannot stat the file (" + std::strerror(errno) + ")";
+        return false;
+    }
+    if (!S_ISREG(st.st_mode)) {
+        *error = path + ": not a regular file (" + file_kind(st.st_mode) + ")";
+        return false;
+    }
+    if (uint64_t(st.st_size) > limit) {
+        *error = path + ": " + std::to_string(uint64_t(st.st_size)) + " bytes, larger than the limit of " +
+                 std::to_string(limit);
+        return false;
+    }
+    // Never more than limit + 1 bytes, whatever the file does meanwhile.
+    text->resize(size_t(st.st_size) + 1);
+    size_t got = 0;
+    while (true) {
+        if (got == text->size()) {
+            if (got > limit) {
+                *error = path + ": grew beyond the limit of " + std::to_string(limit) + " bytes while read";
+                text->clear();
+                return false;
+            }
+            text->resize(std::min<uint64_t>(limit + 1, uint64_t(got) * 2 + 4096));
+        }
+        const ssize_t n = ::read(fd, &(*text)[got], text->size() - got);
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) {
+            *error = path + ": cannot read the file (" + std::strerror(errno) + ")";
+            text->clear();
+            return false;
+        }
+        if (n == 0) break;
+        got += size_t(n);
+    }
+    text->resize(got);
+    return true;
+}
+
+SceneLoad load_obj_scene_text(const std::string &path, const std::string &obj_text, const MtlReader &read_mtl)
+{
+    try {
+        return load_obj_scene_impl(path, obj_text, read_mtl);
+    } catch (const std::exception &e) {
+        return fail(path, std::string("internal error: ") + e.what());
+    } catch (...) {
+        return fail(path, "internal error");
+    }
+}
+
 SceneLoad load_obj_scene(const std::string &path)
 {
     try {
-        return load_obj_scene_impl(path);
+        std::string text, why;
+        if (!read_regular_file(path, kMaxSceneFileBytes, &text, &why)) {
+            SceneLoad r;
+            r.error = "load_obj_scene(): " + why;
+            return r;
+        }
+        const MtlReader read_mtl = [](const std::string &mtl, std::string *out, std::string *error) {
+            return read_regular_file(mtl, kMaxSceneFileBytes, out, error);
+        };
+        return load_obj_scene_impl(path, text, read_mtl);
     } catch (const std::exception &e) {
         return fail(path, std::string("internal error: ") + e.what());
     } catch (...) {

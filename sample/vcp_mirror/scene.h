@@ -16,6 +16,7 @@
 #include <d3dx8math.h>
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -93,14 +94,17 @@ Scene floor_mirror_scene();
 Scene tilted_mirror_scene();
 // ":room", ":floor-mirror", ":tilted-mirror" -> the scenes above (--scene NAME).
 bool builtin_scene(const std::string &name, Scene *out);
+// Those names, in that order (for messages).
+const std::vector<std::string> &builtin_scene_names();
 
 // The mirror as a drawable mesh (fan-triangulated; uv from the polygon's bounding
 // rectangle in its own plane; the renderer replaces uv by projective texturing).
 Mesh mirror_mesh(const Scene &scene);
 
-// OBJ/MTL import. The mirror is the object or group named "mirror" (one planar
-// polygon with >= 3 vertices; a triangulated mirror is accepted when its
-// outline is convex); all other faces are scene geometry. Positions are used
+// OBJ/MTL import. The mirror is the object or group named "mirror" (one planar,
+// convex polygon with >= 3 vertices; a triangulated mirror is accepted when its
+// faces tile their convex outline); all other faces are scene geometry (convex
+// faces fan-triangulated, concave ones ear-clipped). Positions are used
 // as they are, as D3D left-handed world coordinates (no axis flip). Face order
 // is kept: OBJ's counter-clockwise front in a right-handed view is D3D's
 // clockwise front in a left-handed one ((v1-v0)x(v2-v0) toward the viewer in
@@ -108,13 +112,45 @@ Mesh mirror_mesh(const Scene &scene);
 // map_Kd are honoured (map_Kd resolved against the OBJ's directory). The
 // mirror polygon's start is rotated so that its first edge runs along the
 // virtual camera's left-to-right (world up x normal) as closely as possible. No light
-// in OBJ: one point light is placed above the scene.
+// in OBJ: one point light is placed above the scene. The default camera looks
+// at the mirror's centre from 2 mirror sizes in front of it, along its normal;
+// for a mirror within 30 degrees of horizontal it is tilted toward -z so that
+// world up is not along the view direction.
+//
+// REFUSES (SceneLoad::error names the file, and the line where there is one):
+// an OBJ or MTL that is not a regular file (FIFO, device, directory) or is larger
+// than kMaxSceneFileBytes, or holds a NUL byte; a v/vn/vt number that is not a
+// plain finite decimal (nan, inf, 0x1p3, 1e999, "1.5x"), a v with fewer than 3
+// numbers, a vn without exactly 3, a vt without 1 to 3; a face with fewer than 3 or more
+// than kMaxFaceVertices vertices, a face index that is not an integer, is 0, or
+// is out of range (positive: beyond the file's count; negative: beyond the
+// count so far); a Ka/Kd/Ke that is not finite numbers; a missing or unreadable
+// MTL; a concave or self-intersecting mirror; a mirror smaller than
+// kMinMirrorSize or than kMinMirrorRelativeSize times its distance from the origin
+// (float cannot place the camera); a scene face that is self-intersecting
+// (no ear to clip).
+constexpr uint64_t kMaxSceneFileBytes = uint64_t(256) << 20; // 256 MiB, OBJ and each MTL
+constexpr size_t kMaxFaceVertices = 255;                      // tinyobjloader's 8-bit count
+constexpr double kMinMirrorSize = 1e-6;                       // bounding-box diagonal
+constexpr double kMinMirrorRelativeSize = 1e-6;               // ... over max |coordinate|
 struct SceneLoad {
     bool ok = false;
     std::string error; // names the file and the problem when !ok
     Scene scene;       // empty when !ok (never a partial scene)
 };
 SceneLoad load_obj_scene(const std::string &path);
+
+// Reads `path` whole: opened O_RDONLY | O_NONBLOCK | O_CLOEXEC (a FIFO does not
+// block), refused unless fstat says a regular file of at most `limit` bytes, and
+// never more than `limit` bytes read. false + *error ("PATH: why").
+bool read_regular_file(const std::string &path, uint64_t limit, std::string *text, std::string *error);
+
+// The loader on OBJ text in memory: `path` names it in messages and is the base
+// of mtllib and map_Kd; each mtllib file (resolved against path's directory)
+// comes from read_mtl (load_obj_scene passes read_regular_file with
+// kMaxSceneFileBytes; false + *error refuses the scene).
+using MtlReader = std::function<bool(const std::string &path, std::string *text, std::string *error)>;
+SceneLoad load_obj_scene_text(const std::string &path, const std::string &obj_text, const MtlReader &read_mtl);
 
 } // namespace vcp
 

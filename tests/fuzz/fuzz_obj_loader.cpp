@@ -1,7 +1,8 @@
-// fuzz_obj_loader - vcp::load_obj_scene (sample/vcp_mirror, tinyobjloader) on
-// mutated OBJ + MTL files. The input is split at the first line "@@MTL@@":
-// before it is scene.obj, after it scene.mtl (both written to a per-process
-// temporary directory; "mtllib scene.mtl" in the OBJ finds the MTL). Checks:
+// fuzz_obj_loader - vcp::load_obj_scene_text (sample/vcp_mirror, the strict
+// scan + tinyobjloader; load_obj_scene reads the file and calls it) on mutated
+// OBJ + MTL text. The input is split at the first line "@@MTL@@": before it is
+// the OBJ (named /fuzz/scene.obj), after it the MTL ("mtllib scene.mtl" in the
+// OBJ finds it; any other mtllib is refused, as a missing file is). Checks:
 //  - !ok: a non-empty error and an empty scene (no partial state);
 //  - ok: a mirror of >= 3 finite vertices, every mesh a triangle list whose
 //    indices are in range, every vertex position/normal/uv finite.
@@ -11,10 +12,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <string>
-
-#include <unistd.h>
 
 namespace {
 
@@ -28,47 +26,27 @@ namespace {
         if (!(cond)) fail(#cond); \
     } while (0)
 
-struct TempDir {
-    std::string path;
-    TempDir()
-    {
-        char tmpl[] = "/tmp/fuzz_obj_loader.XXXXXX";
-        if (!mkdtemp(tmpl)) std::abort();
-        path = tmpl;
-    }
-    ~TempDir()
-    {
-        unlink((path + "/scene.obj").c_str());
-        unlink((path + "/scene.mtl").c_str());
-        rmdir(path.c_str());
-    }
-};
-
-void write_file(const std::string &path, const char *data, size_t size)
-{
-    FILE *f = std::fopen(path.c_str(), "wb");
-    if (!f) std::abort();
-    if (size && std::fwrite(data, 1, size, f) != size) std::abort();
-    std::fclose(f);
-}
-
 bool finite(const D3DXVECTOR3 &v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 } // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
-    static TempDir dir;
     if (size > 64 * 1024) return 0; // keep each input fast
     const std::string text(reinterpret_cast<const char *>(data), size);
     const std::string marker = "@@MTL@@\n";
     const size_t at = text.find(marker);
     const std::string obj = at == std::string::npos ? text : text.substr(0, at);
     const std::string mtl = at == std::string::npos ? std::string() : text.substr(at + marker.size());
-    write_file(dir.path + "/scene.obj", obj.data(), obj.size());
-    write_file(dir.path + "/scene.mtl", mtl.data(), mtl.size());
-
-    const vcp::SceneLoad load = vcp::load_obj_scene(dir.path + "/scene.obj");
+    const vcp::MtlReader read_mtl = [&mtl](const std::string &path, std::string *out, std::string *error) {
+        if (path != "/fuzz/scene.mtl") {
+            *error = path + ": no such file";
+            return false;
+        }
+        *out = mtl;
+        return true;
+    };
+    const vcp::SceneLoad load = vcp::load_obj_scene_text("/fuzz/scene.obj", obj, read_mtl);
     if (!load.ok) {
         CHECK(!load.error.empty());
         CHECK(load.scene.meshes.empty());
