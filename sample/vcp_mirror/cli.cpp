@@ -15,21 +15,28 @@ namespace vcp {
 
 namespace {
 
-bool prepare_view(const Scene &scene, Options *o, std::string *error)
+// The camera: the options over the scene's defaults. A degenerate camera is a
+// bad command line when an option chose it (exit 2), a scene problem when the
+// scene's defaults alone give it (exit 1, naming the scene).
+bool prepare_view(const Scene &scene, const std::string &scene_name, Options *o, std::string *error, int *status)
 {
     if (!o->eye_given) o->view.eye = scene.eye;
     if (!o->at_given) o->view.at = scene.at;
     if (!o->fov_given) o->view.fov_y_deg = scene.fov_y_deg;
+    const bool scene_camera = !o->eye_given && !o->at_given;
+    auto bad = [&](const std::string &option_problem, const std::string &scene_problem, bool scene_fault) {
+        *status = scene_fault ? 1 : 2;
+        *error = scene_fault ? "scene " + scene_name + ": " + scene_problem : option_problem;
+        return false;
+    };
     D3DXVECTOR3 dir = o->view.at - o->view.eye, side;
-    if (D3DXVec3Length(&dir) < 1e-6f) {
-        *error = "--eye and --at are the same point";
-        return false;
-    }
+    if (D3DXVec3Length(&dir) < 1e-6f)
+        return bad("--eye and --at are the same point", "its default camera's eye and target are the same point",
+                   scene_camera);
     D3DXVec3Cross(&side, &o->view.up, &dir);
-    if (D3DXVec3Length(&side) < 1e-6f * D3DXVec3Length(&dir) * D3DXVec3Length(&o->view.up)) {
-        *error = "--up is parallel to the view direction";
-        return false;
-    }
+    if (D3DXVec3Length(&side) < 1e-6f * D3DXVec3Length(&dir) * D3DXVec3Length(&o->view.up))
+        return bad("--up is parallel to the view direction",
+                   "its default camera looks along world up (give --eye, --at or --up)", scene_camera && !o->up_given);
     return true;
 }
 
@@ -64,9 +71,11 @@ int run_vcp_mirror(const std::vector<std::string> &args)
         }
         scene = std::move(load.scene);
     }
-    if (!prepare_view(scene, &o, &error)) {
-        std::cerr << "vcp_mirror: " << error << "\n" << usage();
-        return 2;
+    int status = 0;
+    if (!prepare_view(scene, o.scene.empty() ? std::string(":room") : o.scene, &o, &error, &status)) {
+        std::cerr << "vcp_mirror: " << error << "\n";
+        if (status == 2) std::cerr << usage();
+        return status;
     }
     MirrorApp app(scene);
     if (!app.create(o.backend, o.view.width, o.view.height)) {

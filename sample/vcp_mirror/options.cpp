@@ -1,5 +1,6 @@
 #include "options.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -9,13 +10,23 @@ namespace vcp {
 
 namespace {
 
-bool parse_float(const std::string &s, float *out)
+// A plain decimal number, nothing around it: strtod alone would take " 1" (leading
+// space), "inf", "nan" and hexadecimal floats.
+bool parse_number(const std::string &s, double *out)
 {
-    if (s.empty()) return false;
+    if (s.empty() || s.find_first_not_of("0123456789+-.eE") != std::string::npos) return false;
     errno = 0;
     char *end = nullptr;
     const double v = std::strtod(s.c_str(), &end);
     if (errno != 0 || end != s.c_str() + s.size() || !std::isfinite(v) || std::fabs(v) > 1e30) return false;
+    *out = v;
+    return true;
+}
+
+bool parse_float(const std::string &s, float *out)
+{
+    double v = 0;
+    if (!parse_number(s, &v)) return false;
     *out = float(v);
     return true;
 }
@@ -31,17 +42,37 @@ bool parse_uint(const std::string &s, unsigned long max, unsigned long *out)
     return true;
 }
 
-bool parse_vec3(const std::string &s, D3DXVECTOR3 *out)
+// x,y,z: three numbers, two commas, no spaces.
+bool parse_vec3d(const std::string &s, double v[3])
 {
-    float v[3];
     size_t start = 0;
     for (int i = 0; i < 3; ++i) {
         const size_t comma = s.find(',', start);
         if ((i < 2) != (comma != std::string::npos)) return false;
-        if (!parse_float(s.substr(start, i < 2 ? comma - start : std::string::npos), &v[i])) return false;
+        if (!parse_number(s.substr(start, i < 2 ? comma - start : std::string::npos), &v[i])) return false;
         start = comma + 1;
     }
-    *out = D3DXVECTOR3(v[0], v[1], v[2]);
+    return true;
+}
+
+bool parse_vec3(const std::string &s, D3DXVECTOR3 *out)
+{
+    double v[3];
+    if (!parse_vec3d(s, v)) return false;
+    *out = D3DXVECTOR3(float(v[0]), float(v[1]), float(v[2]));
+    return true;
+}
+
+// A direction: normalised in double, so 1e-30,1e-30,0 (whose float length
+// underflows to 0) is the unit vector it points along; only 0,0,0 is refused.
+bool parse_direction(const std::string &s, D3DXVECTOR3 *out)
+{
+    double v[3];
+    if (!parse_vec3d(s, v)) return false;
+    const double m = std::max({std::fabs(v[0]), std::fabs(v[1]), std::fabs(v[2])});
+    if (m == 0) return false;
+    const double x = v[0] / m, y = v[1] / m, z = v[2] / m, l = std::sqrt(x * x + y * y + z * z);
+    *out = D3DXVECTOR3(float(x / l), float(y / l), float(z / l));
     return true;
 }
 
@@ -51,7 +82,7 @@ std::string usage()
 {
     return "usage: vcp_mirror [options]\n"
            "  Renders the article's Virtual Camera Position mirror headlessly into PNG files.\n"
-           "  Coordinates are D3D left-handed world coordinates, y up.\n"
+           "  Coordinates are D3D left-handed world coordinates, y up; x,y,z is three plain decimals, no spaces.\n"
            "  --eye x,y,z           camera position (default: the scene's)\n"
            "  --at x,y,z            point looked at (default: the scene's)\n"
            "  --up x,y,z            camera up (default 0,1,0; the reflection always uses world up)\n"
@@ -113,8 +144,10 @@ bool parse_options(const std::vector<std::string> &args, Options *o, std::string
             if (!parse_vec3(v, &o->view.at)) return bad("--at wants x,y,z, got '" + v + "'");
             o->at_given = true;
         } else if (a == "--up") {
-            if (!parse_vec3(v, &o->view.up) || D3DXVec3Length(&o->view.up) == 0)
-                return bad("--up wants a non-zero x,y,z, got '" + v + "'");
+            D3DXVECTOR3 up;
+            if (!parse_vec3(v, &up)) return bad("--up wants x,y,z, got '" + v + "'");
+            if (!parse_direction(v, &o->view.up)) return bad("--up wants a non-zero x,y,z, got '" + v + "'");
+            o->up_given = true;
         } else if (a == "--fov") {
             if (!parse_float(v, &o->view.fov_y_deg) || !(o->view.fov_y_deg > 0.5f && o->view.fov_y_deg < 179.5f))
                 return bad("--fov wants degrees in (0.5, 179.5), got '" + v + "'");
@@ -158,6 +191,13 @@ bool parse_options(const std::vector<std::string> &args, Options *o, std::string
             o->compare = v;
         } else if (a == "--scene") {
             if (v.empty()) return bad("--scene wants a file name");
+            const std::vector<std::string> &names = builtin_scene_names();
+            if (v[0] == ':' && std::find(names.begin(), names.end(), v) == names.end()) {
+                std::string list;
+                for (const std::string &n : names) list += (list.empty() ? "" : ", ") + n;
+                return bad("--scene: unknown built-in scene '" + v + "' (the built-ins: " + list +
+                           "; a file whose name starts with ':' is ./" + v + ")");
+            }
             o->scene = v;
         } else if (a == "--reflection-culling") {
             if (v == "on") o->view.reflection_culling = true;

@@ -14,6 +14,7 @@ namespace vcp {
 struct Options {
     ViewSettings view;
     bool eye_given = false, at_given = false, fov_given = false; // else the scene's camera
+    bool up_given = false;              // --up (else 0,1,0; the scene's camera is chosen for it)
     std::string out = "vcp_mirror.png"; // --out (one frame)
     std::string out_dir;                // --out-dir (with --frames)
     int frames = 0;                     // --frames N: a fly-through

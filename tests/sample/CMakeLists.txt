@@ -43,4 +43,14 @@ if(TARGET d3dx_compat_gl)
              COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_cli_test.sh $<TARGET_FILE:vcp_mirror> ${case})
     set_tests_properties(vcp_mirror_cli_${case} PROPERTIES LABELS sample SKIP_RETURN_CODE 77)
   endforeach()
+
+  # Scene input and camera options under hostile input (issue 17): non-regular and
+  # oversized files, strict numbers and indices, big / concave / tiny / horizontal
+  # mirrors, unknown built-ins, strict x,y,z. Never hangs (timeout 60 per run).
+  foreach(case not_regular too_big bad_numbers big_face concave_mirror tiny_mirror horizontal_mirror
+               unknown_builtin bad_vectors tiny_up)
+    add_test(NAME vcp_mirror_cli_scene_${case}
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_cli_scene_test.sh $<TARGET_FILE:vcp_mirror> ${case})
+    set_tests_properties(vcp_mirror_cli_scene_${case} PROPERTIES LABELS sample SKIP_RETURN_CODE 77)
+  endforeach()
 endif()
