@@ -8,6 +8,13 @@ d3dx_compat_add_gtest(d3dx_image_test LABELS device
   SOURCES image_convert_test.cpp image_codec_test.cpp
   LIBS d3dx_compat_image)
 
+# Hostile files (issue 17): non-regular save targets refused, symlinks written
+# through, mode and owner kept, non-regular / oversized inputs refused, the
+# decode budget. Device-node cases need root (mknod), else they skip.
+d3dx_compat_add_gtest(d3dx_hostile_files_test LABELS device
+  SOURCES hostile_files_test.cpp
+  LIBS d3dx_compat_image)
+
 if(TARGET d3dx_compat_gl AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/texture_file_gl_test.cpp
    AND EXISTS ${PROJECT_SOURCE_DIR}/d3dx_compat/src/d3dx/texture_file.cpp)
   d3dx_compat_add_gtest(d3dx_texture_file_gl_test LABELS gl

@@ -557,9 +557,10 @@ TEST_F(ImageFiles, FailureLeavesNoPartialFile)
     EXPECT_EQ(write_file_atomic(dir_ + "/no/such/dir/x.png", "data", 4).code, ImageStatus::IoError);
     EXPECT_TRUE(entries(dir_).empty());
 
-    // The destination is a directory: the rename fails after the temporary was written.
+    // The destination is a directory: refused before any temporary is written
+    // (BadTarget, as for every non-regular file; hostile_files_test.cpp).
     ASSERT_EQ(::mkdir((dir_ + "/sub").c_str(), 0755), 0);
-    EXPECT_EQ(write_file_atomic(dir_ + "/sub", "data", 4).code, ImageStatus::IoError);
+    EXPECT_EQ(write_file_atomic(dir_ + "/sub", "data", 4).code, ImageStatus::BadTarget);
     EXPECT_EQ(entries(dir_), std::vector<std::string>{"sub"});
     EXPECT_TRUE(entries(dir_ + "/sub").empty());
 

@@ -30,27 +30,68 @@ ImageFileKind sniff_image_kind(const uint8_t *data, size_t size)
     return ImageFileKind::Unknown;
 }
 
+namespace {
+
+// What a non-regular file is, for messages.
+const char *file_kind(mode_t mode)
+{
+    if (S_ISDIR(mode)) return "a directory";
+    if (S_ISCHR(mode)) return "a character device";
+    if (S_ISBLK(mode)) return "a block device";
+    if (S_ISFIFO(mode)) return "a FIFO";
+    if (S_ISSOCK(mode)) return "a socket";
+    return "not a regular file";
+}
+
+std::string mib(uint64_t bytes) { return std::to_string(bytes >> 20) + " MiB"; }
+
+// The decode budget (kMaxDecodedBytes), checked before pixel memory is allocated.
+ImageStatus check_decode_budget(const char *kind, uint32_t width, uint32_t height)
+{
+    const uint64_t bytes = static_cast<uint64_t>(width) * height * 4u;
+    if (bytes <= kMaxDecodedBytes) return ImageStatus::success();
+    return ImageStatus::bad_data(std::string(kind) + ": " + std::to_string(width) + "x" + std::to_string(height) +
+                                 " decodes to " + std::to_string((bytes + (1u << 20) - 1) >> 20) +
+                                 " MiB of RGBA8, over the " + mib(kMaxDecodedBytes) +
+                                 " decode budget (e.g. 8192x8192)");
+}
+
+}  // namespace
+
 ImageStatus read_file_bytes(const std::string &path, std::vector<uint8_t> *out)
 {
-    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    // O_NONBLOCK: opening a FIFO that has no writer returns at once instead of
+    // waiting for one; it does nothing for the regular files that are read.
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
     if (fd < 0) return ImageStatus::io_error("cannot open '" + path + "': " + std::strerror(errno));
     struct stat st;
-    if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    if (::fstat(fd, &st) != 0) {
+        const int err = errno;
         ::close(fd);
-        return ImageStatus::io_error("'" + path + "' is not a regular file");
+        return ImageStatus::io_error("cannot stat '" + path + "': " + std::strerror(err));
     }
-    if (st.st_size > (off_t(1) << 30)) {
+    if (!S_ISREG(st.st_mode)) {
         ::close(fd);
-        return ImageStatus::bad_data("'" + path + "' is larger than 1 GiB");
+        return ImageStatus::io_error("'" + path + "' is " + file_kind(st.st_mode) +
+                                     ", not a regular file; image files are read from regular files only");
+    }
+    if (static_cast<uint64_t>(st.st_size) > kMaxImageFileBytes) {
+        ::close(fd);
+        return ImageStatus::bad_data("'" + path + "' is " + std::to_string(st.st_size) + " bytes, over the " +
+                                     mib(kMaxImageFileBytes) + " limit for image files");
     }
     out->resize(static_cast<size_t>(st.st_size));
     size_t done = 0;
-    while (done < out->size()) {
+    while (done < out->size()) {  // never more than the size fstat reported
         const ssize_t n = ::read(fd, out->data() + done, out->size() - done);
         if (n < 0 && errno == EINTR) continue;
         if (n <= 0) {
-            const int err = n < 0 ? errno : EIO;
+            const int err = errno;
             ::close(fd);
+            out->clear();
+            if (n == 0)
+                return ImageStatus::io_error("cannot read '" + path + "': it shrank while being read (" +
+                                             std::to_string(done) + " of " + std::to_string(st.st_size) + " bytes)");
             return ImageStatus::io_error("cannot read '" + path + "': " + std::strerror(err));
         }
         done += static_cast<size_t>(n);
@@ -184,6 +225,8 @@ ImageStatus png_decode(const uint8_t *data, size_t size, ImageRgba8 *out, ImageF
     info_out->height = h.height;
     info_out->has_alpha = h.has_alpha;
     if (!out) return ImageStatus::success();
+    const ImageStatus budget = check_decode_budget("PNG", h.width, h.height);
+    if (!budget.ok()) return budget;
     if (h.rowbytes != static_cast<size_t>(h.width) * 4u)
         return ImageStatus::bad_data("PNG: unexpected row size after conversion to RGBA8");
 
@@ -281,6 +324,8 @@ ImageStatus bmp_decode(const uint8_t *data, size_t size, ImageRgba8 *out, ImageF
 {
     ImageStatus st = bmp_check(data, size, info);
     if (!st.ok() || !out) return st;
+    st = check_decode_budget("BMP", info->width, info->height);
+    if (!st.ok()) return st;
     int w = 0, h = 0, comp = 0;
     // D3DX8: rows come out top-down whichever way the file stores them.
     stbi_uc *pixels = stbi_load_from_memory(data, static_cast<int>(size), &w, &h, &comp, 4);
@@ -410,13 +455,64 @@ ImageStatus encode_bmp(const ImageRgba8 &image, bool with_alpha, std::vector<uin
 
 // --- atomic write ------------------------------------------------------------
 
+namespace {
+
+std::string dir_of(const std::string &path)
+{
+    const size_t slash = path.rfind('/');
+    return slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
+}
+
+// Follows symbolic links in the last component of `path` (a dangling link
+// resolves to the file it would create). Sets *exists and *st for the final file.
+ImageStatus resolve_target(const std::string &path, std::string *target, bool *exists, struct stat *st)
+{
+    std::string t = path;
+    for (int hops = 0;; ++hops) {
+        if (::lstat(t.c_str(), st) != 0) {
+            if (errno != ENOENT)
+                return ImageStatus::io_error("cannot write '" + path + "': " + t + ": " + std::strerror(errno));
+            *exists = false;
+            break;
+        }
+        if (!S_ISLNK(st->st_mode)) {
+            *exists = true;
+            break;
+        }
+        if (hops == 40) return ImageStatus::io_error("cannot write '" + path + "': " + std::strerror(ELOOP));
+        std::vector<char> link(static_cast<size_t>(st->st_size > 0 ? st->st_size : 255) + 2);
+        const ssize_t n = ::readlink(t.c_str(), link.data(), link.size());
+        if (n < 0 || static_cast<size_t>(n) >= link.size())
+            return ImageStatus::io_error("cannot write '" + path + "': readlink " + t + ": " +
+                                         std::strerror(n < 0 ? errno : ENAMETOOLONG));
+        const std::string to(link.data(), static_cast<size_t>(n));
+        t = (to.empty() || to[0] == '/') ? to : dir_of(t) + "/" + to;
+    }
+    if (!t.empty() && t.back() == '/') return ImageStatus::io_error("'" + path + "' names a directory");
+    *target = t;
+    return ImageStatus::success();
+}
+
+}  // namespace
+
 ImageStatus write_file_atomic(const std::string &path, const void *data, size_t size, AtomicWriteFault fault)
 {
     if (path.empty()) return ImageStatus::io_error("empty file name");
-    const size_t slash = path.rfind('/');
-    const std::string dir = slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
-    const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
-    if (base.empty()) return ImageStatus::io_error("'" + path + "' names a directory");
+    if (path.back() == '/') return ImageStatus::io_error("'" + path + "' names a directory");
+    std::string target;
+    bool exists = false;
+    struct stat old{};
+    ImageStatus resolved = resolve_target(path, &target, &exists, &old);
+    if (!resolved.ok()) return resolved;
+    const std::string shown = target == path ? "'" + path + "'" : "'" + path + "' (-> '" + target + "')";
+    // Only regular files are replaced: renaming over a device node, FIFO or
+    // socket would destroy it (as root, /dev/null would become a PNG).
+    if (exists && !S_ISREG(old.st_mode))
+        return ImageStatus::bad_target(shown + " is " + file_kind(old.st_mode) +
+                                       ", not a regular file; refusing to replace it");
+    const size_t slash = target.rfind('/');
+    const std::string dir = dir_of(target);
+    const std::string base = slash == std::string::npos ? target : target.substr(slash + 1);
 
     static std::atomic<unsigned> counter{0};
     std::string tmp;
@@ -428,13 +524,23 @@ ImageStatus write_file_atomic(const std::string &path, const void *data, size_t 
         if (fd < 0 && errno != EEXIST) break;
     }
     if (fd < 0)
-        return ImageStatus::io_error("cannot create a temporary file next to '" + path + "': " + std::strerror(errno));
+        return ImageStatus::io_error("cannot create a temporary file next to " + shown + ": " + std::strerror(errno));
 
     auto fail = [&](const std::string &what, int err) {
         if (fd >= 0) ::close(fd);
         ::unlink(tmp.c_str());
-        return ImageStatus::io_error("cannot write '" + path + "': " + what + ": " + std::strerror(err));
+        return ImageStatus::io_error("cannot write " + shown + ": " + what + ": " + std::strerror(err));
     };
+    // An existing file keeps its owner and permissions (a new one gets 0666 & ~umask).
+    // Owner first: chown clears set-user/group-ID bits, the chmod restores them.
+    if (exists) {
+        struct stat now;
+        if (::fstat(fd, &now) != 0) return fail("fstat", errno);
+        if ((now.st_uid != old.st_uid || now.st_gid != old.st_gid) && ::fchown(fd, old.st_uid, old.st_gid) != 0)
+            return fail("cannot keep the owner " + std::to_string(old.st_uid) + ":" + std::to_string(old.st_gid),
+                        errno);
+        if (::fchmod(fd, old.st_mode & 07777) != 0) return fail("cannot keep the mode", errno);
+    }
     const uint8_t *p = static_cast<const uint8_t *>(data);
     size_t done = 0;
     while (done < size) {
@@ -448,7 +554,7 @@ ImageStatus write_file_atomic(const std::string &path, const void *data, size_t 
     const int rc = ::close(fd);
     fd = -1;
     if (rc != 0) return fail("close", errno);
-    if (::rename(tmp.c_str(), path.c_str()) != 0) return fail("rename", errno);
+    if (::rename(tmp.c_str(), target.c_str()) != 0) return fail("rename", errno);
     // Make the rename itself durable; failure here leaves a complete file, so it is ignored.
     const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (dfd >= 0) {
