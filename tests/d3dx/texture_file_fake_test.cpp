@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
@@ -443,13 +444,142 @@ TEST_F(D3dxTexFileFake, SaveValidatesArguments)
     EXPECT_EQ(back.row(1)[12], 255);
     EXPECT_EQ(back.row(1)[13], 0);
 
-    // A failed save (destination is a directory) leaves it as it was.
+    // A save onto a directory is refused (not a regular file) and leaves it as it was.
     const std::string sub = dir_ + "/sub";
     ASSERT_EQ(::mkdir(sub.c_str(), 0755), 0);
-    EXPECT_EQ(D3DXSaveSurfaceToFileA(sub.c_str(), D3DXIFF_BMP, s, nullptr, nullptr), E_FAIL);
+    EXPECT_EQ(D3DXSaveSurfaceToFileA(sub.c_str(), D3DXIFF_BMP, s, nullptr, nullptr), D3DERR_INVALIDCALL);
     EXPECT_EQ(::stat(sub.c_str(), &st), 0);
     EXPECT_TRUE(S_ISDIR(st.st_mode));
     s->Release();
+}
+
+// Issue 17: a save target that is not a regular file (here a FIFO, and a
+// symlink to it) is refused with D3DERR_INVALIDCALL and one message naming the
+// path, and stays what it was; a symlink to a regular file is written through.
+// Mutation: map BadTarget to E_FAIL -> the HRESULTs differ; drop the S_ISREG
+// check in write_file_atomic -> the FIFO becomes a regular file.
+TEST_F(D3dxTexFileFake, SaveRefusesNonRegularTargets)
+{
+    FakeSurface *s = new FakeSurface(dev_, nullptr, 2, 2, D3DFMT_X8R8G8B8, 0, D3DPOOL_SYSTEMMEM, true);
+    FakeTexture *tex = new FakeTexture(dev_, 2, 2, 1, 0, D3DFMT_X8R8G8B8, D3DPOOL_MANAGED);
+    const std::string fifo = dir_ + "/pipe.png", link = dir_ + "/link.png";
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0) << std::strerror(errno);
+    ASSERT_EQ(::symlink("pipe.png", link.c_str()), 0);
+    ::testing::internal::CaptureStderr();
+    EXPECT_EQ(D3DXSaveSurfaceToFileA(fifo.c_str(), D3DXIFF_PNG, s, nullptr, nullptr), D3DERR_INVALIDCALL);
+    EXPECT_EQ(D3DXSaveTextureToFileA(link.c_str(), D3DXIFF_BMP, tex, nullptr), D3DERR_INVALIDCALL);
+    EXPECT_EQ(::testing::internal::GetCapturedStderr(),
+              "d3dx_compat: D3DXSaveSurfaceToFileA: '" + fifo +
+                  "' is a FIFO, not a regular file; refusing to replace it\n"
+                  "d3dx_compat: D3DXSaveTextureToFileA: '" + link + "' (-> '" + dir_ + "/pipe.png"
+                  "') is a FIFO, not a regular file; refusing to replace it\n");
+    struct stat st;
+    ASSERT_EQ(::lstat(fifo.c_str(), &st), 0);
+    EXPECT_TRUE(S_ISFIFO(st.st_mode));
+    ASSERT_EQ(::lstat(link.c_str(), &st), 0);
+    EXPECT_TRUE(S_ISLNK(st.st_mode));
+
+    // Through a symlink to a regular 0600 file: written there, link and mode kept.
+    const std::string file = dir_ + "/real.png", to_file = dir_ + "/to_real.png";
+    ASSERT_EQ(D3DXSaveSurfaceToFileA(file.c_str(), D3DXIFF_PNG, s, nullptr, nullptr), D3D_OK);
+    ASSERT_EQ(::chmod(file.c_str(), 0600), 0);
+    ASSERT_EQ(::symlink("real.png", to_file.c_str()), 0);
+    EXPECT_EQ(D3DXSaveTextureToFileA(to_file.c_str(), D3DXIFF_BMP, tex, nullptr), D3D_OK);
+    ASSERT_EQ(::lstat(to_file.c_str(), &st), 0);
+    EXPECT_TRUE(S_ISLNK(st.st_mode));
+    ASSERT_EQ(::stat(file.c_str(), &st), 0);
+    EXPECT_EQ(st.st_mode & 07777, 0600u);
+    ImageRgba8 back;
+    d3dx_compat::ImageFileInfo info;
+    ASSERT_TRUE(d3dx_compat::decode_image_file(file, &back, &info).ok());
+    EXPECT_EQ(info.kind, d3dx_compat::ImageFileKind::Bmp);
+    tex->Release();
+    s->Release();
+}
+
+// pSrcPalette: no supported format is palettized, so (as native D3DX for
+// non-palettized surfaces) it is ignored - never read, whatever it points at.
+// A pointer to a single entry (a read of 256 would be caught by ASan) gives
+// byte-identical files to NULL. Mutation: refuse a non-NULL palette -> fails.
+TEST_F(D3dxTexFileFake, SaveIgnoresPalette)
+{
+    FakeSurface *s = new FakeSurface(dev_, nullptr, 3, 2, D3DFMT_A8R8G8B8, 0, D3DPOOL_SYSTEMMEM, true);
+    for (size_t i = 0; i < s->bits.size(); ++i) s->bits[i] = static_cast<uint8_t>(i * 37);
+    FakeTexture *tex = new FakeTexture(dev_, 3, 2, 1, 0, D3DFMT_A8R8G8B8, D3DPOOL_MANAGED);
+    tex->levels[0]->bits = s->bits;
+    const PALETTEENTRY one = {1, 2, 3, 4};
+    const std::string plain = dir_ + "/plain.png", pal = dir_ + "/pal.png";
+    const std::string tplain = dir_ + "/tplain.bmp", tpal = dir_ + "/tpal.bmp";
+    ASSERT_EQ(D3DXSaveSurfaceToFileA(plain.c_str(), D3DXIFF_PNG, s, nullptr, nullptr), D3D_OK);
+    ASSERT_EQ(D3DXSaveSurfaceToFileA(pal.c_str(), D3DXIFF_PNG, s, &one, nullptr), D3D_OK);
+    ASSERT_EQ(D3DXSaveTextureToFileA(tplain.c_str(), D3DXIFF_BMP, tex, nullptr), D3D_OK);
+    ASSERT_EQ(D3DXSaveTextureToFileA(tpal.c_str(), D3DXIFF_BMP, tex, &one), D3D_OK);
+    auto bytes = [](const std::string &p) {
+        std::vector<uint8_t> b;
+        EXPECT_TRUE(d3dx_compat::read_file_bytes(p, &b).ok()) << p;
+        return b;
+    };
+    EXPECT_FALSE(bytes(plain).empty());
+    EXPECT_EQ(bytes(plain), bytes(pal));
+    EXPECT_EQ(bytes(tplain), bytes(tpal));
+    tex->Release();
+    s->Release();
+}
+
+#if defined(__SANITIZE_ADDRESS__)
+#define D3DX_TEST_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define D3DX_TEST_UNDER_ASAN 1
+#endif
+#endif
+
+long status_kib(const char *key)
+{
+    FILE *f = std::fopen("/proc/self/status", "r");
+    if (!f) return -1;
+    char line[256];
+    long v = -1;
+    while (std::fgets(line, sizeof line, f))
+        if (std::strncmp(line, key, std::strlen(key)) == 0) v = std::atol(line + std::strlen(key));
+    std::fclose(f);
+    return v;
+}
+
+// Issue 17: loading keeps one full-size RGBA8 copy of the image (the decoded
+// one) besides the device's texture: a 4096x4096 PNG (64 MiB decoded) into a
+// one-level texture of the fake device (64 MiB) must peak below 2.5 x the
+// decoded size above the RSS before the call (VmHWM, reset through
+// /proc/self/clear_refs). Measured: 2.0x; before the fix 3.0x (level 0 was a
+// copy of the decoded image). Mutation: level 0 = resample(src, ...) again ->
+// 3.0x, fails. Skipped under ASan (its allocator keeps freed memory).
+TEST_F(D3dxTexFileFake, LoadPeakMemoryIsTwiceTheImage)
+{
+#ifdef D3DX_TEST_UNDER_ASAN
+    GTEST_SKIP() << "AddressSanitizer quarantines freed memory: peak RSS is not the program's";
+#endif
+    const uint32_t n = 4096;
+    ImageRgba8 img;
+    img.width = img.height = n;
+    img.pixels.assign(size_t(n) * n * 4, 0);
+    for (size_t i = 0; i < img.pixels.size(); i += 4) img.pixels[i] = static_cast<uint8_t>(i >> 12);
+    const std::string path = write_png("big.png", img, false);
+    img = ImageRgba8();
+    FILE *clear = std::fopen("/proc/self/clear_refs", "w");
+    if (!clear || std::fputs("5", clear) < 0 || std::fclose(clear) != 0)
+        GTEST_SKIP() << "cannot reset the peak RSS through /proc/self/clear_refs";
+    const long before = status_kib("VmRSS:");
+    ASSERT_GT(before, 0);
+    IDirect3DTexture8 *tex = nullptr;
+    ASSERT_EQ(D3DXCreateTextureFromFileExA(dev_, path.c_str(), 0, 0, 1, 0, D3DFMT_X8R8G8B8, D3DPOOL_MANAGED,
+                                           D3DX_DEFAULT, D3DX_DEFAULT, 0, nullptr, nullptr, &tex),
+              D3D_OK);
+    const long peak = status_kib("VmHWM:");
+    const double decoded_kib = double(n) * n * 4 / 1024;
+    const double ratio = (peak - before) / decoded_kib;
+    std::printf("peak RSS growth %.2f x the decoded image (%ld KiB)\n", ratio, peak - before);
+    EXPECT_LT(ratio, 2.5);
+    tex->Release();
 }
 
 }  // namespace

@@ -9,9 +9,15 @@
  * mip-filtered, then converted to A8R8G8B8, X8R8G8B8, R5G6B5 or A1R5G5B5.
  * Saves are atomic: a temporary file in the same directory renamed over the
  * destination, so a failed save leaves no partial file and an existing file intact.
+ * Only regular files are written: a destination that is a directory, device
+ * node, FIFO or socket is refused with D3DERR_INVALIDCALL; a symlink is written
+ * through to its target; an existing file keeps its mode and owner.
+ * Loading reads regular files only (at most 256 MiB) and decodes at most 256 MiB
+ * of RGBA8 (e.g. 8192 x 8192); beyond that D3DXERR_INVALIDDATA.
  * DOES NOT: read JPG, TGA, DDS, PPM or DIB files, save anything but
- * D3DXIFF_PNG / D3DXIFF_BMP, palettes (pPalette / pSrcPalette must be NULL for
- * saving and are left untouched on loading), cube or volume textures,
+ * D3DXIFF_PNG / D3DXIFF_BMP, palettes (no supported format is palettized:
+ * pSrcPalette is ignored on saving, never read, and pPalette is left untouched
+ * on loading), cube or volume textures,
  * resources, in-memory files, or dithering (D3DX_FILTER_DITHER is accepted and
  * results are rounded to nearest). The W (wide-char) functions return E_NOTIMPL.
  * See docs/coverage-tex.md for each supported value.

@@ -6,6 +6,13 @@
 //   bad path; corrupt or unsupported data -> D3DXERR_INVALIDDATA.
 // - NULL pointers, unsupported formats, filters or save formats -> D3DERR_INVALIDCALL.
 // - A failed save (disk, permissions) -> E_FAIL; the destination is untouched.
+// - A save to something that is not a regular file (directory, device node,
+//   FIFO, socket, or a symlink to one) -> D3DERR_INVALIDCALL, nothing written;
+//   a symlink to a regular file is written through; an existing file keeps its
+//   mode and owner (write_file_atomic).
+// - Palettes: no supported file or texture format is palettized, so, as native
+//   D3DX does for non-palettized surfaces, pSrcPalette is ignored on saving
+//   (any value, read never) and pPalette is never written on loading.
 // - Every failure prints one line "d3dx_compat: <function>: <why>" to stderr.
 #include "d3dx8tex.h"
 
@@ -144,15 +151,18 @@ bool may_lock(const D3DSURFACE_DESC &desc)
     return !(desc.Usage & D3DUSAGE_RENDERTARGET) && (desc.Pool != D3DPOOL_DEFAULT || (desc.Usage & D3DUSAGE_DYNAMIC));
 }
 
-// Writes `image` into `surface` in `layout`: by locking it, or, where the
+// Writes `*image` into `surface` in `layout`: by locking it, or, where the
 // surface cannot be locked (render targets, default pool), through a lockable
-// image surface and CopyRects, as D3D8 code does.
+// image surface and CopyRects, as D3D8 code does. `*image` is freed as soon as
+// it is converted (before the unlock uploads it), so it and the device's copy
+// are not both held while the device uploads.
 HRESULT upload_surface(const char *fn, IDirect3DDevice8 *device, IDirect3DSurface8 *surface, const D3DSURFACE_DESC &desc,
-                       PixelLayout layout, const ImageRgba8 &image)
+                       PixelLayout layout, ImageRgba8 *image)
 {
     D3DLOCKED_RECT lr;
     if (may_lock(desc) && SUCCEEDED(surface->LockRect(&lr, nullptr, 0))) {
-        store_rgba8(image, layout, lr.pBits, static_cast<size_t>(lr.Pitch));
+        store_rgba8(*image, layout, lr.pBits, static_cast<size_t>(lr.Pitch));
+        *image = ImageRgba8();
         return surface->UnlockRect();
     }
     ComRef<IDirect3DSurface8> staging;
@@ -160,7 +170,8 @@ HRESULT upload_surface(const char *fn, IDirect3DDevice8 *device, IDirect3DSurfac
     if (FAILED(hr)) return fail(fn, hr, "surface is not lockable and CreateImageSurface failed");
     hr = staging->LockRect(&lr, nullptr, 0);
     if (FAILED(hr)) return fail(fn, hr, "cannot lock the staging image surface");
-    store_rgba8(image, layout, lr.pBits, static_cast<size_t>(lr.Pitch));
+    store_rgba8(*image, layout, lr.pBits, static_cast<size_t>(lr.Pitch));
+    *image = ImageRgba8();
     staging->UnlockRect();
     hr = device->CopyRects(staging.p, nullptr, 0, surface, nullptr);
     if (FAILED(hr)) return fail(fn, hr, "CopyRects from the staging surface failed");
@@ -224,7 +235,7 @@ HRESULT save_surface(const char *fn, LPCSTR file, D3DXIMAGE_FILEFORMAT dest_form
             dest_format == D3DXIFF_PNG ? encode_png(image, alpha, &bytes) : encode_bmp(image, alpha, &bytes);
         if (!st.ok()) return fail(fn, E_FAIL, st.message);
         const ImageStatus wr = write_file_atomic(file, bytes.data(), bytes.size());
-        if (!wr.ok()) return fail(fn, E_FAIL, wr.message);
+        if (!wr.ok()) return fail(fn, wr.code == ImageStatus::BadTarget ? D3DERR_INVALIDCALL : E_FAIL, wr.message);
     } catch (const std::bad_alloc &) {
         return fail(fn, E_OUTOFMEMORY, "out of memory");
     }
@@ -318,19 +329,35 @@ HRESULT WINAPI D3DXCreateTextureFromFileExA(LPDIRECT3DDEVICE8 pDevice, LPCSTR pS
         HRESULT hr = pDevice->CreateTexture(w, h, levels, Usage, format, Pool, tex.out());
         if (FAILED(hr)) return fail(fn, hr, "CreateTexture failed");
 
-        ImageRgba8 level_image;
+        // Memory: the decoded image is the only full-size RGBA8 copy. Level 0 takes
+        // it over when no resize is needed (filters other than NONE return the
+        // source unchanged then; NONE copies all of it), each next level is made
+        // before the current one is uploaded, and upload_surface frees the current
+        // image once it is converted into the locked surface.
         const DWORD count = tex->GetLevelCount();
+        std::vector<D3DSURFACE_DESC> descs(count);
         for (DWORD level = 0; level < count; ++level) {
-            D3DSURFACE_DESC desc;
-            hr = tex->GetLevelDesc(level, &desc);
+            hr = tex->GetLevelDesc(level, &descs[level]);
             if (FAILED(hr)) return fail(fn, hr, "GetLevelDesc failed");
-            level_image = level == 0 ? resample(src, desc.Width, desc.Height, filter)
-                                     : resample(level_image, desc.Width, desc.Height, mip_filter);
+        }
+        ImageRgba8 level_image;
+        if (count > 0) {
+            if (descs[0].Width == src.width && descs[0].Height == src.height)
+                level_image = std::move(src);
+            else
+                level_image = resample(src, descs[0].Width, descs[0].Height, filter);
+            src = ImageRgba8();
+        }
+        for (DWORD level = 0; level < count; ++level) {
+            const D3DSURFACE_DESC &desc = descs[level];
+            ImageRgba8 next;
+            if (level + 1 < count) next = resample(level_image, descs[level + 1].Width, descs[level + 1].Height, mip_filter);
             ComRef<IDirect3DSurface8> surface;
             hr = tex->GetSurfaceLevel(level, surface.out());
             if (FAILED(hr)) return fail(fn, hr, "GetSurfaceLevel failed");
-            hr = upload_surface(fn, pDevice, surface.p, desc, layout, level_image);
+            hr = upload_surface(fn, pDevice, surface.p, desc, layout, &level_image);
             if (FAILED(hr)) return hr;
+            level_image = std::move(next);
         }
         if (pSrcInfo) fill_info(fi, pSrcInfo);
         *ppTexture = tex.detach();
@@ -363,7 +390,7 @@ HRESULT WINAPI D3DXSaveSurfaceToFileA(LPCSTR pDestFile, D3DXIMAGE_FILEFORMAT Des
                                       LPDIRECT3DSURFACE8 pSrcSurface, CONST PALETTEENTRY *pSrcPalette,
                                       CONST RECT *pSrcRect)
 {
-    (void)pSrcPalette;  // only non-palettized formats are saved
+    (void)pSrcPalette;  // ignored, never read: no supported format is palettized (see the top of the file)
     return save_surface("D3DXSaveSurfaceToFileA", pDestFile, DestFormat, pSrcSurface, pSrcRect);
 }
 
@@ -376,7 +403,7 @@ HRESULT WINAPI D3DXSaveSurfaceToFileW(LPCWSTR, D3DXIMAGE_FILEFORMAT, LPDIRECT3DS
 HRESULT WINAPI D3DXSaveTextureToFileA(LPCSTR pDestFile, D3DXIMAGE_FILEFORMAT DestFormat,
                                       LPDIRECT3DBASETEXTURE8 pSrcTexture, CONST PALETTEENTRY *pSrcPalette)
 {
-    (void)pSrcPalette;
+    (void)pSrcPalette;  // ignored, never read: no supported format is palettized
     const char *fn = "D3DXSaveTextureToFileA";
     if (!pSrcTexture) return fail(fn, D3DERR_INVALIDCALL, "pSrcTexture is NULL");
     if (pSrcTexture->GetType() != D3DRTYPE_TEXTURE)
