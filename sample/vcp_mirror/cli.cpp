@@ -6,10 +6,16 @@
 #include "options.h"
 
 #include <cerrno>
+#include <climits>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <functional>
 #include <iostream>
+#include <vector>
+
 #include <sys/stat.h>
+#include <unistd.h>
 
 namespace vcp {
 
@@ -37,6 +43,148 @@ void print_metrics(const char *what, const ImageDifference &d)
 {
     std::printf("metrics %s: mirror_pixels=%zu mae=%.4f within16=%.5f max=%d (1/255 units)\n", what, d.pixels, d.mae,
                 d.within16, d.max_difference);
+}
+
+const char *kind_of(mode_t m)
+{
+    if (S_ISDIR(m)) return "a directory";
+    if (S_ISCHR(m)) return "a character device";
+    if (S_ISBLK(m)) return "a block device";
+    if (S_ISFIFO(m)) return "a FIFO";
+    if (S_ISSOCK(m)) return "a socket";
+    return "not a regular file";
+}
+
+// Where frame file `path` is finally renamed to: itself, or an existing
+// symlink's regular-file target on the same file system as the staging
+// directory (the same rules as D3DXSaveSurfaceToFileA). False + message for
+// anything that is not a regular file.
+bool frame_destination(const std::string &path, dev_t staging_dev, std::string *dest, struct stat *old,
+                       bool *exists, std::string *error)
+{
+    *dest = path;
+    *exists = false;
+    struct stat lst;
+    if (::lstat(path.c_str(), &lst) != 0) {
+        if (errno == ENOENT) return true;
+        *error = "cannot write '" + path + "': " + std::strerror(errno);
+        return false;
+    }
+    if (S_ISLNK(lst.st_mode)) {
+        char resolved[PATH_MAX];
+        if (!::realpath(path.c_str(), resolved) || ::stat(resolved, old) != 0) {
+            *error = "cannot write '" + path + "': it is a symbolic link whose target cannot be resolved (" +
+                     std::strerror(errno) + ")";
+            return false;
+        }
+        if (!S_ISREG(old->st_mode)) {
+            *error = "'" + path + "' (-> '" + resolved + "') is " + kind_of(old->st_mode) +
+                     ", not a regular file; refusing to replace it";
+            return false;
+        }
+        if (old->st_dev != staging_dev) {
+            *error = "cannot write '" + path + "': it links to '" + resolved +
+                     "' on another file system (a frame is moved into place by rename)";
+            return false;
+        }
+        *dest = resolved;
+        *exists = true;
+        return true;
+    }
+    if (!S_ISREG(lst.st_mode)) {
+        *error = "'" + path + "' is " + kind_of(lst.st_mode) + ", not a regular file; refusing to replace it";
+        return false;
+    }
+    *old = lst;
+    *exists = true;
+    return true;
+}
+
+// --frames N --out-dir DIR: all frames or none. Every frame is rendered and
+// saved into a hidden staging directory made inside DIR (same file system);
+// only when all N succeeded are they renamed over DIR/frame_NNNN.png (existing
+// frame files keep their mode and owner). On any failure the staging directory
+// - and DIR, if this run created it - is removed, existing frame files are
+// untouched, and the message names the failing path.
+int write_frames(MirrorApp &app, const Scene &scene, const Options &o,
+                 const std::function<bool(const ViewSettings &, const char *, FrameStats *)> &render, FrameStats *stats)
+{
+    bool created = false;
+    if (::mkdir(o.out_dir.c_str(), 0777) == 0) {
+        created = true;
+    } else if (errno != EEXIST) {
+        std::cerr << "vcp_mirror: cannot create --out-dir '" << o.out_dir << "': " << std::strerror(errno) << "\n";
+        return 1;
+    }
+    auto frame_path = [&](int i) {
+        char name[32];
+        std::snprintf(name, sizeof name, "/frame_%04d.png", i);
+        return o.out_dir + name;
+    };
+    std::string staging = o.out_dir + "/.vcp_mirror-frames-XXXXXX";
+    if (!::mkdtemp(&staging[0])) {
+        std::cerr << "vcp_mirror: cannot write '" << frame_path(0) << "': cannot create the staging directory '"
+                  << staging << "': " << std::strerror(errno) << "\n";
+        if (created) ::rmdir(o.out_dir.c_str());
+        return 1;
+    }
+    std::vector<std::string> staged;
+    auto give_up = [&](const std::string &why) {
+        for (const std::string &f : staged) ::unlink(f.c_str());
+        ::rmdir(staging.c_str());
+        if (created) ::rmdir(o.out_dir.c_str());
+        std::cerr << "vcp_mirror: " << why << "; no frame written to '" << o.out_dir << "'\n";
+        return 1;
+    };
+    struct stat sst;
+    if (::stat(staging.c_str(), &sst) != 0) return give_up("cannot stat '" + staging + "': " + std::strerror(errno));
+    // Targets first: a frame name that is a directory, device node, FIFO, ...
+    // would fail at the end, after every frame was rendered.
+    std::vector<std::string> dests(o.frames);
+    std::vector<struct stat> olds(o.frames);
+    std::vector<char> existed(o.frames, 0);
+    for (int i = 0; i < o.frames; ++i) {
+        std::string error;
+        bool exists = false;
+        if (!frame_destination(frame_path(i), sst.st_dev, &dests[i], &olds[i], &exists, &error)) return give_up(error);
+        existed[i] = exists;
+    }
+    for (int i = 0; i < o.frames; ++i) {
+        const ViewSettings v = fly_through_pose(scene, o.view, i, o.frames);
+        char label[32], name[32];
+        std::snprintf(label, sizeof label, "frame %d", i);
+        std::snprintf(name, sizeof name, "/frame_%04d.png", i);
+        if (!render(v, label, stats)) return give_up("frame " + std::to_string(i) + " failed");
+        const std::string tmp = staging + name;
+        if (!app.save_back_buffer(tmp)) {
+            ::unlink(tmp.c_str());
+            return give_up("cannot write '" + frame_path(i) + "': " + app.error());
+        }
+        staged.push_back(tmp);
+        // An existing frame file keeps its mode and owner.
+        if (existed[i]) {
+            struct stat now;
+            const struct stat &was = olds[i];
+            if (::stat(tmp.c_str(), &now) != 0 ||
+                ((now.st_uid != was.st_uid || now.st_gid != was.st_gid) &&
+                 ::chown(tmp.c_str(), was.st_uid, was.st_gid) != 0) ||
+                ::chmod(tmp.c_str(), was.st_mode & 07777) != 0)
+                return give_up("cannot keep the mode and owner of '" + frame_path(i) + "': " + std::strerror(errno));
+        }
+    }
+    for (int i = 0; i < o.frames; ++i) {
+        if (::rename(staged[i].c_str(), dests[i].c_str()) != 0) {
+            // Only a change to DIR while we ran gets here: say exactly what is where.
+            const int err = errno;
+            std::cerr << "vcp_mirror: cannot rename '" << staged[i] << "' to '" << dests[i] << "': "
+                      << std::strerror(err) << "; frames 0.." << i - 1 << " are in place, " << i << ".."
+                      << o.frames - 1 << " are in '" << staging << "'\n";
+            return 1;
+        }
+    }
+    ::rmdir(staging.c_str());
+    std::printf("wrote %d frames to %s\n", o.frames, o.out_dir.c_str());
+    return 0;
 }
 
 } // namespace
@@ -83,25 +231,7 @@ int run_vcp_mirror(const std::vector<std::string> &args)
     };
 
     FrameStats stats;
-    if (o.frames > 0) {
-        if (mkdir(o.out_dir.c_str(), 0777) != 0 && errno != EEXIST) {
-            std::cerr << "vcp_mirror: cannot create --out-dir '" << o.out_dir << "': " << std::strerror(errno) << "\n";
-            return 1;
-        }
-        for (int i = 0; i < o.frames; ++i) {
-            const ViewSettings v = fly_through_pose(scene, o.view, i, o.frames);
-            char label[32], name[32];
-            std::snprintf(label, sizeof label, "frame %d", i);
-            std::snprintf(name, sizeof name, "/frame_%04d.png", i);
-            if (!render(v, label, &stats)) return 1;
-            if (!app.save_back_buffer(o.out_dir + name)) {
-                std::cerr << "vcp_mirror: " << app.error() << "\n";
-                return 1;
-            }
-        }
-        std::printf("wrote %d frames to %s\n", o.frames, o.out_dir.c_str());
-        return 0;
-    }
+    if (o.frames > 0) return write_frames(app, scene, o, render, &stats);
 
     const bool both = !o.compare.empty() || o.metrics;
     Image vcp_image, reference_image, mask;

@@ -44,3 +44,16 @@ if(TARGET d3dx_compat_gl)
     set_tests_properties(vcp_mirror_cli_${case} PROPERTIES LABELS sample SKIP_RETURN_CODE 77)
   endforeach()
 endif()
+
+# Hostile output targets (issue 17): FIFOs, device nodes, symlinks, modes, and
+# --frames all-or-nothing (run_cli_output_test.sh; root-only cases skip with 77).
+if(TARGET d3dx_compat_gl)
+  foreach(case out_fifo out_devnode out_symlink out_mode frames_partial_dir frames_partial_full frames_keep_mode)
+    add_test(NAME vcp_mirror_cli_output_${case}
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_cli_output_test.sh $<TARGET_FILE:vcp_mirror> ${case})
+    set_tests_properties(vcp_mirror_cli_output_${case} PROPERTIES LABELS sample SKIP_RETURN_CODE 77)
+  endforeach()
+endif()
+add_test(NAME stability_study_output_targets
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_cli_output_test.sh $<TARGET_FILE:stability_study> study_targets)
+set_tests_properties(stability_study_output_targets PROPERTIES LABELS sample SKIP_RETURN_CODE 77)
