@@ -33,6 +33,7 @@
 #include <cerrno>
 #include <csetjmp>
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -41,6 +42,7 @@
 #include <vector>
 
 #include <fcntl.h>
+#include <malloc.h>
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
 #include <unistd.h>
@@ -384,6 +386,81 @@ TEST(DecodeBudget, AcceptsTallAndWideShapesWithinIt)
     EXPECT_EQ(img.pixels.size(), kMaxDecodedBytes);
     EXPECT_EQ(img.pixels[0], 0);
     EXPECT_EQ(img.pixels[3], 255);
+}
+
+#if defined(__SANITIZE_ADDRESS__)
+#define D3DX_TEST_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define D3DX_TEST_UNDER_ASAN 1
+#endif
+#endif
+
+long status_kib(const char *key)
+{
+    FILE *f = std::fopen("/proc/self/status", "r");
+    if (!f) return -1;
+    char line[256];
+    long v = -1;
+    while (std::fgets(line, sizeof line, f))
+        if (std::strncmp(line, key, std::strlen(key)) == 0) v = std::atol(line + std::strlen(key));
+    std::fclose(f);
+    return v;
+}
+
+// Decoding a BMP file holds the file, stb_image's buffer and our copy: the file
+// is now freed once stb has decoded it. A 2048x2048 24-bit BMP (12 MiB file,
+// 16 MiB decoded) must peak below 2.4 x the decoded size above the RSS before
+// the call (VmHWM, reset through /proc/self/clear_refs). Measured 2.0x; 2.75x
+// with the file kept to the end (mutation: drop the swap in bmp_decode -> fails).
+// Skipped under ASan (its allocator keeps freed memory).
+TEST_F(HostileFiles, BmpFileDecodePeaksAtTwiceTheImage)
+{
+#ifdef D3DX_TEST_UNDER_ASAN
+    GTEST_SKIP() << "AddressSanitizer quarantines freed memory: peak RSS is not the program's";
+#endif
+    const uint32_t n = 2048, stride = n * 3;
+    const std::string path = dir_ + "/big.bmp";
+    {
+        Bytes v;
+        v.push_back('B');
+        v.push_back('M');
+        put32(v, 54 + stride * n);
+        put32(v, 0);
+        put32(v, 54);
+        put32(v, 40);
+        put32(v, n);
+        put32(v, n);
+        put16(v, 1);
+        put16(v, 24);
+        put32(v, 0);
+        put32(v, stride * n);
+        put32(v, 2835);
+        put32(v, 2835);
+        put32(v, 0);
+        put32(v, 0);
+        v.resize(54 + size_t(stride) * n);
+        for (size_t i = 54; i < v.size(); ++i) v[i] = static_cast<uint8_t>(i * 7);
+        ASSERT_TRUE(write_file_atomic(path, v.data(), v.size()).ok());
+    }
+    // glibc raises its mmap threshold after a large free (up to 32 MiB), after
+    // which freed buffers of this size stay in the heap; a fixed threshold keeps
+    // every buffer here mmap'ed, so a free is visible in the RSS.
+    ::mallopt(M_MMAP_THRESHOLD, 1 << 20);
+    FILE *clear = std::fopen("/proc/self/clear_refs", "w");
+    if (!clear || std::fputs("5", clear) < 0 || std::fclose(clear) != 0)
+        GTEST_SKIP() << "cannot reset the peak RSS through /proc/self/clear_refs";
+    const long before = status_kib("VmRSS:");
+    ASSERT_GT(before, 0);
+    ImageRgba8 img;
+    ImageFileInfo info;
+    const ImageStatus st = decode_image_file(path, &img, &info);
+    ASSERT_TRUE(st.ok()) << st.message;
+    const long peak = status_kib("VmHWM:");
+    const double ratio = (peak - before) / (double(n) * n * 4 / 1024);
+    std::printf("peak RSS growth %.2f x the decoded image (%ld KiB)\n", ratio, peak - before);
+    EXPECT_LT(ratio, 2.4);
+    EXPECT_EQ(img.pixels.size(), size_t(n) * n * 4);
 }
 
 }  // namespace

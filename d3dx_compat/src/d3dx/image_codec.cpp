@@ -320,7 +320,11 @@ ImageStatus bmp_check(const uint8_t *data, size_t size, ImageFileInfo *info)
     return ImageStatus::success();
 }
 
-ImageStatus bmp_decode(const uint8_t *data, size_t size, ImageRgba8 *out, ImageFileInfo *info)
+// `file`, when given, owns `data`: it is freed as soon as stb_image has decoded
+// it, so the file, stb's buffer and our copy are never all held at once
+// (peak: the larger of file + decoded and 2 x decoded).
+ImageStatus bmp_decode(const uint8_t *data, size_t size, ImageRgba8 *out, ImageFileInfo *info,
+                       std::vector<uint8_t> *file)
 {
     ImageStatus st = bmp_check(data, size, info);
     if (!st.ok() || !out) return st;
@@ -330,6 +334,7 @@ ImageStatus bmp_decode(const uint8_t *data, size_t size, ImageRgba8 *out, ImageF
     // D3DX8: rows come out top-down whichever way the file stores them.
     stbi_uc *pixels = stbi_load_from_memory(data, static_cast<int>(size), &w, &h, &comp, 4);
     if (!pixels) return ImageStatus::bad_data(std::string("BMP: ") + stbi_failure_reason());
+    if (file) std::vector<uint8_t>().swap(*file);  // `data` is not read again
     if (static_cast<uint32_t>(w) != info->width || static_cast<uint32_t>(h) != info->height) {
         stbi_image_free(pixels);
         return ImageStatus::bad_data("BMP: decoder disagrees with the header about the size");
@@ -359,12 +364,13 @@ void put32(std::vector<uint8_t> &v, uint32_t x)
     put16(v, x >> 16);
 }
 
-ImageStatus decode_any(const uint8_t *data, size_t size, ImageRgba8 *out, ImageFileInfo *info)
+ImageStatus decode_any(const uint8_t *data, size_t size, ImageRgba8 *out, ImageFileInfo *info,
+                       std::vector<uint8_t> *file = nullptr)
 {
     *info = ImageFileInfo();
     switch (sniff_image_kind(data, size)) {
     case ImageFileKind::Png: return png_decode(data, size, out, info);
-    case ImageFileKind::Bmp: return bmp_decode(data, size, out, info);
+    case ImageFileKind::Bmp: return bmp_decode(data, size, out, info, file);
     case ImageFileKind::Unknown: break;
     }
     return ImageStatus::bad_data(size == 0 ? "empty file"
@@ -388,7 +394,7 @@ ImageStatus decode_image_file(const std::string &path, ImageRgba8 *out, ImageFil
     std::vector<uint8_t> bytes;
     ImageStatus st = read_file_bytes(path, &bytes);
     if (!st.ok()) return st;
-    st = decode_image(bytes.data(), bytes.size(), out, info);
+    st = decode_any(bytes.data(), bytes.size(), out, info, &bytes);
     if (!st.ok()) st.message = "'" + path + "': " + st.message;
     return st;
 }
