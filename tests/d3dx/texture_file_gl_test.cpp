@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include <malloc.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -416,3 +417,74 @@ TEST_F(D3dxTexFileGL, RepeatedLoadsDoNotLeak)
 }
 
 }  // namespace
+
+#if defined(__SANITIZE_ADDRESS__)
+#define D3DX_TEST_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define D3DX_TEST_UNDER_ASAN 1
+#endif
+#endif
+
+namespace {
+long status_kib(const char *key)
+{
+    FILE *f = std::fopen("/proc/self/status", "r");
+    if (!f) return -1;
+    char line[256];
+    long v = -1;
+    while (std::fgets(line, sizeof line, f))
+        if (std::strncmp(line, key, std::strlen(key)) == 0) v = std::atol(line + std::strlen(key));
+    std::fclose(f);
+    return v;
+}
+} // namespace
+
+// Issue 17 item 10, on the real device: loading a 2048x2048 PNG (16 MiB of
+// RGBA8) peaks at the decoded image + GL's texture storage (4/3 of it with the
+// mip chain, which llvmpipe allocates whole) + the next level (1/4) + one 1 MiB
+// band of rows: measured 2.63x with the chain, 2.0x for one level, above the
+// RSS before the call. A full-size lock buffer per level (the old
+// Surface8::LockRect, or upload_surface locking the whole level) adds 1x:
+// measured 3.57x. Asserts < 2.8 / < 2.25 (mutation: lock the whole level in
+// upload_surface -> both fail). Skipped under ASan (its allocator keeps freed memory).
+TEST_F(D3dxTexFileGL, LoadPeakMemoryStaysNearTheImageAndTheTexture)
+{
+#ifdef D3DX_TEST_UNDER_ASAN
+    GTEST_SKIP() << "AddressSanitizer quarantines freed memory: peak RSS is not the program's";
+#endif
+    const uint32_t n = 2048;
+    ImageRgba8 img;
+    img.width = img.height = n;
+    img.pixels.resize(size_t(n) * n * 4);
+    uint32_t x = 12345;
+    for (uint8_t &b : img.pixels) b = static_cast<uint8_t>((x = x * 1103515245u + 12345u) >> 24);
+    const std::string path = write_image("big.png", img, true);
+    img = ImageRgba8();
+    img.pixels.shrink_to_fit();
+    // Every buffer of this size mmap'ed (glibc's threshold would otherwise grow
+    // after a large free), so a free shows in the RSS and the GL texture counts.
+    ::mallopt(M_MMAP_THRESHOLD, 1 << 20);
+    const struct {
+        UINT levels;
+        double bound;
+    } cases[] = {{0, 2.8}, {1, 2.25}};
+    for (const auto &c : cases) {
+        FILE *clear = std::fopen("/proc/self/clear_refs", "w");
+        if (!clear || std::fputs("5", clear) < 0 || std::fclose(clear) != 0)
+            GTEST_SKIP() << "cannot reset the peak RSS through /proc/self/clear_refs";
+        const long before = status_kib("VmRSS:");
+        ASSERT_GT(before, 0);
+        IDirect3DTexture8 *t = nullptr;
+        ASSERT_EQ(D3DXCreateTextureFromFileExA(dev_, path.c_str(), D3DX_DEFAULT, D3DX_DEFAULT, c.levels, 0,
+                                               D3DFMT_A8R8G8B8, D3DPOOL_MANAGED, D3DX_DEFAULT, D3DX_DEFAULT, 0,
+                                               nullptr, nullptr, &t),
+                  D3D_OK);
+        const long peak = status_kib("VmHWM:");
+        EXPECT_EQ(t->GetLevelCount(), c.levels ? c.levels : 12u);
+        t->Release();
+        const double ratio = (peak - before) / (double(n) * n * 4 / 1024);
+        std::printf("levels %u: peak RSS growth %.2f x the decoded image (%ld KiB)\n", c.levels, ratio, peak - before);
+        EXPECT_LT(ratio, c.bound) << "levels " << c.levels;
+    }
+}

@@ -77,9 +77,15 @@ void unpack_pixel(uint32_t p, PixelLayout layout, uint8_t rgba[4])
 
 void store_rgba8(const ImageRgba8 &src, PixelLayout layout, void *dst, size_t dst_pitch)
 {
+    store_rgba8_rows(src, 0, src.height, layout, dst, dst_pitch);
+}
+
+void store_rgba8_rows(const ImageRgba8 &src, uint32_t first_row, uint32_t rows, PixelLayout layout, void *dst,
+                      size_t dst_pitch)
+{
     const uint32_t bpp = bytes_per_pixel(layout);
-    for (uint32_t y = 0; y < src.height; ++y) {
-        const uint8_t *s = src.row(y);
+    for (uint32_t y = 0; y < rows; ++y) {
+        const uint8_t *s = src.row(first_row + y);
         uint8_t *d = static_cast<uint8_t *>(dst) + y * dst_pitch;
         for (uint32_t x = 0; x < src.width; ++x, s += 4, d += bpp) {
             const uint32_t p = pack_pixel(s, layout);

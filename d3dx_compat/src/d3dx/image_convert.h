@@ -50,6 +50,9 @@ void unpack_pixel(uint32_t packed, PixelLayout layout, uint8_t rgba[4]);
 // Whole images. dst/src point at row 0 of locked memory with the given pitch
 // (bytes between rows, as IDirect3DSurface8::LockRect reports).
 void store_rgba8(const ImageRgba8 &src, PixelLayout layout, void *dst, size_t dst_pitch);
+// Rows [first_row, first_row + rows) of `src` only; dst points at the first of them.
+void store_rgba8_rows(const ImageRgba8 &src, uint32_t first_row, uint32_t rows, PixelLayout layout, void *dst,
+                      size_t dst_pitch);
 void load_rgba8(const void *src, size_t src_pitch, PixelLayout layout, uint32_t width, uint32_t height,
                 ImageRgba8 *dst);
 

@@ -153,17 +153,35 @@ bool may_lock(const D3DSURFACE_DESC &desc)
 
 // Writes `*image` into `surface` in `layout`: by locking it, or, where the
 // surface cannot be locked (render targets, default pool), through a lockable
-// image surface and CopyRects, as D3D8 code does. `*image` is freed as soon as
-// it is converted (before the unlock uploads it), so it and the device's copy
-// are not both held while the device uploads.
+// image surface and CopyRects, as D3D8 code does. A lockable surface is
+// written in bands of rows (the device's lock buffer is one band, not a second
+// full image); `*image` is freed once written.
 HRESULT upload_surface(const char *fn, IDirect3DDevice8 *device, IDirect3DSurface8 *surface, const D3DSURFACE_DESC &desc,
                        PixelLayout layout, ImageRgba8 *image)
 {
     D3DLOCKED_RECT lr;
-    if (may_lock(desc) && SUCCEEDED(surface->LockRect(&lr, nullptr, 0))) {
-        store_rgba8(*image, layout, lr.pBits, static_cast<size_t>(lr.Pitch));
-        *image = ImageRgba8();
-        return surface->UnlockRect();
+    if (may_lock(desc)) {
+        // Bands of rows of about 1 MiB: a GL-backed surface's lock buffer holds
+        // the locked rows only, so the upload adds a band, not a second image.
+        const size_t row_bytes = static_cast<size_t>(desc.Width) * 4u;
+        const UINT band = static_cast<UINT>(std::max<size_t>(1, (size_t(1) << 20) / std::max<size_t>(1, row_bytes)));
+        bool locked_all = true;
+        for (UINT y0 = 0; y0 < desc.Height && locked_all; y0 += band) {
+            const UINT y1 = std::min(desc.Height, y0 + band);
+            const RECT rows = {0, static_cast<LONG>(y0), static_cast<LONG>(desc.Width), static_cast<LONG>(y1)};
+            if (FAILED(surface->LockRect(&lr, &rows, 0))) {
+                if (y0 > 0) return fail(fn, D3DERR_INVALIDCALL, "cannot lock the next band of rows");
+                locked_all = false;
+                break;
+            }
+            store_rgba8_rows(*image, y0, y1 - y0, layout, lr.pBits, static_cast<size_t>(lr.Pitch));
+            const HRESULT hr = surface->UnlockRect();
+            if (FAILED(hr)) return hr;
+        }
+        if (locked_all) {
+            *image = ImageRgba8();
+            return D3D_OK;
+        }
     }
     ComRef<IDirect3DSurface8> staging;
     HRESULT hr = device->CreateImageSurface(desc.Width, desc.Height, desc.Format, staging.out());

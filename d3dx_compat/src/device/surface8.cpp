@@ -214,23 +214,24 @@ HRESULT STDMETHODCALLTYPE Surface8::LockRect(D3DLOCKED_RECT *pLockedRect, CONST 
             return report_invalid_call(fn, "pRect is empty or outside the surface");
         r = *pRect;
     }
-    unsigned char *base;
+    const size_t left_bytes = static_cast<size_t>(r.left) * format_.bytes_per_pixel;
+    unsigned char *bits;
     if (storage_ == Storage::system_memory) {
-        base = system_memory_.data();
+        bits = system_memory_.data() + static_cast<size_t>(r.top) * pitch_ + left_bytes;
     } else {
-        lock_buffer_.resize(desc_.Size);
-        base = lock_buffer_.data();
-        if (!(Flags & D3DLOCK_DISCARD)) {
-            read_pixels(r.left, r.top, r.right - r.left, r.bottom - r.top,
-                        base + static_cast<size_t>(r.top) * pitch_ + static_cast<size_t>(r.left) * format_.bytes_per_pixel,
-                        pitch_);
-        }
+        // GL storage: a buffer of the locked rows only (at the surface's pitch),
+        // so a caller that locks a band of rows at a time holds only that band
+        // besides the GL texture (issue 17: a full-size copy per lock tripled
+        // the memory of loading a large texture).
+        lock_buffer_.resize(static_cast<size_t>(r.bottom - r.top) * pitch_);
+        bits = lock_buffer_.data() + left_bytes;
+        if (!(Flags & D3DLOCK_DISCARD)) read_pixels(r.left, r.top, r.right - r.left, r.bottom - r.top, bits, pitch_);
     }
     locked_ = true;
     lock_rect_ = r;
     lock_flags_ = Flags;
     pLockedRect->Pitch = static_cast<INT>(pitch_);
-    pLockedRect->pBits = base + static_cast<size_t>(r.top) * pitch_ + static_cast<size_t>(r.left) * format_.bytes_per_pixel;
+    pLockedRect->pBits = bits;
     return D3D_OK;
 }
 
@@ -241,9 +242,7 @@ HRESULT STDMETHODCALLTYPE Surface8::UnlockRect()
     if (storage_ == Storage::gl_texture && !(lock_flags_ & D3DLOCK_READONLY)) {
         const RECT &r = lock_rect_;
         write_pixels(r.left, r.top, r.right - r.left, r.bottom - r.top,
-                     lock_buffer_.data() + static_cast<size_t>(r.top) * pitch_ +
-                         static_cast<size_t>(r.left) * format_.bytes_per_pixel,
-                     pitch_);
+                     lock_buffer_.data() + static_cast<size_t>(r.left) * format_.bytes_per_pixel, pitch_);
     }
     if (storage_ == Storage::gl_texture) {
         lock_buffer_.clear();
