@@ -8,7 +8,7 @@ d3dx_compat_add_gtest(d3dx_image_test LABELS device
   SOURCES image_convert_test.cpp image_codec_test.cpp
   LIBS d3dx_compat_image)
 
-# Hostile files (issue 17): non-regular save targets refused, symlinks written
+# Hostile files: non-regular save targets refused, symlinks written
 # through, mode and owner kept, non-regular / oversized inputs refused, the
 # decode budget. Device-node cases need root (mknod), else they skip.
 d3dx_compat_add_gtest(d3dx_hostile_files_test LABELS device

@@ -1,4 +1,4 @@
-// Hostile files (issue 17) for the image module under the D3DX texture-file
+// Hostile files for the image module under the D3DX texture-file
 // functions: what write_file_atomic replaces, what read_file_bytes reads, and
 // the decode budget.
 //  - Targets that are not regular files (a FIFO, a directory, a device node made

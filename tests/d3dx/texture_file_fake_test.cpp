@@ -453,7 +453,7 @@ TEST_F(D3dxTexFileFake, SaveValidatesArguments)
     s->Release();
 }
 
-// Issue 17: a save target that is not a regular file (here a FIFO, and a
+// A save target that is not a regular file (here a FIFO, and a
 // symlink to it) is refused with D3DERR_INVALIDCALL and one message naming the
 // path, and stays what it was; a symlink to a regular file is written through.
 // Mutation: map BadTarget to E_FAIL -> the HRESULTs differ; drop the S_ISREG
@@ -546,7 +546,7 @@ long status_kib(const char *key)
     return v;
 }
 
-// Issue 17: loading keeps one full-size RGBA8 copy of the image (the decoded
+// Loading keeps one full-size RGBA8 copy of the image (the decoded
 // one) besides the device's texture: a 4096x4096 PNG (64 MiB decoded) into a
 // one-level texture of the fake device (64 MiB) must peak below 2.5 x the
 // decoded size above the RSS before the call (VmHWM, reset through

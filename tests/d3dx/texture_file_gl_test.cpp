@@ -440,7 +440,7 @@ long status_kib(const char *key)
 }
 } // namespace
 
-// Issue 17 item 10, on the real device: loading a 2048x2048 PNG (16 MiB of
+// On the real device: loading a 2048x2048 PNG (16 MiB of
 // RGBA8) peaks at the decoded image + GL's texture storage (4/3 of it with the
 // mip chain, which llvmpipe allocates whole) + the next level (1/4) + one 1 MiB
 // band of rows: measured 2.63x with the chain, 2.0x for one level, above the

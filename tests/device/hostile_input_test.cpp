@@ -1,4 +1,4 @@
-// Hostile input to the device (issue 17): sizes that overflowed 32-bit
+// Hostile input to the device: sizes that overflowed 32-bit
 // arithmetic, rectangles and points near 2^31, resources beyond the budget,
 // and values that used to pass unchecked (NaN depth, NaN lights, unknown lock
 // flags, inverted viewports). Each case names what it guards; run under ASan

@@ -1,5 +1,5 @@
 // fuzz_surface_rects - the surface size, CopyRects and LockRect arithmetic
-// (issue 17) on one OSMesa device created once per process.
+// on one OSMesa device created once per process.
 //
 // Each input creates two surfaces (image surface, lockable render target, or
 // level 0 of a SYSTEMMEM / MANAGED texture) whose width and height are drawn

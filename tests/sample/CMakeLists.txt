@@ -44,7 +44,7 @@ if(TARGET d3dx_compat_gl)
     set_tests_properties(vcp_mirror_cli_${case} PROPERTIES LABELS sample SKIP_RETURN_CODE 77)
   endforeach()
 
-  # Scene input and camera options under hostile input (issue 17): non-regular and
+  # Scene input and camera options under hostile input: non-regular and
   # oversized files, strict numbers and indices, big / concave / tiny / horizontal
   # mirrors, unknown built-ins, strict x,y,z. Never hangs (timeout 60 per run).
   foreach(case not_regular too_big bad_numbers big_face concave_mirror tiny_mirror horizontal_mirror
@@ -55,7 +55,7 @@ if(TARGET d3dx_compat_gl)
   endforeach()
 endif()
 
-# Hostile output targets (issue 17): FIFOs, device nodes, symlinks, modes, and
+# Hostile output targets: FIFOs, device nodes, symlinks, modes, and
 # --frames all-or-nothing (run_cli_output_test.sh; root-only cases skip with 77).
 if(TARGET d3dx_compat_gl)
   foreach(case out_fifo out_devnode out_symlink out_mode frames_partial_dir frames_partial_full frames_keep_mode)

@@ -1,5 +1,5 @@
 #!/bin/sh
-# run_cli_output_test.sh EXE CASE - hostile output targets (issue 17) for
+# run_cli_output_test.sh EXE CASE - hostile output targets for
 # vcp_mirror (out_*, frames_*) and stability_study (study_*). ctest, label sample.
 # Exit 77 (ctest SKIP_RETURN_CODE) when the device cannot draw, or for the
 # root-only cases (mknod, mount) when not root, with the reason printed.

@@ -1,6 +1,6 @@
 #!/bin/sh
 # run_cli_scene_test.sh EXE CASE - vcp_mirror's scene input and camera options
-# under hostile input (issue 17; ctest, label sample). Scene problems: exit 1, a
+# under hostile input (ctest, label sample). Scene problems: exit 1, a
 # message naming the file (and line), no picture; bad options: exit 2 + usage.
 # Every run is under `timeout 60` (exit 124 = it hung: a failure, never a wait).
 # Exit 77 (ctest SKIP_RETURN_CODE) when a case must draw and the device cannot.

@@ -214,7 +214,7 @@ TEST_F(ObjFiles, ErrorsNameTheProblem)
     EXPECT_NE(missing.error.find("cannot open"), std::string::npos);
 }
 
-// ---- hostile input (issue 17) ----
+// ---- hostile input ----
 
 // Loads `path` in a forked child (gtest death-test machinery) with a 30 s alarm:
 // a loader that blocks on a FIFO or reads /dev/zero forever dies of SIGALRM and

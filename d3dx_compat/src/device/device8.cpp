@@ -579,7 +579,7 @@ HRESULT STDMETHODCALLTYPE Device8::CopyRects(IDirect3DSurface8 *pSourceSurface, 
         const POINT &p = points[i];
         if (r.left < 0 || r.top < 0 || r.left >= r.right || r.top >= r.bottom || r.right > sw || r.bottom > sh)
             return report_invalid_call(fn, "a source rectangle is empty or outside the source surface");
-        // 64-bit: POINT {0x7FFFFFFF, ...} + width overflowed LONG and passed (issue 17).
+        // 64-bit: POINT {0x7FFFFFFF, ...} + width overflowed LONG and passed.
         if (p.x < 0 || p.y < 0 || int64_t(p.x) + (int64_t(r.right) - r.left) > dw ||
             int64_t(p.y) + (int64_t(r.bottom) - r.top) > dh)
             return report_invalid_call(fn, "a destination rectangle is outside the destination surface");

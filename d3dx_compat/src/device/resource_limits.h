@@ -1,5 +1,5 @@
 // The sizes a resource may have, checked by every Create* call before it
-// allocates anything (issue 17: 32-bit size arithmetic overflowed and huge
+// allocates anything (32-bit size arithmetic overflowed and huge
 // requests were attempted).
 //
 // - What a DWORD cannot describe is refused with D3DERR_INVALIDCALL: a

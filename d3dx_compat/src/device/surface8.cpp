@@ -221,7 +221,7 @@ HRESULT STDMETHODCALLTYPE Surface8::LockRect(D3DLOCKED_RECT *pLockedRect, CONST 
     } else {
         // GL storage: a buffer of the locked rows only (at the surface's pitch),
         // so a caller that locks a band of rows at a time holds only that band
-        // besides the GL texture (issue 17: a full-size copy per lock tripled
+        // besides the GL texture (a full-size copy per lock tripled
         // the memory of loading a large texture).
         lock_buffer_.resize(static_cast<size_t>(r.bottom - r.top) * pitch_);
         bits = lock_buffer_.data() + left_bytes;
