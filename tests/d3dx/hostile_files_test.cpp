@@ -26,6 +26,7 @@
 //    PNG/BMP decode (BadData for the PNG's missing rows / success for the BMP),
 //    DecodeBudgetRefusesLargeImages fails.
 #include "image_codec.h"
+#include "peak_rss.h"
 
 #include <gtest/gtest.h>
 #include <png.h>
@@ -388,26 +389,6 @@ TEST(DecodeBudget, AcceptsTallAndWideShapesWithinIt)
     EXPECT_EQ(img.pixels[3], 255);
 }
 
-#if defined(__SANITIZE_ADDRESS__)
-#define D3DX_TEST_UNDER_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define D3DX_TEST_UNDER_ASAN 1
-#endif
-#endif
-
-long status_kib(const char *key)
-{
-    FILE *f = std::fopen("/proc/self/status", "r");
-    if (!f) return -1;
-    char line[256];
-    long v = -1;
-    while (std::fgets(line, sizeof line, f))
-        if (std::strncmp(line, key, std::strlen(key)) == 0) v = std::atol(line + std::strlen(key));
-    std::fclose(f);
-    return v;
-}
-
 // Decoding a BMP file holds the file, stb_image's buffer and our copy: the file
 // is now freed once stb has decoded it. A 2048x2048 24-bit BMP (12 MiB file,
 // 16 MiB decoded) must peak below 2.4 x the decoded size above the RSS before
@@ -447,16 +428,14 @@ TEST_F(HostileFiles, BmpFileDecodePeaksAtTwiceTheImage)
     // which freed buffers of this size stay in the heap; a fixed threshold keeps
     // every buffer here mmap'ed, so a free is visible in the RSS.
     ::mallopt(M_MMAP_THRESHOLD, 1 << 20);
-    FILE *clear = std::fopen("/proc/self/clear_refs", "w");
-    if (!clear || std::fputs("5", clear) < 0 || std::fclose(clear) != 0)
-        GTEST_SKIP() << "cannot reset the peak RSS through /proc/self/clear_refs";
-    const long before = status_kib("VmRSS:");
+    const long before = d3dx_test::reset_peak_rss_kib();
+    if (before < 0) GTEST_SKIP() << "cannot reset the peak RSS through /proc/self/clear_refs";
     ASSERT_GT(before, 0);
     ImageRgba8 img;
     ImageFileInfo info;
     const ImageStatus st = decode_image_file(path, &img, &info);
     ASSERT_TRUE(st.ok()) << st.message;
-    const long peak = status_kib("VmHWM:");
+    const long peak = d3dx_test::peak_rss_kib();
     const double ratio = (peak - before) / (double(n) * n * 4 / 1024);
     std::printf("peak RSS growth %.2f x the decoded image (%ld KiB)\n", ratio, peak - before);
     EXPECT_LT(ratio, 2.4);

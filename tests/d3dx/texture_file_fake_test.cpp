@@ -3,6 +3,7 @@
 // pitch, lock vs. CreateImageSurface + CopyRects, reference counts, and that
 // failures leak nothing and leave outputs untouched.
 #include "d3dx8tex.h"
+#include "peak_rss.h"
 
 #include "d3d8_stubs.h"
 #include "image_codec.h"
@@ -526,26 +527,6 @@ TEST_F(D3dxTexFileFake, SaveIgnoresPalette)
     s->Release();
 }
 
-#if defined(__SANITIZE_ADDRESS__)
-#define D3DX_TEST_UNDER_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define D3DX_TEST_UNDER_ASAN 1
-#endif
-#endif
-
-long status_kib(const char *key)
-{
-    FILE *f = std::fopen("/proc/self/status", "r");
-    if (!f) return -1;
-    char line[256];
-    long v = -1;
-    while (std::fgets(line, sizeof line, f))
-        if (std::strncmp(line, key, std::strlen(key)) == 0) v = std::atol(line + std::strlen(key));
-    std::fclose(f);
-    return v;
-}
-
 // Loading keeps one full-size RGBA8 copy of the image (the decoded
 // one) besides the device's texture: a 4096x4096 PNG (64 MiB decoded) into a
 // one-level texture of the fake device (64 MiB) must peak below 2.5 x the
@@ -565,16 +546,14 @@ TEST_F(D3dxTexFileFake, LoadPeakMemoryIsTwiceTheImage)
     for (size_t i = 0; i < img.pixels.size(); i += 4) img.pixels[i] = static_cast<uint8_t>(i >> 12);
     const std::string path = write_png("big.png", img, false);
     img = ImageRgba8();
-    FILE *clear = std::fopen("/proc/self/clear_refs", "w");
-    if (!clear || std::fputs("5", clear) < 0 || std::fclose(clear) != 0)
-        GTEST_SKIP() << "cannot reset the peak RSS through /proc/self/clear_refs";
-    const long before = status_kib("VmRSS:");
+    const long before = d3dx_test::reset_peak_rss_kib();
+    if (before < 0) GTEST_SKIP() << "cannot reset the peak RSS through /proc/self/clear_refs";
     ASSERT_GT(before, 0);
     IDirect3DTexture8 *tex = nullptr;
     ASSERT_EQ(D3DXCreateTextureFromFileExA(dev_, path.c_str(), 0, 0, 1, 0, D3DFMT_X8R8G8B8, D3DPOOL_MANAGED,
                                            D3DX_DEFAULT, D3DX_DEFAULT, 0, nullptr, nullptr, &tex),
               D3D_OK);
-    const long peak = status_kib("VmHWM:");
+    const long peak = d3dx_test::peak_rss_kib();
     const double decoded_kib = double(n) * n * 4 / 1024;
     const double ratio = (peak - before) / decoded_kib;
     std::printf("peak RSS growth %.2f x the decoded image (%ld KiB)\n", ratio, peak - before);

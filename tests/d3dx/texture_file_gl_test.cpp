@@ -2,6 +2,7 @@
 // textures, through a real headless device. Skipped, with the reason, when no
 // device can be created.
 #include "d3dx8tex.h"
+#include "peak_rss.h"
 
 #include "image_codec.h"
 #if __has_include("headless.h")
@@ -418,28 +419,6 @@ TEST_F(D3dxTexFileGL, RepeatedLoadsDoNotLeak)
 
 }  // namespace
 
-#if defined(__SANITIZE_ADDRESS__)
-#define D3DX_TEST_UNDER_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define D3DX_TEST_UNDER_ASAN 1
-#endif
-#endif
-
-namespace {
-long status_kib(const char *key)
-{
-    FILE *f = std::fopen("/proc/self/status", "r");
-    if (!f) return -1;
-    char line[256];
-    long v = -1;
-    while (std::fgets(line, sizeof line, f))
-        if (std::strncmp(line, key, std::strlen(key)) == 0) v = std::atol(line + std::strlen(key));
-    std::fclose(f);
-    return v;
-}
-} // namespace
-
 // On the real device: loading a 2048x2048 PNG (16 MiB of
 // RGBA8) peaks at the decoded image + GL's texture storage (4/3 of it with the
 // mip chain, which llvmpipe allocates whole) + the next level (1/4) + one 1 MiB
@@ -470,17 +449,15 @@ TEST_F(D3dxTexFileGL, LoadPeakMemoryStaysNearTheImageAndTheTexture)
         double bound;
     } cases[] = {{0, 2.8}, {1, 2.25}};
     for (const auto &c : cases) {
-        FILE *clear = std::fopen("/proc/self/clear_refs", "w");
-        if (!clear || std::fputs("5", clear) < 0 || std::fclose(clear) != 0)
-            GTEST_SKIP() << "cannot reset the peak RSS through /proc/self/clear_refs";
-        const long before = status_kib("VmRSS:");
+        const long before = d3dx_test::reset_peak_rss_kib();
+        if (before < 0) GTEST_SKIP() << "cannot reset the peak RSS through /proc/self/clear_refs";
         ASSERT_GT(before, 0);
         IDirect3DTexture8 *t = nullptr;
         ASSERT_EQ(D3DXCreateTextureFromFileExA(dev_, path.c_str(), D3DX_DEFAULT, D3DX_DEFAULT, c.levels, 0,
                                                D3DFMT_A8R8G8B8, D3DPOOL_MANAGED, D3DX_DEFAULT, D3DX_DEFAULT, 0,
                                                nullptr, nullptr, &t),
                   D3D_OK);
-        const long peak = status_kib("VmHWM:");
+        const long peak = d3dx_test::peak_rss_kib();
         EXPECT_EQ(t->GetLevelCount(), c.levels ? c.levels : 12u);
         t->Release();
         const double ratio = (peak - before) / (double(n) * n * 4 / 1024);
