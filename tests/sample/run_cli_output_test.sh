@@ -23,14 +23,7 @@
 #    a symlink it writes the target and keeps its 0600 mode. Mutation: its old
 #    fopen(out.tmp) + rename writer -> the FIFO / link is replaced, mode 0644.
 exe=$1; case=$2
-d=$(mktemp -d) || exit 1
-trap 'rm -rf "$d"' EXIT
-fail() { echo "FAIL: $*"; echo "--- stdout"; cat "$d/out" 2>/dev/null; echo "--- stderr"; cat "$d/err" 2>/dev/null; exit 1; }
-skip_if_no_drawing() {
-  if grep -q -e "fixed-function drawing, issue 4" -e "CreateDevice failed" "$d/err"; then
-    echo "skipped: $(head -1 "$d/err")"; exit 77
-  fi
-}
+. "$(dirname "$0")/cli_common.sh"
 need_root() {
   if [ "$(id -u)" -ne 0 ]; then echo "skipped: $1 needs root (running as $(id -un))"; exit 77; fi
 }

@@ -5,14 +5,7 @@
 # Every run is under `timeout 60` (exit 124 = it hung: a failure, never a wait).
 # Exit 77 (ctest SKIP_RETURN_CODE) when a case must draw and the device cannot.
 exe=$1; case=$2; data=$(dirname "$0")/data
-d=$(mktemp -d) || exit 1
-trap 'rm -rf "$d"' EXIT
-skip_if_no_drawing() {
-  if grep -q -e "fixed-function drawing, issue 4" -e "CreateDevice failed" "$d/err"; then
-    echo "skipped: $(head -1 "$d/err")"; exit 77
-  fi
-}
-fail() { echo "FAIL: $*"; echo "--- stdout"; cat "$d/out"; echo "--- stderr"; cat "$d/err"; exit 1; }
+. "$(dirname "$0")/cli_common.sh"
 run() { timeout 60 "$exe" --size 160x120 "$@" >"$d/out" 2>"$d/err"; rc=$?; [ $rc -ne 124 ] || fail "'$*' hung (timeout 60)"; }
 # scene_refused FILE TEXT...: --scene FILE exits 1 naming FILE, says every TEXT, writes nothing.
 scene_refused() {

@@ -2,14 +2,7 @@
 # run_cli_test.sh EXE CASE - one vcp_mirror command-line check (ctest, label sample).
 # Exit 77 (ctest SKIP_RETURN_CODE) when the device cannot draw yet (issue 4).
 exe=$1; case=$2; data=$(dirname "$0")/data
-d=$(mktemp -d) || exit 1
-trap 'rm -rf "$d"' EXIT
-skip_if_no_drawing() {
-  if grep -q -e "fixed-function drawing, issue 4" -e "CreateDevice failed" "$d/err"; then
-    echo "skipped: $(head -1 "$d/err")"; exit 77
-  fi
-}
-fail() { echo "FAIL: $*"; echo "--- stdout"; cat "$d/out"; echo "--- stderr"; cat "$d/err"; exit 1; }
+. "$(dirname "$0")/cli_common.sh"
 # Output safety (issue 7): every way vcp_mirror writes a PNG (--out new / over an
 # existing file, --compare, --frames into an existing --out-dir and into one it
 # must create) into directory $1, where writing fails with errno text $2; $3 is a
