@@ -207,7 +207,9 @@ Device8::~Device8()
     if (backend_) {
         make_current();
         // Binding references may be the last ones on app surfaces, textures
-        // and buffers (their GL objects go while the context still exists).
+        // and buffers (their GL objects go while the context still exists);
+        // so may the references state blocks hold.
+        release_state_blocks();
         release_draw_state();
         bind_surfaces(nullptr, nullptr);
         if (back_buffer_) back_buffer_->destroy_owned();
@@ -373,6 +375,9 @@ HRESULT STDMETHODCALLTYPE Device8::Reset(D3DPRESENT_PARAMETERS *pPresentationPar
         return report_invalid_call(fn, "the application still holds the auto depth-stencil (GetDepthStencilSurface)");
 
     make_current();
+    // A recording in progress ends without a block (as Wine's d3d8 Reset);
+    // state blocks survive.
+    end_state_block_recording();
     // The old implicit surfaces die in create_swap_chain: nothing may still
     // point at them (FBO attachment caches compare serials, which are new).
     const D3DPRESENT_PARAMETERS previous = present_parameters_;
@@ -745,6 +750,11 @@ HRESULT STDMETHODCALLTYPE Device8::SetViewport(CONST D3DVIEWPORT8 *pViewport)
     if (!(z0 >= 0.0f && z0 <= 1.0f && z1 >= 0.0f && z1 <= 1.0f))
         return report_invalid_call(fn, "MinZ and MaxZ must lie in [0, 1] (NaN is neither)");
     if (z0 > z1) return report_invalid_call(fn, "MinZ > MaxZ");
+    if (recording_) {
+        recording_->contained_viewport = true;
+        recording_->viewport = *pViewport;
+        return D3D_OK;
+    }
     state_.viewport = *pViewport;
     dirty_ |= dirty_viewport;
     return D3D_OK;

@@ -22,6 +22,7 @@
 #include "backend/ffp_uniforms.h"
 #include "backend/gl_backend.h"
 #include "device/com_object.h"
+#include "device/state_block.h"
 
 namespace d3dx_compat {
 
@@ -247,6 +248,11 @@ public:
     // Reset: drops the texture/stream/index bindings and returns every
     // fixed-function state to init_draw_state()'s values (GL objects kept).
     void reset_draw_state();
+    // State blocks (state_block.cpp): the recording in progress is dropped and
+    // every block deleted (device destruction; the GL context is current).
+    void release_state_blocks();
+    // Reset: the recording in progress (if any) is dropped; blocks survive.
+    void end_state_block_recording();
 
 protected:
     bool implements(REFIID riid) const override { return riid == IID_IDirect3DDevice8; }
@@ -326,6 +332,13 @@ private:
         GLuint bound_textures[kTextureStages] = {};
         GLuint bound_program = 0, bound_vao = 0;
     };
+    // State blocks (state_block.cpp). capture_state_block: the current values
+    // of the states the block contains; apply_state_block: sets them through
+    // the Set* methods (the viewport directly, as D3D8 does not re-check it).
+    void capture_state_block(StateBlock &block);
+    void apply_state_block(const StateBlock &block);
+    // Which D3DTS_ index is slot i of StateBlock::transforms.
+    static D3DTRANSFORMSTATETYPE state_block_transform(int i);
     HRESULT set_render_state_checked(const char *fn, D3DRENDERSTATETYPE state, DWORD value);
     HRESULT begin_draw(const char *fn, DWORD primitive_type, UINT primitive_count, GLenum *mode, UINT *count);
     HRESULT flush_draw_state(const char *fn);
@@ -338,6 +351,7 @@ private:
     // attached (serials identify the buffers; 0 index serial = leave as is), bound.
     void bind_vertex_input(DWORD fvf, GLuint vb, uint64_t vb_serial, GLsizei stride, GLuint ib, uint64_t ib_serial);
     void set_stream0(VertexBuffer8 *vb, UINT stride);
+    HRESULT record_stream0(VertexBuffer8 *vb, UINT stride); // SetStreamSource while recording
     void set_indices(IndexBuffer8 *ib, UINT base);
     struct Attachments {
         uint64_t color = 0, depth = 0; // Surface8 serials
@@ -366,6 +380,12 @@ private:
     InternalDrawResources internal_draw_;
     DrawState draw_;
     DrawResources draw_gl_;
+    // Tokens are never reused: a deleted token stays invalid.
+    std::map<DWORD, std::unique_ptr<StateBlock>> state_blocks_;
+    DWORD next_state_block_token_ = 1;
+    // Non-null between BeginStateBlock and EndStateBlock: the Set* methods
+    // validate, then record here instead of changing the device state.
+    std::unique_ptr<StateBlock> recording_;
 };
 
 } // namespace d3dx_compat

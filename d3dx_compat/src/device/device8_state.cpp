@@ -289,6 +289,10 @@ void multiply(const D3DMATRIX &a, const D3DMATRIX &b, D3DMATRIX *out)
 
 } // namespace
 
+bool is_d3d8_render_state(DWORD state) { return state < Device8::kRenderStateCount && rs_info(state).kind != Rs::unknown; }
+
+bool is_d3d8_stage_state(DWORD type) { return type < Device8::kStageStateCount && stage_state_name(type) != nullptr; }
+
 // ---------------------------------------------------------------- lifetime
 
 void Device8::init_draw_state()
@@ -346,6 +350,15 @@ HRESULT STDMETHODCALLTYPE Device8::SetTransform(D3DTRANSFORMSTATETYPE State, CON
     if (!pMatrix) return report_invalid_call(fn, "NULL pMatrix");
     ffp::FfpUniforms &u = draw_gl_.uniforms;
     const int t = texture_transform_index(State);
+    if (recording_) {
+        for (int i = 0; i < StateBlock::kTransforms; ++i)
+            if (state_block_transform(i) == State) {
+                recording_->contained_transforms[i] = true;
+                recording_->transforms[i] = *pMatrix;
+                return D3D_OK;
+            }
+        return report_unsupported(fn, "this transform state (supported: WORLD, VIEW, PROJECTION, TEXTURE0..1)");
+    }
     if (State == D3DTS_WORLD) {
         draw_.world = *pMatrix;
         ffp::set_matrix(u.world, *pMatrix);
@@ -444,6 +457,11 @@ HRESULT Device8::set_render_state_checked(const char *fn, D3DRENDERSTATETYPE Sta
     case Rs::only_default: ok = is_default_value(index, Value); allowed = "is not supported (only the default)"; break;
     }
     if (!ok) return report_unsupported(fn, state_message(info.name, Value, allowed).c_str());
+    if (recording_) {
+        recording_->contained_rs[index] = true;
+        recording_->rs[index] = Value;
+        return D3D_OK;
+    }
     if (draw_.render_states[index] == Value) return D3D_OK;
     draw_.render_states[index] = Value;
     dirty_ |= info.dirty;
@@ -485,6 +503,11 @@ HRESULT STDMETHODCALLTYPE Device8::GetRenderState(D3DRENDERSTATETYPE State, DWOR
 HRESULT STDMETHODCALLTYPE Device8::SetMaterial(CONST D3DMATERIAL8 *pMaterial)
 {
     if (!pMaterial) return report_invalid_call("IDirect3DDevice8::SetMaterial", "NULL pMaterial");
+    if (recording_) {
+        recording_->contained_material = true;
+        recording_->material = *pMaterial;
+        return D3D_OK;
+    }
     draw_.material = *pMaterial;
     ffp::set_material(draw_gl_.uniforms.material, *pMaterial);
     dirty_ |= dirty_uniforms;
@@ -527,6 +550,12 @@ HRESULT STDMETHODCALLTYPE Device8::SetLight(DWORD Index, CONST D3DLIGHT8 *pLight
         (pLight->Theta < 0.0f || pLight->Phi < 0.0f || pLight->Theta > pLight->Phi ||
          pLight->Phi > 3.14159265358979f + 1e-6f))
         return report_invalid_call(fn, "spot light needs 0 <= Theta <= Phi <= pi");
+    if (recording_) {
+        StateBlock::Light &e = recording_->lights[Index];
+        e.has_light = true;
+        e.light = *pLight;
+        return D3D_OK;
+    }
     auto it = draw_.lights.find(Index);
     if (it == draw_.lights.end())
         draw_.lights.emplace(Index, LightSlot{*pLight, false});
@@ -548,6 +577,12 @@ HRESULT STDMETHODCALLTYPE Device8::GetLight(DWORD Index, D3DLIGHT8 *pLight)
 
 HRESULT STDMETHODCALLTYPE Device8::LightEnable(DWORD Index, BOOL Enable)
 {
+    if (recording_) {
+        StateBlock::Light &e = recording_->lights[Index];
+        e.has_enable = true;
+        e.enabled = Enable != FALSE;
+        return D3D_OK;
+    }
     auto it = draw_.lights.find(Index);
     if (it == draw_.lights.end()) {
         // D3D8: enabling an unset light creates the default one: a white
@@ -584,6 +619,11 @@ HRESULT STDMETHODCALLTYPE Device8::SetClipPlane(DWORD Index, CONST float *pPlane
     static const char *const fn = "IDirect3DDevice8::SetClipPlane";
     if (!pPlane) return report_invalid_call(fn, "NULL pPlane");
     if (Index >= static_cast<DWORD>(kClipPlanes)) return report_invalid_call(fn, "Index >= MaxUserClipPlanes (6)");
+    if (recording_) {
+        recording_->contained_clip_planes[Index] = true;
+        for (int i = 0; i < 4; ++i) recording_->clip_planes[Index][i] = pPlane[i];
+        return D3D_OK;
+    }
     for (int i = 0; i < 4; ++i) {
         draw_.clip_planes[Index][i] = pPlane[i];
         draw_gl_.uniforms.clip_planes[Index][i] = pPlane[i];
@@ -618,6 +658,11 @@ HRESULT STDMETHODCALLTYPE Device8::SetTexture(DWORD Stage, IDirect3DBaseTexture8
         if (t->device() != this) return report_invalid_call(fn, "the texture belongs to another device");
         if (t->pool() == D3DPOOL_SYSTEMMEM)
             return report_invalid_call(fn, "a D3DPOOL_SYSTEMMEM texture cannot be used for drawing");
+    }
+    if (recording_) {
+        recording_->contained_textures[Stage] = true;
+        recording_->set_texture(static_cast<int>(Stage), t);
+        return D3D_OK;
     }
     Texture8 *old = draw_.textures[Stage];
     if (old == t) return D3D_OK;
@@ -713,6 +758,11 @@ HRESULT STDMETHODCALLTYPE Device8::SetTextureStageState(DWORD Stage, D3DTEXTURES
         if (!err.empty()) return report_unsupported(fn, err.c_str());
         return report_unsupported(fn, state_message(label, Value, allowed).c_str());
     }
+    if (recording_) {
+        recording_->contained_tss[Stage][Type] = true;
+        recording_->tss[Stage][Type] = Value;
+        return D3D_OK;
+    }
     DWORD &slot = draw_.stage_states[Stage][Type];
     if (slot == Value) return D3D_OK;
     slot = Value;
@@ -741,6 +791,11 @@ HRESULT STDMETHODCALLTYPE Device8::SetVertexShader(DWORD Handle)
         return report_invalid_call(fn, "not an FVF (programmable vertex shaders are not supported)");
     const std::string err = ffp::validate_fvf(Handle);
     if (!err.empty()) return report_unsupported(fn, err.c_str());
+    if (recording_) {
+        recording_->contained_fvf = true;
+        recording_->fvf = Handle;
+        return D3D_OK;
+    }
     if (draw_.fvf != Handle) {
         draw_.fvf = Handle;
         dirty_ |= dirty_ffp_key;
@@ -780,6 +835,7 @@ HRESULT STDMETHODCALLTYPE Device8::SetStreamSource(UINT StreamNumber, IDirect3DV
     if (StreamNumber != 0) return report_unsupported(fn, "streams other than 0 (MaxStreams = 1)");
     VertexBuffer8 *vb = static_cast<VertexBuffer8 *>(pStreamData);
     if (vb && vb->device() != this) return report_invalid_call(fn, "the vertex buffer belongs to another device");
+    if (recording_) return record_stream0(vb, Stride);
     set_stream0(vb, Stride);
     return D3D_OK;
 }
@@ -802,6 +858,11 @@ HRESULT STDMETHODCALLTYPE Device8::SetIndices(IDirect3DIndexBuffer8 *pIndexData,
     static const char *const fn = "IDirect3DDevice8::SetIndices";
     IndexBuffer8 *ib = static_cast<IndexBuffer8 *>(pIndexData);
     if (ib && ib->device() != this) return report_invalid_call(fn, "the index buffer belongs to another device");
+    if (recording_) {
+        recording_->contained_indices = true;
+        recording_->set_indices(ib, BaseVertexIndex);
+        return D3D_OK;
+    }
     set_indices(ib, BaseVertexIndex);
     return D3D_OK;
 }

@@ -14,12 +14,6 @@ HRESULT STDMETHODCALLTYPE Device8::CreateAdditionalSwapChain(D3DPRESENT_PARAMETE
 HRESULT STDMETHODCALLTYPE Device8::GetRasterStatus(D3DRASTER_STATUS *) { return D3DX_COMPAT_UNSUPPORTED(GetRasterStatus, "raster status (there is no display)"); }
 HRESULT STDMETHODCALLTYPE Device8::CreateVolumeTexture(UINT, UINT, UINT, UINT, DWORD, D3DFORMAT, D3DPOOL, IDirect3DVolumeTexture8 **) { return D3DX_COMPAT_UNSUPPORTED(CreateVolumeTexture, "volume textures"); }
 HRESULT STDMETHODCALLTYPE Device8::CreateCubeTexture(UINT, UINT, DWORD, D3DFORMAT, D3DPOOL, IDirect3DCubeTexture8 **) { return D3DX_COMPAT_UNSUPPORTED(CreateCubeTexture, "cube textures"); }
-HRESULT STDMETHODCALLTYPE Device8::BeginStateBlock() { return D3DX_COMPAT_UNSUPPORTED(BeginStateBlock, "state blocks"); }
-HRESULT STDMETHODCALLTYPE Device8::EndStateBlock(DWORD *) { return D3DX_COMPAT_UNSUPPORTED(EndStateBlock, "state blocks"); }
-HRESULT STDMETHODCALLTYPE Device8::ApplyStateBlock(DWORD) { return D3DX_COMPAT_UNSUPPORTED(ApplyStateBlock, "state blocks"); }
-HRESULT STDMETHODCALLTYPE Device8::CaptureStateBlock(DWORD) { return D3DX_COMPAT_UNSUPPORTED(CaptureStateBlock, "state blocks"); }
-HRESULT STDMETHODCALLTYPE Device8::DeleteStateBlock(DWORD) { return D3DX_COMPAT_UNSUPPORTED(DeleteStateBlock, "state blocks"); }
-HRESULT STDMETHODCALLTYPE Device8::CreateStateBlock(D3DSTATEBLOCKTYPE, DWORD *) { return D3DX_COMPAT_UNSUPPORTED(CreateStateBlock, "state blocks"); }
 HRESULT STDMETHODCALLTYPE Device8::SetClipStatus(CONST D3DCLIPSTATUS8 *) { return D3DX_COMPAT_UNSUPPORTED(SetClipStatus, "clip status"); }
 HRESULT STDMETHODCALLTYPE Device8::GetClipStatus(D3DCLIPSTATUS8 *) { return D3DX_COMPAT_UNSUPPORTED(GetClipStatus, "clip status"); }
 HRESULT STDMETHODCALLTYPE Device8::GetInfo(DWORD, void *, DWORD) { return D3DX_COMPAT_UNSUPPORTED(GetInfo, "GetInfo"); }
