@@ -211,11 +211,14 @@ void Device8::apply_state_block(const StateBlock &b)
     // Every value was validated when it was set or captured; the Set* methods
     // mark what changed for the draw path.
     static const char *const fn = "IDirect3DDevice8::ApplyStateBlock";
+    // Unchanged render / stage states are skipped: some hold values their
+    // setter refuses (TEXCOORDINDEX of stages 2..7 defaults to the stage number).
     for (int i = 0; i < StateBlock::kRenderStates; ++i)
-        if (b.contained_rs[i]) set_render_state_checked(fn, static_cast<D3DRENDERSTATETYPE>(i), b.rs[i]);
+        if (b.contained_rs[i] && b.rs[i] != draw_.render_states[i])
+            set_render_state_checked(fn, static_cast<D3DRENDERSTATETYPE>(i), b.rs[i]);
     for (int s = 0; s < StateBlock::kStages; ++s)
         for (int t = 0; t < StateBlock::kStageStates; ++t)
-            if (b.contained_tss[s][t])
+            if (b.contained_tss[s][t] && b.tss[s][t] != draw_.stage_states[s][t])
                 SetTextureStageState(static_cast<DWORD>(s), static_cast<D3DTEXTURESTAGESTATETYPE>(t), b.tss[s][t]);
     for (int i = 0; i < StateBlock::kTransforms; ++i)
         if (b.contained_transforms[i]) SetTransform(state_block_transform(i), &b.transforms[i]);
