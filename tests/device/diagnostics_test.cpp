@@ -43,7 +43,8 @@ TEST_F(DeviceTest, InvalidCallMessageNamesTheFunctionAndTheReason)
 
 TEST_F(DeviceTest, EveryMethodOutsideTheSubsetFails)
 {
-    // (The fixed-function methods, issue 4, are supported: tests/device/draw_api_test.cpp.)
+    // (The fixed-function methods, issue 4, are supported: tests/device/draw_api_test.cpp;
+    // so are state blocks: tests/device/state_block_test.cpp.)
     DWORD dw = 0;
     UINT u = 0;
     IDirect3DVolumeTexture8 *vt = nullptr;
@@ -52,8 +53,6 @@ TEST_F(DeviceTest, EveryMethodOutsideTheSubsetFails)
     const HRESULT bad = D3DERR_INVALIDCALL;
     EXPECT_EQ(device_->CreateVolumeTexture(4, 4, 4, 1, 0, D3DFMT_A8R8G8B8, D3DPOOL_MANAGED, &vt), bad);
     EXPECT_EQ(device_->CreateAdditionalSwapChain(&pp, &sc), bad);
-    EXPECT_EQ(device_->BeginStateBlock(), bad);
-    EXPECT_EQ(device_->CreateStateBlock(D3DSBT_ALL, &dw), bad);
     EXPECT_EQ(device_->CreatePixelShader(&dw, &dw), bad);
     EXPECT_EQ(device_->SetCurrentTexturePalette(0), bad);
     EXPECT_EQ(device_->GetCurrentTexturePalette(&u), bad);
