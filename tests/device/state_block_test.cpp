@@ -629,3 +629,44 @@ TEST_F(StateBlockTest, Wine_d3d8_stateblock_CD3DFontSaveRestorePatternChangesThe
     EXPECT_EQ(device_->DeleteStateBlock(font_block), D3D_OK);
     EXPECT_EQ(device_->DeleteStateBlock(saved_block), D3D_OK);
 }
+
+// A viewport captured for the 64x64 back buffer, applied while a smaller
+// render target is bound: SetViewport refuses it with its message (the device
+// keeps its viewport inside the render target) and the rest of the block is
+// applied. Native D3D8 would take the viewport as it is; this is the one
+// documented difference. Mutation caught: writing the viewport past the
+// render target's size.
+TEST_F(StateBlockTest, ViewportOutsideTheCurrentRenderTargetIsRefusedTheRestApplied)
+{
+    ASSERT_EQ(set(test_), D3D_OK);
+    DWORD token = 0;
+    ASSERT_EQ(device_->CreateStateBlock(D3DSBT_ALL, &token), D3D_OK);
+    ASSERT_EQ(set(def_), D3D_OK);
+    IDirect3DSurface8 *small = nullptr, *bb = nullptr, *ds = nullptr;
+    ASSERT_EQ(device_->CreateRenderTarget(16, 16, D3DFMT_X8R8G8B8, D3DMULTISAMPLE_NONE, FALSE, &small), D3D_OK);
+    ASSERT_EQ(device_->GetRenderTarget(&bb), D3D_OK);
+    ASSERT_EQ(device_->GetDepthStencilSurface(&ds), D3D_OK);
+    ASSERT_EQ(device_->SetRenderTarget(small, nullptr), D3D_OK);
+    d3dx_compat::clear_reported_messages();
+    EXPECT_EQ(device_->ApplyStateBlock(token), D3D_OK);
+    bool refused = false;
+    for (const std::string &m : d3dx_compat::reported_messages())
+        refused = refused || m.find("SetViewport") != std::string::npos;
+    EXPECT_TRUE(refused) << "the refusal is reported, not silent";
+    D3DVIEWPORT8 vp = {};
+    ASSERT_EQ(device_->GetViewport(&vp), D3D_OK);
+    EXPECT_EQ(vp.Width, 16u);
+    EXPECT_EQ(vp.Height, 16u);
+    DWORD v = 0;
+    ASSERT_EQ(device_->GetRenderState(D3DRS_ZFUNC, &v), D3D_OK);
+    EXPECT_EQ(v, test_.zfunc);
+    ASSERT_EQ(device_->SetRenderTarget(bb, ds), D3D_OK);
+    bb->Release();
+    ds->Release();
+    small->Release();
+    // Back on the back buffer, the captured viewport applies.
+    EXPECT_EQ(device_->ApplyStateBlock(token), D3D_OK);
+    ASSERT_EQ(device_->GetViewport(&vp), D3D_OK);
+    EXPECT_EQ(std::memcmp(&vp, &test_.viewport, sizeof vp), 0);
+    EXPECT_EQ(device_->DeleteStateBlock(token), D3D_OK);
+}

@@ -1,6 +1,6 @@
 // fuzz_device_calls - random sequences (<= 64 calls, sizes <= 64x64) of device,
-// texture, surface and render-to-surface calls through the public D3D8 / D3DX8
-// API, on one OSMesa device created once per process.
+// texture, surface, state-block and render-to-surface calls through the public
+// D3D8 / D3DX8 API, on one OSMesa device created once per process.
 //
 // The model: `handles` holds one entry per public reference this harness owns
 // (AddRef duplicates an entry, Release removes one, in any order). Locks and
@@ -162,6 +162,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     IDirect3DDevice8 *dev = D.dev;
     Reader r{data, size};
     std::vector<Handle> handles;
+    std::vector<DWORD> state_blocks; // live state-block tokens
     std::vector<Lock> locks;
     bool in_scene = false;
     std::vector<std::pair<ID3DXRenderToSurface *, bool>> rts_state; // per RTS object: inside its BeginScene
@@ -198,7 +199,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     };
 
     for (int call = 0; call < 64 && r.more(); ++call) {
-        const uint8_t op = r.u8() % 25;
+        const uint8_t op = r.u8() % 26;
         switch (op) {
         case 0: { // CreateTexture
             UINT w = r.dim(), h = r.dim(), levels = r.u8() % 5;
@@ -460,6 +461,31 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             CALL((r.u8() & 1) ? o->OnLostDevice() : o->OnResetDevice());
             break;
         }
+        case 25: { // state blocks: create (any type), record, apply, capture, delete (live or random tokens)
+            auto token = [&]() -> DWORD {
+                if (state_blocks.empty() || r.u8() % 8 == 0) return r.u8();
+                return state_blocks[r.u8() % state_blocks.size()];
+            };
+            DWORD t = 0;
+            switch (r.u8() % 6) {
+            case 0:
+                if (SUCCEEDED(CALL(dev->CreateStateBlock(static_cast<D3DSTATEBLOCKTYPE>(r.u8() % 5), &t))))
+                    state_blocks.push_back(t);
+                break;
+            case 1: CALL(dev->BeginStateBlock()); break;
+            case 2:
+                if (SUCCEEDED(CALL(dev->EndStateBlock(&t)))) state_blocks.push_back(t);
+                break;
+            case 3: CALL(dev->ApplyStateBlock(token())); break;
+            case 4: CALL(dev->CaptureStateBlock(token())); break;
+            case 5:
+                t = token();
+                if (SUCCEEDED(CALL(dev->DeleteStateBlock(t))))
+                    state_blocks.erase(std::remove(state_blocks.begin(), state_blocks.end(), t), state_blocks.end());
+                break;
+            }
+            break;
+        }
         case 24: { // Reset with random present parameters
             D3DPRESENT_PARAMETERS pp = original_parameters();
             auto extent = [&]() -> UINT {
@@ -540,6 +566,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     }
     for (auto &h : handles) h.obj->Release();
     handles.clear();
+    // State blocks: an open recording ends, every live token deletes (the
+    // blocks' references may be the last ones on released resources).
+    {
+        DWORD t = 0;
+        if (SUCCEEDED(dev->EndStateBlock(&t))) state_blocks.push_back(t);
+    }
+    for (DWORD t : state_blocks)
+        if (FAILED(dev->DeleteStateBlock(t))) fail("DeleteStateBlock of a live token");
+    state_blocks.clear();
     // Nothing held any more: Reset must succeed, and it drops every binding.
     D3DPRESENT_PARAMETERS pp = original_parameters();
     const HRESULT reset_hr = dev->Reset(&pp);

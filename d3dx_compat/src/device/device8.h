@@ -334,7 +334,7 @@ private:
     };
     // State blocks (state_block.cpp). capture_state_block: the current values
     // of the states the block contains; apply_state_block: sets them through
-    // the Set* methods (the viewport directly, as D3D8 does not re-check it).
+    // the Set* methods (unchanged render / stage states skipped).
     void capture_state_block(StateBlock &block);
     void apply_state_block(const StateBlock &block);
     // Which D3DTS_ index is slot i of StateBlock::transforms.

@@ -222,11 +222,10 @@ void Device8::apply_state_block(const StateBlock &b)
                 SetTextureStageState(static_cast<DWORD>(s), static_cast<D3DTEXTURESTAGESTATETYPE>(t), b.tss[s][t]);
     for (int i = 0; i < StateBlock::kTransforms; ++i)
         if (b.contained_transforms[i]) SetTransform(state_block_transform(i), &b.transforms[i]);
-    if (b.contained_viewport) {
-        // D3D8 applies the viewport as it was captured, whatever the render target is now.
-        state_.viewport = b.viewport;
-        dirty_ |= dirty_viewport;
-    }
+    // The viewport goes through SetViewport: one captured for a larger render
+    // target than the current one is refused with its message (the device
+    // keeps its viewport inside the render target; Clear and draws rely on it).
+    if (b.contained_viewport) SetViewport(&b.viewport);
     if (b.contained_material) SetMaterial(&b.material);
     for (const auto &e : b.lights) {
         if (e.second.has_light) SetLight(e.first, &e.second.light);
