@@ -670,3 +670,24 @@ TEST_F(StateBlockTest, ViewportOutsideTheCurrentRenderTargetIsRefusedTheRestAppl
     EXPECT_EQ(std::memcmp(&vp, &test_.viewport, sizeof vp), 0);
     EXPECT_EQ(device_->DeleteStateBlock(token), D3D_OK);
 }
+
+// Wine's d3d8 MultiplyTransform: it works on the
+// device's transform even while recording, and the recording does not
+// contain it. Mutation caught: MultiplyTransform recorded like SetTransform.
+TEST_F(StateBlockTest, Wine_d3d8_MultiplyTransformWhileRecordingChangesTheDeviceNotTheBlock)
+{
+    const D3DMATRIX scale = matrix(2.0f, 0.0f);
+    ASSERT_EQ(device_->BeginStateBlock(), D3D_OK);
+    ASSERT_EQ(device_->MultiplyTransform(D3DTS_WORLD, &scale), D3D_OK);
+    D3DMATRIX m;
+    ASSERT_EQ(device_->GetTransform(D3DTS_WORLD, &m), D3D_OK);
+    EXPECT_EQ(m._11, 2.0f) << "applied to the device while recording";
+    DWORD token = 0;
+    ASSERT_EQ(device_->EndStateBlock(&token), D3D_OK);
+    const D3DMATRIX identity = matrix(1.0f, 0.0f);
+    ASSERT_EQ(device_->SetTransform(D3DTS_WORLD, &identity), D3D_OK);
+    ASSERT_EQ(device_->ApplyStateBlock(token), D3D_OK);
+    ASSERT_EQ(device_->GetTransform(D3DTS_WORLD, &m), D3D_OK);
+    EXPECT_EQ(m._11, 1.0f) << "the recorded block does not contain WORLD";
+    EXPECT_EQ(device_->DeleteStateBlock(token), D3D_OK);
+}

@@ -405,7 +405,13 @@ HRESULT STDMETHODCALLTYPE Device8::MultiplyTransform(D3DTRANSFORMSTATETYPE State
     // specified matrix": M' = M_in * M_current in row-vector order).
     D3DMATRIX r;
     multiply(*pMatrix, current, &r);
-    return SetTransform(State, &r);
+    // As Wine's d3d8 implements it: MultiplyTransform changes
+    // the device's transform even while a state block is being recorded, and
+    // is not recorded.
+    std::unique_ptr<StateBlock> recording = std::move(recording_);
+    const HRESULT set = SetTransform(State, &r);
+    recording_ = std::move(recording);
+    return set;
 }
 
 // ---------------------------------------------------------------- render states
