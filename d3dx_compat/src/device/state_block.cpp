@@ -349,6 +349,7 @@ HRESULT STDMETHODCALLTYPE Device8::CaptureStateBlock(DWORD Token)
     if (recording_) return report_invalid_call(fn, "called between BeginStateBlock and EndStateBlock");
     auto it = state_blocks_.find(Token);
     if (it == state_blocks_.end()) return report_invalid_call(fn, "not a state block token (or a deleted one)");
+    make_current(); // replacing a captured texture or buffer may free an orphaned one
     capture_state_block(*it->second);
     return D3D_OK;
 }
