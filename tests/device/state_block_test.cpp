@@ -583,7 +583,7 @@ TEST_F(StateBlockTest, ResetEndsTheRecordingAndKeepsTheBlocks)
 // draw: apply the first, draw, apply the second. Applying changes what a draw
 // produces: the triangle is the texture factor's red with the font block, the
 // vertex colour green again after the saved block.
-TEST_F(StateBlockTest, Wine_d3d8_stateblock_CD3DFontSaveRestorePatternChangesTheDraw)
+TEST_F(StateBlockTest, CD3DFontSaveRestorePatternChangesTheDraw)
 {
     struct RhwVertex {
         float x, y, z, rhw;
