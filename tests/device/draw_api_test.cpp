@@ -368,8 +368,9 @@ TEST_F(DeviceTest, DrawingNeedsAScene)
     ASSERT_EQ(device_->BeginScene(), D3D_OK);
     EXPECT_EQ(device_->DrawPrimitiveUP(D3DPT_TRIANGLELIST, 1, v, sizeof v[0]), D3D_OK);
     EXPECT_EQ(device_->DrawPrimitiveUP(static_cast<D3DPRIMITIVETYPE>(9), 1, v, sizeof v[0]), D3DERR_INVALIDCALL);
-    EXPECT_EQ(device_->DrawPrimitive(D3DPT_TRIANGLELIST, 0, 1), D3DERR_INVALIDCALL) << "no stream 0";
-    EXPECT_EQ(device_->DrawIndexedPrimitive(D3DPT_TRIANGLELIST, 0, 3, 0, 1), D3DERR_INVALIDCALL) << "no indices";
+    // D3D8: a draw without its buffers draws nothing and is D3D_OK (conformance_test.cpp).
+    EXPECT_EQ(device_->DrawPrimitive(D3DPT_TRIANGLELIST, 0, 1), D3D_OK) << "no stream 0";
+    EXPECT_EQ(device_->DrawIndexedPrimitive(D3DPT_TRIANGLELIST, 0, 3, 0, 1), D3D_OK) << "no indices";
     EXPECT_EQ(device_->EndScene(), D3D_OK);
 }
 
@@ -529,14 +530,16 @@ TEST_F(DeviceTest, DrawCallCountCountsEachDrawKindThatDrewAndNothingElse)
     EXPECT_EQ(device_->DrawIndexedPrimitiveUP(D3DPT_TRIANGLELIST, 0, 3, 1, idx, D3DFMT_INDEX16, v, sizeof v[0]),
               D3D_OK);
     EXPECT_EQ(count(), ++expected) << "DrawIndexedPrimitiveUP";
-    // Refused: no stream source (the UP draws unset stream 0), no indices.
-    EXPECT_EQ(device_->DrawPrimitive(D3DPT_TRIANGLELIST, 0, 1), D3DERR_INVALIDCALL);
-    EXPECT_EQ(device_->DrawIndexedPrimitive(D3DPT_TRIANGLELIST, 0, 3, 0, 1), D3DERR_INVALIDCALL);
-    EXPECT_EQ(count(), expected) << "draws refused for a missing stream source / index buffer";
+    // Not counted: no stream source (the UP draws unset stream 0), no indices
+    // (D3D8: D3D_OK, nothing drawn).
+    EXPECT_EQ(device_->DrawPrimitive(D3DPT_TRIANGLELIST, 0, 1), D3D_OK);
+    EXPECT_EQ(device_->DrawIndexedPrimitive(D3DPT_TRIANGLELIST, 0, 3, 0, 1), D3D_OK);
+    EXPECT_EQ(count(), expected) << "draws without a stream source / index buffer drew nothing";
     EXPECT_EQ(device_->SetStreamSource(0, vb, sizeof(RhwVertex)), D3D_OK);
     EXPECT_EQ(device_->DrawPrimitive(D3DPT_TRIANGLELIST, 0, 1), D3D_OK);
     EXPECT_EQ(count(), ++expected) << "DrawPrimitive";
-    EXPECT_EQ(device_->DrawIndexedPrimitive(D3DPT_TRIANGLELIST, 0, 3, 0, 1), D3DERR_INVALIDCALL) << "no indices";
+    EXPECT_EQ(device_->DrawIndexedPrimitive(D3DPT_TRIANGLELIST, 0, 3, 0, 1), D3D_OK) << "no indices";
+    EXPECT_EQ(count(), expected) << "DrawIndexedPrimitive without indices drew nothing";
     EXPECT_EQ(device_->SetIndices(ib, 0), D3D_OK);
     EXPECT_EQ(device_->DrawIndexedPrimitive(D3DPT_TRIANGLELIST, 0, 3, 0, 1), D3D_OK);
     EXPECT_EQ(count(), ++expected) << "DrawIndexedPrimitive";

@@ -78,7 +78,7 @@ TEST_F(DeviceTest, LockRectRoundTripsEveryFormatAndPool)
                 for (UINT i = 0; i < 5 * bpp; ++i) static_cast<BYTE *>(lr.pBits)[y * lr.Pitch + i] = BYTE(y * 40 + i);
             EXPECT_EQ(t->LockRect(0, &lr, nullptr, 0), D3DERR_INVALIDCALL) << "already locked";
             ASSERT_EQ(t->UnlockRect(0), D3D_OK);
-            EXPECT_EQ(t->UnlockRect(0), D3DERR_INVALIDCALL) << "not locked";
+            EXPECT_EQ(t->UnlockRect(0), D3D_OK) << "D3D8: unlocking a texture level that is not locked is a no-op";
             ASSERT_EQ(t->LockRect(0, &lr, nullptr, D3DLOCK_READONLY), D3D_OK);
             for (int y = 0; y < 3; ++y)
                 for (UINT i = 0; i < 5 * bpp; ++i) {

@@ -316,7 +316,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                 }
             } else {
                 if (it == locks.end()) {
-                    EXPECT_INVALIDCALL(s->UnlockRect());
+                    // D3D8: a texture level that is not locked unlocks as a no-op
+                    // (D3D_OK); a standalone surface refuses.
+                    if (h->level >= 0) {
+                        if (CALL(s->UnlockRect()) != D3D_OK) fail("UnlockRect of an unlocked level not D3D_OK");
+                    } else {
+                        EXPECT_INVALIDCALL(s->UnlockRect());
+                    }
                 } else {
                     CALL(s->UnlockRect());
                     locks.erase(it);
@@ -344,7 +350,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                 }
             } else {
                 if (it == locks.end()) {
-                    EXPECT_INVALIDCALL(h->tex->UnlockRect(level));
+                    // D3D8: an existing level that is not locked unlocks as a no-op.
+                    if ((UINT)level < levels) {
+                        if (CALL(h->tex->UnlockRect(level)) != D3D_OK)
+                            fail("UnlockRect of an unlocked level not D3D_OK");
+                    } else {
+                        EXPECT_INVALIDCALL(h->tex->UnlockRect(level));
+                    }
                 } else {
                     CALL(h->tex->UnlockRect(level));
                     locks.erase(it);

@@ -525,7 +525,10 @@ TEST_F(BufferTest, UpDrawsResetStreamZeroAndIndices)
     EXPECT_EQ(device_->GetIndices(&got_ib, &base), D3D_OK);
     EXPECT_EQ(got_ib, nullptr) << "DrawIndexedPrimitiveUP unsets the indices";
     if (got_ib && got_ib != reinterpret_cast<IDirect3DIndexBuffer8 *>(1)) got_ib->Release();
-    EXPECT_EQ(device_->DrawPrimitive(D3DPT_TRIANGLESTRIP, 0, 2), D3DERR_INVALIDCALL) << "no stream 0 any more";
+    // No stream 0 any more: D3D8 draws nothing and returns D3D_OK.
+    const UINT drawn = D3DXCompatGetDrawCallCount(device_);
+    EXPECT_EQ(device_->DrawPrimitive(D3DPT_TRIANGLESTRIP, 0, 2), D3D_OK) << "no stream 0 any more";
+    EXPECT_EQ(D3DXCompatGetDrawCallCount(device_), drawn) << "a draw without stream 0 drew";
     unbind();
     EXPECT_EQ(ib->Release(), 0u);
     EXPECT_EQ(vb->Release(), 0u);

@@ -447,6 +447,9 @@ HRESULT STDMETHODCALLTYPE Device8::CreateTexture(UINT Width, UINT Height, UINT L
 {
     static const char *const fn = "IDirect3DDevice8::CreateTexture";
     if (!ppTexture) return report_invalid_call(fn, "NULL ppTexture");
+    // D3D8: D3DFMT_UNKNOWN is refused before *ppTexture is written (it keeps its
+    // value); the other refusals write NULL.
+    if (Format == D3DFMT_UNKNOWN) return report_invalid_call(fn, "Format is D3DFMT_UNKNOWN");
     *ppTexture = nullptr;
     if (!Width || !Height) return report_invalid_call(fn, "zero Width or Height");
     if (Pool != D3DPOOL_DEFAULT && Pool != D3DPOOL_MANAGED && Pool != D3DPOOL_SYSTEMMEM)
@@ -479,6 +482,9 @@ HRESULT STDMETHODCALLTYPE Device8::CreateRenderTarget(UINT Width, UINT Height, D
 {
     static const char *const fn = "IDirect3DDevice8::CreateRenderTarget";
     if (!ppSurface) return report_invalid_call(fn, "NULL ppSurface");
+    // D3D8: D3DFMT_UNKNOWN is refused before *ppSurface is written (it keeps its
+    // value); the other refusals write NULL (CreateImageSurface writes NULL for all).
+    if (Format == D3DFMT_UNKNOWN) return report_invalid_call(fn, "Format is D3DFMT_UNKNOWN");
     *ppSurface = nullptr;
     if (!Width || !Height) return report_invalid_call(fn, "zero Width or Height");
     if (MultiSample != D3DMULTISAMPLE_NONE) return report_unsupported(fn, "multisampled render targets", D3DERR_NOTAVAILABLE);
@@ -504,6 +510,9 @@ HRESULT STDMETHODCALLTYPE Device8::CreateDepthStencilSurface(UINT Width, UINT He
 {
     static const char *const fn = "IDirect3DDevice8::CreateDepthStencilSurface";
     if (!ppSurface) return report_invalid_call(fn, "NULL ppSurface");
+    // D3D8: D3DFMT_UNKNOWN is refused before *ppSurface is written (it keeps its
+    // value); the other refusals write NULL (CreateImageSurface writes NULL for all).
+    if (Format == D3DFMT_UNKNOWN) return report_invalid_call(fn, "Format is D3DFMT_UNKNOWN");
     *ppSurface = nullptr;
     if (!Width || !Height) return report_invalid_call(fn, "zero Width or Height");
     if (MultiSample != D3DMULTISAMPLE_NONE)
@@ -553,6 +562,8 @@ HRESULT STDMETHODCALLTYPE Device8::CopyRects(IDirect3DSurface8 *pSourceSurface, 
     static const char *const fn = "IDirect3DDevice8::CopyRects";
     if (!pSourceSurface || !pDestinationSurface) return report_invalid_call(fn, "NULL surface");
     Surface8 *src = impl(pSourceSurface), *dst = impl(pDestinationSurface);
+    if (src->device() != this || dst->device() != this)
+        return report_invalid_call(fn, "a surface belongs to another device");
     if (src == dst) return report_invalid_call(fn, "source and destination are the same surface");
     if (src->desc().Format != dst->desc().Format)
         return report_invalid_call(fn, "source and destination formats differ (CopyRects does not convert)");
@@ -596,6 +607,8 @@ HRESULT STDMETHODCALLTYPE Device8::UpdateTexture(IDirect3DBaseTexture8 *pSourceT
     if (pSourceTexture->GetType() != D3DRTYPE_TEXTURE || pDestinationTexture->GetType() != D3DRTYPE_TEXTURE)
         return report_unsupported(fn, "cube and volume textures");
     Texture8 *src = static_cast<Texture8 *>(pSourceTexture), *dst = static_cast<Texture8 *>(pDestinationTexture);
+    if (src->device() != this || dst->device() != this)
+        return report_invalid_call(fn, "a texture belongs to another device");
     // D3D8: system memory to default pool, same format, same top-level size,
     // the source having at least as many levels; levels copied one to one.
     if (src->pool() != D3DPOOL_SYSTEMMEM || dst->pool() != D3DPOOL_DEFAULT)
@@ -622,6 +635,10 @@ HRESULT STDMETHODCALLTYPE Device8::SetRenderTarget(IDirect3DSurface8 *pRenderTar
     // D3D8: a NULL render target keeps the current one; a NULL depth-stencil unbinds it.
     Surface8 *rt = pRenderTarget ? impl(pRenderTarget) : state_.render_target;
     Surface8 *ds = pNewZStencil ? impl(pNewZStencil) : nullptr;
+    // D3D8: a surface of another device is refused (it would bind another GL
+    // context's objects); nothing changes.
+    if (rt->device() != this) return report_invalid_call(fn, "pRenderTarget belongs to another device");
+    if (ds && ds->device() != this) return report_invalid_call(fn, "pNewZStencil belongs to another device");
     if (!rt->is_render_target())
         return report_invalid_call(fn, "pRenderTarget was not created with D3DUSAGE_RENDERTARGET");
     if (ds && !ds->is_depth_stencil())
@@ -688,13 +705,15 @@ HRESULT STDMETHODCALLTYPE Device8::Clear(DWORD Count, CONST D3DRECT *pRects, DWO
         return report_invalid_call(fn, "Z outside [0, 1] (or NaN) with D3DCLEAR_ZBUFFER");
     if (Flags == 0) return D3D_OK;
 
-    // D3D8: the cleared area is each rectangle intersected with the viewport;
-    // no rectangles (or Count with NULL pRects) clears the viewport.
+    // D3D8: the cleared area is each rectangle intersected with the viewport
+    // (an inverted rectangle clears nothing); NULL pRects clears the viewport
+    // whatever Count says; Count 0 with rectangles clears nothing (D3D_OK).
+    if (Count == 0 && pRects) return D3D_OK;
     const D3DVIEWPORT8 &vp = state_.viewport;
     const D3DRECT vr = {static_cast<LONG>(vp.X), static_cast<LONG>(vp.Y), static_cast<LONG>(vp.X + vp.Width),
                         static_cast<LONG>(vp.Y + vp.Height)};
     std::vector<D3DRECT> rects;
-    if (Count == 0 || !pRects) {
+    if (!pRects) {
         rects.push_back(vr);
     } else {
         for (DWORD i = 0; i < Count; ++i) {

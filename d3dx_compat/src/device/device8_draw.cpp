@@ -325,7 +325,8 @@ HRESULT STDMETHODCALLTYPE Device8::DrawPrimitive(D3DPRIMITIVETYPE PrimitiveType,
     HRESULT hr = begin_draw(fn, PrimitiveType, PrimitiveCount, &mode, &count);
     if (FAILED(hr)) return hr;
     VertexBuffer8 *vb = draw_.stream0;
-    if (!vb) return report_invalid_call(fn, "no vertex buffer on stream 0");
+    // D3D8: no vertex buffer on stream 0 draws nothing and returns D3D_OK.
+    if (!vb) return D3D_OK;
     const UINT stride = draw_.stream0_stride;
     const ffp::FvfLayout layout = ffp::fvf_layout(draw_.fvf);
     if (stride < layout.stride) return report_invalid_call(fn, "the stream 0 stride is smaller than the FVF's vertex");
@@ -354,8 +355,9 @@ HRESULT STDMETHODCALLTYPE Device8::DrawIndexedPrimitive(D3DPRIMITIVETYPE Primiti
     if (FAILED(hr)) return hr;
     VertexBuffer8 *vb = draw_.stream0;
     IndexBuffer8 *ib = draw_.indices;
-    if (!vb) return report_invalid_call(fn, "no vertex buffer on stream 0");
-    if (!ib) return report_invalid_call(fn, "no index buffer (SetIndices)");
+    // D3D8: no vertex buffer on stream 0, or no index buffer, draws nothing and
+    // returns D3D_OK (nothing is read).
+    if (!vb || !ib) return D3D_OK;
     const UINT stride = draw_.stream0_stride;
     if (stride < ffp::fvf_layout(draw_.fvf).stride)
         return report_invalid_call(fn, "the stream 0 stride is smaller than the FVF's vertex");

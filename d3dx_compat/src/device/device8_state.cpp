@@ -780,7 +780,8 @@ HRESULT STDMETHODCALLTYPE Device8::SetStreamSource(UINT StreamNumber, IDirect3DV
     if (StreamNumber != 0) return report_unsupported(fn, "streams other than 0 (MaxStreams = 1)");
     VertexBuffer8 *vb = static_cast<VertexBuffer8 *>(pStreamData);
     if (vb && vb->device() != this) return report_invalid_call(fn, "the vertex buffer belongs to another device");
-    set_stream0(vb, Stride);
+    // D3D8: unbinding (NULL) keeps the stride GetStreamSource reports.
+    set_stream0(vb, vb ? Stride : draw_.stream0_stride);
     return D3D_OK;
 }
 

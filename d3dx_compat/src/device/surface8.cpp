@@ -197,6 +197,12 @@ HRESULT STDMETHODCALLTYPE Surface8::LockRect(D3DLOCKED_RECT *pLockedRect, CONST 
 {
     static const char *const fn = "IDirect3DSurface8::LockRect";
     if (!pLockedRect) return report_invalid_call(fn, "NULL pLockedRect");
+    // D3D8: a lock of a standalone surface that fails leaves pBits NULL and
+    // Pitch 0; a texture level's failed lock leaves *pLockedRect as it was.
+    if (!container_) {
+        pLockedRect->pBits = nullptr;
+        pLockedRect->Pitch = 0;
+    }
     // D3D8's surface lock flags; anything else is refused (0xFFFFFFFF used to pass).
     const DWORD known = D3DLOCK_READONLY | D3DLOCK_DISCARD | D3DLOCK_NOOVERWRITE | D3DLOCK_NOSYSLOCK |
                         D3DLOCK_NO_DIRTY_UPDATE;
@@ -237,6 +243,9 @@ HRESULT STDMETHODCALLTYPE Surface8::LockRect(D3DLOCKED_RECT *pLockedRect, CONST 
 
 HRESULT STDMETHODCALLTYPE Surface8::UnlockRect()
 {
+    // D3D8: unlocking a texture level that is not locked is D3D_OK (a no-op);
+    // a standalone surface refuses it.
+    if (!locked_ && container_) return D3D_OK;
     if (!locked_) return report_invalid_call("IDirect3DSurface8::UnlockRect", "the surface is not locked");
     locked_ = false;
     if (storage_ == Storage::gl_texture && !(lock_flags_ & D3DLOCK_READONLY)) {
