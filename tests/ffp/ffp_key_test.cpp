@@ -165,14 +165,16 @@ TEST(FfpKey, CanonicalMergesEquivalentStates) {
   a.fvf = kFvfXyz | kFvfDiffuse;
   b.fvf = a.fvf;
   EXPECT_FALSE(canonical_key(a) == canonical_key(b));
-  // Wine's rule: without DIFFUSE in the FVF, COLORVERTEX has no effect, even
-  // for a COLOR2 source with SPECULAR present.
+  // D3D8: each source falls back on its own: a COLOR2 source with SPECULAR
+  // present (and no DIFFUSE) reads the vertex specular; COLOR1 sources fall back.
   a = default_key();
   a.fvf = kFvfXyz | kFvfNormal | kFvfSpecular;
   a.specular_enable = 1;
-  EXPECT_EQ(canonical_key(a).specular_source, kMcsMaterial);
-  a.fvf |= kFvfDiffuse;
   EXPECT_EQ(canonical_key(a).specular_source, kMcsColor2);
+  EXPECT_EQ(canonical_key(a).diffuse_source, kMcsMaterial);
+  a.fvf = kFvfXyz | kFvfNormal | kFvfDiffuse;
+  EXPECT_EQ(canonical_key(a).specular_source, kMcsMaterial);
+  EXPECT_EQ(canonical_key(a).diffuse_source, kMcsColor1);
   // NORMALIZENORMALS survives LIGHTING off while CAMERASPACENORMAL texgen uses it.
   a = default_key();
   a.lighting = 0;

@@ -377,14 +377,22 @@ TEST_F(FfpRender, MaterialSourcesFromVertexColours) {
     rs.key.color_vertex = 0;
     check_points(vs, 1, "material sources, COLORVERTEX off");
   }
-  // DIFFUSE present, SPECULAR absent: COLOR2 reads the default specular 0.
+  // DIFFUSE present, SPECULAR absent: a COLOR2 source falls back to the
+  // material (D3D8), it does not read a default specular colour.
   rs.key.fvf = kFvfXyz | kFvfNormal | kFvfDiffuse;
   rs.key.color_vertex = 1;
   rs.key.ambient_source = kMcsColor2;
   rs.key.specular_source = kMcsColor2;
   check_points(vs, 1, "COLOR2 without SPECULAR");
   const RefVertexOut o = reference_vertex(rs, vs[0]);
-  EXPECT_EQ(o.specular[0] + o.specular[1] + o.specular[2], 0.0);
+  rs.key.ambient_source = kMcsMaterial;
+  rs.key.specular_source = kMcsMaterial;
+  const RefVertexOut m = reference_vertex(rs, vs[0]);
+  EXPECT_GT(o.specular[0] + o.specular[1] + o.specular[2], 0.1);
+  for (int c = 0; c < 4; ++c) {
+    EXPECT_EQ(o.specular[c], m.specular[c]) << c;
+    EXPECT_EQ(o.diffuse[c], m.diffuse[c]) << c;
+  }
 }
 
 // LIGHTING on, no normal in the FVF: D3D lights with N = 0 (ambient +

@@ -160,13 +160,35 @@ TEST_F(FfpUniformGL, GlslMatrixTimesVectorEqualsD3DRowVectorTimesMatrix) {
     row_times(vin, *ms[i], expect);
     for (int c = 0; c < 4; ++c) EXPECT_NEAR(out[i][c], expect[c], 1e-4 * (1.0 + std::fabs(expect[c]))) << i << "," << c;
   }
-  // (n * N) . (t * A) == n . t for any t, A = world_view's 3x3.
+  // D3D8 transforms normals by the inverse transpose of the whole 4x4
+  // world-view M: n' = ((n, 0) * (M^-1)^T).xyz, i.e. n'[c] = sum_k n[k] M^-1[c][k].
+  // M^-1 here by the adjugate (Cramer), independent of update_derived()'s route.
   const double n[3] = {0.3, 0.9, -0.4};
-  for (int axis = 0; axis < 3; ++axis) {
-    double ta[3] = {0, 0, 0};
-    for (int c = 0; c < 3; ++c) ta[c] = wv.m[axis][c];  // unit axis t = e_axis
-    const double lhs = out[5][0] * ta[0] + out[5][1] * ta[1] + out[5][2] * ta[2];
-    EXPECT_NEAR(lhs, n[axis], 1e-4) << "axis " << axis;
+  auto det3 = [&](int skip_r, int skip_c) {
+    double m3[3][3];
+    for (int r = 0, rr = 0; r < 4; ++r) {
+      if (r == skip_r) continue;
+      for (int c = 0, cc = 0; c < 4; ++c) {
+        if (c == skip_c) continue;
+        m3[rr][cc++] = wv.m[r][c];
+      }
+      ++rr;
+    }
+    return m3[0][0] * (m3[1][1] * m3[2][2] - m3[1][2] * m3[2][1]) -
+           m3[0][1] * (m3[1][0] * m3[2][2] - m3[1][2] * m3[2][0]) +
+           m3[0][2] * (m3[1][0] * m3[2][1] - m3[1][1] * m3[2][0]);
+  };
+  double det = 0.0;
+  for (int c = 0; c < 4; ++c) det += ((c % 2) ? -1.0 : 1.0) * wv.m[0][c] * det3(0, c);
+  ASSERT_GT(std::fabs(det), 1e-6);
+  for (int c = 0; c < 3; ++c) {
+    double want = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      // M^-1[c][k] = cofactor(k, c) / det.
+      const double inv_ck = (((k + c) % 2) ? -1.0 : 1.0) * det3(k, c) / det;
+      want += n[k] * inv_ck;
+    }
+    EXPECT_NEAR(out[5][c], want, 1e-4 * (1.0 + std::fabs(want))) << "normal axis " << c;
   }
   gl.DeleteBuffers(2, bufs);
   gl.DeleteProgram(prog);

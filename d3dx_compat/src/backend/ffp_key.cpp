@@ -130,12 +130,15 @@ FfpKey canonical_key(const FfpKey& in) {
     k.diffuse_source = k.specular_source = k.ambient_source = k.emissive_source = 0;
   } else {
     if (!k.specular_enable) k.local_viewer = 0;
-    // COLORVERTEX takes effect only when the vertex has a DIFFUSE colour (as
-    // Wine's wined3d_ffp_get_vs_settings() does); COLOR2 without SPECULAR in
-    // the FVF then reads the default specular colour, 0.
+    // D3D8: with COLORVERTEX each source falls back to the material on its
+    // own when the colour it names is missing from the vertex: COLOR1 without
+    // DIFFUSE, COLOR2 without SPECULAR (a COLOR2 source is honoured when only
+    // SPECULAR is present).
     uint8_t* srcs[4] = {&k.diffuse_source, &k.specular_source, &k.ambient_source, &k.emissive_source};
     for (uint8_t* s : srcs)
-      if (!k.color_vertex || !(k.fvf & kFvfDiffuse)) *s = kMcsMaterial;
+      if (!k.color_vertex || (*s == kMcsColor1 && !(k.fvf & kFvfDiffuse)) ||
+          (*s == kMcsColor2 && !(k.fvf & kFvfSpecular)))
+        *s = kMcsMaterial;
     if (!k.specular_enable) k.specular_source = kMcsMaterial;
     k.color_vertex = 1;  // folded into the sources (so canonical_key is idempotent)
   }

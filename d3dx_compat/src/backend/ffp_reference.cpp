@@ -58,9 +58,38 @@ D3DMATRIX multiply(const D3DMATRIX& a, const D3DMATRIX& b) {
   return r;
 }
 
+Vec3d transform_normal_3x3(const Vec3d& n, const D3DMATRIX& wv);
+
+// (n, 0) * (M^-1)^T for the whole 4x4 world-view matrix M (D3D8 lights with
+// the 4x4 inverse transpose; it differs from the 3x3 one for a non-affine M),
+// by explicit inverse; a singular M falls back to the 3x3 rule below.
+Vec3d transform_normal(const Vec3d& n, const D3DMATRIX& wv) {
+  double a[4][8];
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 8; ++c) a[r][c] = c < 4 ? static_cast<double>(wv.m[r][c]) : (c - 4 == r ? 1.0 : 0.0);
+  for (int c = 0; c < 4; ++c) {
+    int p = c;
+    for (int r = c + 1; r < 4; ++r)
+      if (std::fabs(a[r][c]) > std::fabs(a[p][c])) p = r;
+    if (a[p][c] == 0.0) return transform_normal_3x3(n, wv);
+    for (int k = 0; k < 8; ++k) std::swap(a[c][k], a[p][k]);
+    const double d = a[c][c];
+    for (int k = 0; k < 8; ++k) a[c][k] /= d;
+    for (int r = 0; r < 4; ++r)
+      if (r != c) {
+        const double f = a[r][c];
+        for (int k = 0; k < 8; ++k) a[r][k] -= f * a[c][k];
+      }
+  }
+  // inv = a[.][4..7]; n'[c] = sum_k n[k] inv^T[k][c] = sum_k n[k] inv[c][k] (k < 3: the 4th is 0).
+  Vec3d out{};
+  for (int c = 0; c < 3; ++c) out[c] = n[0] * a[c][4] + n[1] * a[c][5] + n[2] * a[c][6];
+  return out;
+}
+
 // n * (A^-1)^T for the upper 3x3 A of the world-view matrix, by explicit
 // inverse (Gauss-Jordan): an independent route from ffp_uniforms' cofactors.
-Vec3d transform_normal(const Vec3d& n, const D3DMATRIX& wv) {
+Vec3d transform_normal_3x3(const Vec3d& n, const D3DMATRIX& wv) {
   double a[3][6];
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 6; ++c) a[r][c] = c < 3 ? static_cast<double>(wv.m[r][c]) : (c - 3 == r ? 1.0 : 0.0);

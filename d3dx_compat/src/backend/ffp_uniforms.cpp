@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <utility>
 
 namespace d3dx_compat {
 namespace ffp {
@@ -70,9 +71,42 @@ void update_derived(FfpUniforms& u) {
       wv[r][c] = s;
     }
   std::memcpy(u.world_view, wv, sizeof wv);
-  // D3D transforms normals by the inverse transpose of the world-view 3x3:
-  // n' = n * N with N = (A^-1)^T. The cofactor matrix C of A satisfies
-  // A^-1 = C^T / det, so N = C / det.
+  // D3D transforms normals by the inverse transpose of the whole 4x4
+  // world-view matrix M (the normal as (n, 0)): n' = n * N with N the upper
+  // 3x3 of (M^-1)^T. For an affine M that equals the inverse transpose of M's
+  // 3x3; a non-affine M (a projective last column) differs, and D3D8 lights
+  // with the 4x4 form. A singular M falls back to the 3x3 cofactors.
+  double m4[4][8];
+  for (int r = 0; r < 4; ++r)
+    for (int col = 0; col < 8; ++col) m4[r][col] = col < 4 ? wv[r][col] : (col - 4 == r ? 1.0 : 0.0);
+  bool invertible = true;
+  for (int col = 0; col < 4 && invertible; ++col) {
+    int p = col;
+    for (int r = col + 1; r < 4; ++r)
+      if (std::fabs(m4[r][col]) > std::fabs(m4[p][col])) p = r;
+    if (m4[p][col] == 0.0) {
+      invertible = false;
+      break;
+    }
+    for (int k = 0; k < 8; ++k) std::swap(m4[col][k], m4[p][k]);
+    const double d = m4[col][col];
+    for (int k = 0; k < 8; ++k) m4[col][k] /= d;
+    for (int r = 0; r < 4; ++r)
+      if (r != col) {
+        const double f = m4[r][col];
+        for (int k = 0; k < 8; ++k) m4[r][k] -= f * m4[col][k];
+      }
+  }
+  if (invertible) {
+    // N[r][col] = (M^-1)^T[r][col] = M^-1[col][r]; D3D-style rows stored as
+    // std140 columns, so GLSL `N * n` equals `n * N`.
+    for (int r = 0; r < 3; ++r) {
+      for (int col = 0; col < 3; ++col) u.normal_matrix[r * 4 + col] = static_cast<float>(m4[col][4 + r]);
+      u.normal_matrix[r * 4 + 3] = 0.0f;
+    }
+    return;
+  }
+  // The cofactor matrix C of the 3x3 A satisfies A^-1 = C^T / det, so N = C / det.
   const double a[3][3] = {{wv[0][0], wv[0][1], wv[0][2]},
                           {wv[1][0], wv[1][1], wv[1][2]},
                           {wv[2][0], wv[2][1], wv[2][2]}};
@@ -84,7 +118,6 @@ void update_derived(FfpUniforms& u) {
     }
   const double det = a[0][0] * c[0][0] + a[0][1] * c[0][1] + a[0][2] * c[0][2];
   const double inv = det != 0.0 ? 1.0 / det : 1.0;
-  // Store D3D-style rows as std140 columns, so GLSL `N * n` equals `n * N`.
   for (int r = 0; r < 3; ++r) {
     for (int col = 0; col < 3; ++col) u.normal_matrix[r * 4 + col] = static_cast<float>(c[r][col] * inv);
     u.normal_matrix[r * 4 + 3] = 0.0f;
