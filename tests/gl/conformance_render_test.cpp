@@ -124,3 +124,50 @@ TEST_F(ConformanceRenderTest, Wine_d3d8_visual_lighting_test_nonaffine_world_nor
 }
 
 }  // namespace
+
+namespace {
+
+using namespace d3dx_compat_test;
+
+// Wine d3d8 visual.c z_range_test / depth_clamp_test: this device does not
+// report D3DPMISCCAPS_CLIPTLVERTS, so pre-transformed (XYZRHW) vertices with a
+// depth outside [0, 1] are not clipped: their depth is clamped (z 1.5 -> 1
+// passes LESSEQUAL against a clear of 1; z -0.5 -> 0).
+// Mutation caught: no GL_DEPTH_CLAMP for XYZRHW draws (both quads clipped away).
+TEST_F(DrawTest, Wine_d3d8_visual_depth_clamp_test_xyzrhw_depth_clamped)
+{
+    D3DCAPS8 caps = {};
+    ASSERT_EQ(device_->GetDeviceCaps(&caps), D3D_OK);
+    ASSERT_EQ(caps.PrimitiveMiscCaps & D3DPMISCCAPS_CLIPTLVERTS, 0u) << "the test assumes no CLIPTLVERTS";
+    rs(D3DRS_ZENABLE, D3DZB_TRUE);
+    rs(D3DRS_ZFUNC, D3DCMP_LESSEQUAL);
+    rhw_quad(0, 0, 32, 64, 1.5f, kGreen);
+    rhw_quad(32, 0, 64, 64, -0.5f, kRed);
+    EXPECT_PIXEL(16, 32, kGreen, 1) << " (z 1.5: clamped to 1, not clipped)";
+    EXPECT_PIXEL(48, 32, kRed, 1) << " (z -0.5: clamped to 0, not clipped)";
+    // The clamped depth was written: a quad at z 0.1 behind the z -0.5 one fails.
+    rhw_quad(32, 0, 64, 64, 0.1f, kBlue);
+    EXPECT_PIXEL(48, 32, kRed, 1) << " (depth 0 written for z -0.5)";
+}
+
+// Wine d3d8 visual.c zenable_test: with ZENABLE FALSE nothing is clipped by
+// depth, transformed vertices included (z 2 with identity transforms lies
+// beyond the far plane).
+// Mutation caught: depth clamp only for XYZRHW (the transformed quad clipped).
+TEST_F(DrawTest, Wine_d3d8_visual_zenable_test_no_depth_clipping_when_zenable_false)
+{
+    rs(D3DRS_ZENABLE, D3DZB_FALSE);
+    rs(D3DRS_CULLMODE, D3DCULL_NONE);
+    const ColorVertex q[4] = {{-1, -1, 2.0f, kGreen}, {-1, 1, 2.0f, kGreen}, {1, -1, 2.0f, kGreen},
+                              {1, 1, 2.0f, kGreen}};
+    ASSERT_EQ(device_->SetVertexShader(kFvfColor), D3D_OK);
+    ASSERT_EQ(device_->DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 2, q, sizeof q[0]), D3D_OK);
+    EXPECT_PIXEL(32, 32, kGreen, 1) << " (z 2, ZENABLE FALSE: drawn)";
+    // With ZENABLE TRUE the same quad is clipped (transformed vertices are).
+    clear(kBlack);
+    rs(D3DRS_ZENABLE, D3DZB_TRUE);
+    ASSERT_EQ(device_->DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 2, q, sizeof q[0]), D3D_OK);
+    EXPECT_PIXEL(32, 32, kBlack, 1) << " (z 2, ZENABLE TRUE: clipped)";
+}
+
+}  // namespace

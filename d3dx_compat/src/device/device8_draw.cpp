@@ -258,6 +258,15 @@ HRESULT Device8::flush_draw_state(const char *fn)
         gl_compare_func_from_d3d(rs[D3DRS_ZFUNC], &f);
         g.DepthFunc(f);
     }
+    {
+        // D3D8 without D3DPMISCCAPS_CLIPTLVERTS (fill_caps does not report it):
+        // pre-transformed vertices are not clipped by depth, their depth is
+        // clamped to the viewport's range; with ZENABLE FALSE nothing is
+        // clipped by depth. GL_DEPTH_CLAMP does both (set per draw: the
+        // position type and ZENABLE each decide it).
+        const bool clamp = (draw_.fvf & D3DFVF_POSITION_MASK) == D3DFVF_XYZRHW || !rs[D3DRS_ZENABLE];
+        if (clamp) g.Enable(GL_DEPTH_CLAMP); else g.Disable(GL_DEPTH_CLAMP);
+    }
     if (dirty_ & dirty_stencil) {
         if (rs[D3DRS_STENCILENABLE]) g.Enable(GL_STENCIL_TEST); else g.Disable(GL_STENCIL_TEST);
         GLenum f = GL_ALWAYS, fail = GL_KEEP, zfail = GL_KEEP, pass = GL_KEEP;
