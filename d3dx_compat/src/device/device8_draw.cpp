@@ -258,6 +258,15 @@ HRESULT Device8::flush_draw_state(const char *fn)
         gl_compare_func_from_d3d(rs[D3DRS_ZFUNC], &f);
         g.DepthFunc(f);
     }
+    {
+        // D3D8 without D3DPMISCCAPS_CLIPTLVERTS (fill_caps does not report it):
+        // pre-transformed vertices are not clipped by depth, their depth is
+        // clamped to the viewport's range; with ZENABLE FALSE nothing is
+        // clipped by depth. GL_DEPTH_CLAMP does both (set per draw: the
+        // position type and ZENABLE each decide it).
+        const bool clamp = (draw_.fvf & D3DFVF_POSITION_MASK) == D3DFVF_XYZRHW || !rs[D3DRS_ZENABLE];
+        if (clamp) g.Enable(GL_DEPTH_CLAMP); else g.Disable(GL_DEPTH_CLAMP);
+    }
     if (dirty_ & dirty_stencil) {
         if (rs[D3DRS_STENCILENABLE]) g.Enable(GL_STENCIL_TEST); else g.Disable(GL_STENCIL_TEST);
         GLenum f = GL_ALWAYS, fail = GL_KEEP, zfail = GL_KEEP, pass = GL_KEEP;
@@ -325,7 +334,8 @@ HRESULT STDMETHODCALLTYPE Device8::DrawPrimitive(D3DPRIMITIVETYPE PrimitiveType,
     HRESULT hr = begin_draw(fn, PrimitiveType, PrimitiveCount, &mode, &count);
     if (FAILED(hr)) return hr;
     VertexBuffer8 *vb = draw_.stream0;
-    if (!vb) return report_invalid_call(fn, "no vertex buffer on stream 0");
+    // D3D8: no vertex buffer on stream 0 draws nothing and returns D3D_OK.
+    if (!vb) return D3D_OK;
     const UINT stride = draw_.stream0_stride;
     const ffp::FvfLayout layout = ffp::fvf_layout(draw_.fvf);
     if (stride < layout.stride) return report_invalid_call(fn, "the stream 0 stride is smaller than the FVF's vertex");
@@ -354,8 +364,9 @@ HRESULT STDMETHODCALLTYPE Device8::DrawIndexedPrimitive(D3DPRIMITIVETYPE Primiti
     if (FAILED(hr)) return hr;
     VertexBuffer8 *vb = draw_.stream0;
     IndexBuffer8 *ib = draw_.indices;
-    if (!vb) return report_invalid_call(fn, "no vertex buffer on stream 0");
-    if (!ib) return report_invalid_call(fn, "no index buffer (SetIndices)");
+    // D3D8: no vertex buffer on stream 0, or no index buffer, draws nothing and
+    // returns D3D_OK (nothing is read).
+    if (!vb || !ib) return D3D_OK;
     const UINT stride = draw_.stream0_stride;
     if (stride < ffp::fvf_layout(draw_.fvf).stride)
         return report_invalid_call(fn, "the stream 0 stride is smaller than the FVF's vertex");
