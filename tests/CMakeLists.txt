@@ -22,3 +22,17 @@ foreach(area ${_d3dx_test_areas})
   endif()
 endforeach()
 add_subdirectory(package)
+
+# The tests re-expressed from Wine's d3d8 suite (their names start with Wine_;
+# the state-block ones too) once more as label `conformance`, on OSMesa and EGL
+# (EGL fixtures skip with the reason where EGL gives no context).
+if(TARGET d3dx_compat_gl)
+  foreach(backend osmesa egl)
+    add_test(NAME conformance.device_${backend}
+             COMMAND d3dx_compat_device_tests --gtest_brief=1 --gtest_filter=*.Wine_*)
+    add_test(NAME conformance.draw_${backend}
+             COMMAND d3dx_compat_draw_tests --gtest_brief=1 --gtest_filter=*.Wine_*)
+    set_tests_properties(conformance.device_${backend} conformance.draw_${backend}
+                         PROPERTIES LABELS conformance ENVIRONMENT D3DX_COMPAT_BACKEND=${backend})
+  endforeach()
+endif()

@@ -213,7 +213,9 @@ protected:
         IDirect3DVertexBuffer8 *vb = nullptr;
         UINT stride = 0;
         device_->GetStreamSource(0, &vb, &stride);
-        out[f_stream0] = vb == a.stream0 && stride == a.stride;
+        // D3D8: SetStreamSource(0, NULL, ...) keeps the previous stride, so an
+        // unbound stream's stride says nothing about the block.
+        out[f_stream0] = vb == a.stream0 && (!a.stream0 || stride == a.stride);
         if (vb) vb->Release();
         IDirect3DIndexBuffer8 *ib = nullptr;
         UINT base = 0;
