@@ -318,8 +318,16 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             } else {
                 if (it == locks.end()) {
                     // D3D8: a texture level that is not locked unlocks as a no-op
-                    // (D3D_OK); a standalone surface refuses.
-                    if (h->level >= 0) {
+                    // (D3D_OK); a standalone surface refuses. A surface reached
+                    // through GetRenderTarget / GetDepthStencilSurface can be a
+                    // level too (a render-target texture's level bound as the
+                    // render target): its container says so.
+                    IDirect3DTexture8 *container = nullptr;
+                    const bool is_level =
+                        h->level >= 0 ||
+                        SUCCEEDED(s->GetContainer(IID_IDirect3DTexture8, reinterpret_cast<void **>(&container)));
+                    if (container) container->Release();
+                    if (is_level) {
                         if (CALL(s->UnlockRect()) != D3D_OK) fail("UnlockRect of an unlocked level not D3D_OK");
                     } else {
                         EXPECT_INVALIDCALL(s->UnlockRect());
