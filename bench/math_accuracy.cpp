@@ -823,7 +823,7 @@ std::string render(const Ctx &c)
          "native D3DX order (`bench/math_reference.h`). 0 = bit-identical to that order, which is what makes "
          "our numbers native numbers. A reordered sum, an FMA contraction or -ffast-math shows up here.\n"
          "- **native budget**: the per-assertion ULP budget native conformance suites use for the distance "
-         "between an implementation and native D3DX (shared/reference/d3dx-behaviour.md; 0 = exact).\n"
+         "between an implementation and native D3DX (Wine's d3dx9 math tests, which pass on Windows; 0 = exact).\n"
          "- **check**: `math_accuracy --check` (ctest `math.accuracy_within_budget`) requires "
          "ULP vs native order <= native budget, and scaled ULP vs double <= max(native budget, 8) (8 ULPs "
          "covers the longest rounding chain, the cofactor inverse: 2x2 minor, 3-term sum, 4-term determinant, "

@@ -394,7 +394,7 @@ TEST_F(D3dxTexFileFake, ColorKeyChoosesAlphaFormat)
     tex->Release();
 }
 
-// Messages name the function and the cause (CONVENTIONS point 7).
+// Messages name the function and the cause.
 TEST_F(D3dxTexFileFake, MessagesNameFunctionAndCause)
 {
     FakeSurface *s = new FakeSurface(dev_, nullptr, 2, 2, D3DFMT_X8R8G8B8, 0, D3DPOOL_SYSTEMMEM, true);

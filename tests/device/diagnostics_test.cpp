@@ -1,4 +1,4 @@
-// Messages name the function (CONVENTIONS point 7), are printed once, and
+// Messages name the function, are printed once, and
 // every method outside the subset fails instead of doing nothing.
 #include "test_device.h"
 

@@ -1,6 +1,6 @@
 // ffp_gl.h - the GL functions the ffp tests call, loaded through
 // OSMesaGetProcAddress (never linked from libGL/libOpenGL: the link-order trap
-// in shared/reference/headless-gl.md), plus small drawing helpers that set up
+// in docs/conventions.md), plus small drawing helpers that set up
 // a VAO from ffp::fvf_layout() and the FfpUniforms block by hand, as the
 // device will.
 #ifndef D3DX_COMPAT_TESTS_FFP_GL_H

@@ -16,7 +16,7 @@
 
 namespace d3dx_compat_test {
 
-// Native test suites' budgets (shared/reference/d3dx-behaviour.md), in ULPs.
+// Native test suites' budgets (Wine's d3dx9 math tests, which pass on Windows; docs/math-accuracy.md), in ULPs.
 namespace budget {
 constexpr uint32_t kExact = 0;
 constexpr uint32_t kMultiply = 0, kTranslation = 0, kTranspose = 0, kVec3Cross = 0, kVec3Dot = 0,

@@ -1,5 +1,5 @@
 // Implements ID3DXRenderToSurface (D3DX8) over one GL framebuffer object per
-// object. Behaviour follows docs/../shared reference "ID3DXRenderToSurface":
+// object. Behaviour follows D3DX8's contract (docs/coverage.md, "ID3DXRenderToSurface"):
 // BeginScene checks in native order, saves render target / depth-stencil /
 // viewport, binds the surface (or a temporary render target copied into a
 // non-render-target surface at EndScene) with its own depth buffer or none,

@@ -279,7 +279,7 @@ private:
         D3DVIEWPORT8 viewport = {};
     };
     // The fixed-function state exactly as the application set it (D3D values
-    // verbatim; CONVENTIONS point 3). Bound objects hold internal references.
+    // verbatim). Bound objects hold internal references.
     struct LightSlot {
         D3DLIGHT8 light;
         bool enabled;

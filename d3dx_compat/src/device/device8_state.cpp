@@ -1,6 +1,6 @@
 // IDirect3DDevice8: the fixed-function state methods (issue 4). Setters
 // validate and record the D3D values verbatim in draw_ and mark what changed
-// in dirty_; device8_draw.cpp translates to GL at draw time (CONVENTIONS 3).
+// in dirty_; device8_draw.cpp translates to GL at draw time.
 // Values outside the supported subset are refused here with one line naming
 // the state; docs/coverage.md lists them.
 #include <cmath>

@@ -1,6 +1,6 @@
 // One place for the one-line messages d3dx_compat prints: calls outside the
 // supported subset and invalid calls, each message printed once per process.
-// Every message names the D3D function (CONVENTIONS point 7).
+// Every message names the D3D function.
 #pragma once
 
 #include <string>

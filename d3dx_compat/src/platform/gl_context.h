@@ -1,6 +1,6 @@
 // Headless OpenGL context creation: one small class per backend, nothing else.
 // The renderer (backend/) loads its GL function table through get_proc_address;
-// no file here draws or knows about Direct3D (CONVENTIONS point 5).
+// no file here draws or knows about Direct3D.
 #pragma once
 
 #include <memory>
