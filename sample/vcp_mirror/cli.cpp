@@ -52,16 +52,6 @@ void print_metrics(const char *what, const ImageDifference &d)
                 d.within16, d.max_difference);
 }
 
-const char *kind_of(mode_t m)
-{
-    if (S_ISDIR(m)) return "a directory";
-    if (S_ISCHR(m)) return "a character device";
-    if (S_ISBLK(m)) return "a block device";
-    if (S_ISFIFO(m)) return "a FIFO";
-    if (S_ISSOCK(m)) return "a socket";
-    return "not a regular file";
-}
-
 // Where frame file `path` is finally renamed to: itself, or an existing
 // symlink's regular-file target on the same file system as the staging
 // directory (the same rules as D3DXSaveSurfaceToFileA). False + message for
@@ -85,7 +75,7 @@ bool frame_destination(const std::string &path, dev_t staging_dev, std::string *
             return false;
         }
         if (!S_ISREG(old->st_mode)) {
-            *error = "'" + path + "' (-> '" + resolved + "') is " + kind_of(old->st_mode) +
+            *error = "'" + path + "' (-> '" + resolved + "') is " + file_kind(old->st_mode) +
                      ", not a regular file; refusing to replace it";
             return false;
         }
@@ -99,7 +89,7 @@ bool frame_destination(const std::string &path, dev_t staging_dev, std::string *
         return true;
     }
     if (!S_ISREG(lst.st_mode)) {
-        *error = "'" + path + "' is " + kind_of(lst.st_mode) + ", not a regular file; refusing to replace it";
+        *error = "'" + path + "' is " + file_kind(lst.st_mode) + ", not a regular file; refusing to replace it";
         return false;
     }
     *old = lst;

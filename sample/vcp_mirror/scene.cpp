@@ -359,16 +359,6 @@ void start_at_left_to_right(std::vector<D3DXVECTOR3> *mirror)
     std::rotate(mirror->begin(), mirror->begin() + best, mirror->end());
 }
 
-const char *file_kind(mode_t mode)
-{
-    if (S_ISDIR(mode)) return "a directory";
-    if (S_ISFIFO(mode)) return "a FIFO";
-    if (S_ISCHR(mode)) return "a character device";
-    if (S_ISBLK(mode)) return "a block device";
-    if (S_ISSOCK(mode)) return "a socket";
-    return "not a plain file";
-}
-
 // ---- the strict pre-scan of the OBJ/MTL text ----
 // tinyobjloader reads numbers leniently ("nan" -> 0, "1.5x" -> 1.5), indices
 // with atoi (4294967301 -> 5) and face sizes into 8 bits; this scan refuses
@@ -1047,6 +1037,16 @@ SceneLoad load_obj_scene(const std::string &path)
     } catch (...) {
         return fail(path, "internal error");
     }
+}
+
+const char *file_kind(mode_t mode)
+{
+    if (S_ISDIR(mode)) return "a directory";
+    if (S_ISFIFO(mode)) return "a FIFO";
+    if (S_ISCHR(mode)) return "a character device";
+    if (S_ISBLK(mode)) return "a block device";
+    if (S_ISSOCK(mode)) return "a socket";
+    return "an unknown kind of file";
 }
 
 } // namespace vcp

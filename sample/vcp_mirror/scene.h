@@ -20,6 +20,8 @@
 #include <string>
 #include <vector>
 
+#include <sys/types.h>
+
 namespace vcp {
 
 struct Color3 {
@@ -144,6 +146,10 @@ SceneLoad load_obj_scene(const std::string &path);
 // block), refused unless fstat says a regular file of at most `limit` bytes, and
 // never more than `limit` bytes read. false + *error ("PATH: why").
 bool read_regular_file(const std::string &path, uint64_t limit, std::string *text, std::string *error);
+
+// What a file that is not a regular one is, from its st_mode, for messages:
+// "a directory", "a FIFO", "a character device", "a block device", "a socket".
+const char *file_kind(mode_t mode);
 
 // The loader on OBJ text in memory: `path` names it in messages and is the base
 // of mtllib and map_Kd; each mtllib file (resolved against path's directory)

@@ -7,6 +7,7 @@
 //   stability_study [--out FILE] [--check]
 //     --out FILE  where to write (default docs/stability.md), atomically
 //     --check     compute and verify the bounds the tests pin; write nothing
+#include "scene.h"
 #include "stability.h"
 
 #include <cerrno>
@@ -416,10 +417,6 @@ int usage(FILE *to, int code)
 // is written, fsync'ed and renamed; on failure it is removed and `path` is untouched.
 bool write_file_atomic(const std::string &path, const std::string &text, std::string *error)
 {
-    auto kind = [](mode_t m) {
-        return S_ISDIR(m) ? "a directory" : S_ISCHR(m) ? "a character device" : S_ISBLK(m) ? "a block device"
-             : S_ISFIFO(m) ? "a FIFO" : S_ISSOCK(m) ? "a socket" : "not a regular file";
-    };
     std::string target = path;
     struct stat old;
     bool exists = false;
@@ -451,7 +448,7 @@ bool write_file_atomic(const std::string &path, const std::string &text, std::st
         }
         if (exists && !S_ISREG(old.st_mode)) {
             *error = "cannot write " + path + (target != path ? " (-> " + target + ")" : std::string()) + ": it is " +
-                     kind(old.st_mode) + ", not a regular file; refusing to replace it";
+                     file_kind(old.st_mode) + ", not a regular file; refusing to replace it";
             return false;
         }
     } else if (errno != ENOENT) {

@@ -58,58 +58,46 @@ D3DMATRIX multiply(const D3DMATRIX& a, const D3DMATRIX& b) {
   return r;
 }
 
-Vec3d transform_normal_3x3(const Vec3d& n, const D3DMATRIX& wv);
-
-// (n, 0) * (M^-1)^T for the whole 4x4 world-view matrix M (D3D8 lights with
-// the 4x4 inverse transpose; it differs from the 3x3 one for a non-affine M),
-// by explicit inverse; a singular M falls back to the 3x3 rule below.
-Vec3d transform_normal(const Vec3d& n, const D3DMATRIX& wv) {
-  double a[4][8];
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 8; ++c) a[r][c] = c < 4 ? static_cast<double>(wv.m[r][c]) : (c - 4 == r ? 1.0 : 0.0);
-  for (int c = 0; c < 4; ++c) {
+// The inverse of the upper-left N x N of `wv` by Gauss-Jordan with partial
+// pivoting (an independent route from ffp_uniforms' 3x3 cofactors); false when
+// it is singular.
+template <int N>
+bool invert_upper_left(const D3DMATRIX& wv, double inv[N][N]) {
+  double a[N][2 * N];
+  for (int r = 0; r < N; ++r)
+    for (int c = 0; c < 2 * N; ++c) a[r][c] = c < N ? static_cast<double>(wv.m[r][c]) : (c - N == r ? 1.0 : 0.0);
+  for (int c = 0; c < N; ++c) {
     int p = c;
-    for (int r = c + 1; r < 4; ++r)
+    for (int r = c + 1; r < N; ++r)
       if (std::fabs(a[r][c]) > std::fabs(a[p][c])) p = r;
-    if (a[p][c] == 0.0) return transform_normal_3x3(n, wv);
-    for (int k = 0; k < 8; ++k) std::swap(a[c][k], a[p][k]);
+    if (a[p][c] == 0.0) return false;
+    for (int k = 0; k < 2 * N; ++k) std::swap(a[c][k], a[p][k]);
     const double d = a[c][c];
-    for (int k = 0; k < 8; ++k) a[c][k] /= d;
-    for (int r = 0; r < 4; ++r)
+    for (int k = 0; k < 2 * N; ++k) a[c][k] /= d;
+    for (int r = 0; r < N; ++r)
       if (r != c) {
         const double f = a[r][c];
-        for (int k = 0; k < 8; ++k) a[r][k] -= f * a[c][k];
+        for (int k = 0; k < 2 * N; ++k) a[r][k] -= f * a[c][k];
       }
   }
-  // inv = a[.][4..7]; n'[c] = sum_k n[k] inv^T[k][c] = sum_k n[k] inv[c][k] (k < 3: the 4th is 0).
-  Vec3d out{};
-  for (int c = 0; c < 3; ++c) out[c] = n[0] * a[c][4] + n[1] * a[c][5] + n[2] * a[c][6];
-  return out;
+  for (int r = 0; r < N; ++r)
+    for (int c = 0; c < N; ++c) inv[r][c] = a[r][N + c];
+  return true;
 }
 
-// n * (A^-1)^T for the upper 3x3 A of the world-view matrix, by explicit
-// inverse (Gauss-Jordan): an independent route from ffp_uniforms' cofactors.
-Vec3d transform_normal_3x3(const Vec3d& n, const D3DMATRIX& wv) {
-  double a[3][6];
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 6; ++c) a[r][c] = c < 3 ? static_cast<double>(wv.m[r][c]) : (c - 3 == r ? 1.0 : 0.0);
-  for (int c = 0; c < 3; ++c) {
-    int p = c;
-    for (int r = c + 1; r < 3; ++r)
-      if (std::fabs(a[r][c]) > std::fabs(a[p][c])) p = r;
-    if (a[p][c] == 0.0) return {0.0, 0.0, 0.0};  // singular: not exercised by tests
-    for (int k = 0; k < 6; ++k) std::swap(a[c][k], a[p][k]);
-    const double d = a[c][c];
-    for (int k = 0; k < 6; ++k) a[c][k] /= d;
-    for (int r = 0; r < 3; ++r)
-      if (r != c) {
-        const double f = a[r][c];
-        for (int k = 0; k < 6; ++k) a[r][k] -= f * a[c][k];
-      }
-  }
-  // inv = a[.][3..5]; n' = n * inv^T: n'[c] = sum_k n[k] inv[c][k].
+// (n, 0) * (M^-1)^T for the whole 4x4 world-view matrix M (D3D8 lights with
+// the 4x4 inverse transpose; it differs from the 3x3 one for a non-affine M);
+// a singular M falls back to n * (A^-1)^T for its upper 3x3 A, and a singular A
+// gives 0 (not exercised by tests). n'[c] = sum_k n[k] inv[c][k] (k < 3: n's
+// 4th component is 0).
+Vec3d transform_normal(const Vec3d& n, const D3DMATRIX& wv) {
+  double inv4[4][4], inv3[3][3];
   Vec3d out{};
-  for (int c = 0; c < 3; ++c) out[c] = n[0] * a[c][3] + n[1] * a[c][4] + n[2] * a[c][5];
+  if (invert_upper_left<4>(wv, inv4)) {
+    for (int c = 0; c < 3; ++c) out[c] = n[0] * inv4[c][0] + n[1] * inv4[c][1] + n[2] * inv4[c][2];
+  } else if (invert_upper_left<3>(wv, inv3)) {
+    for (int c = 0; c < 3; ++c) out[c] = n[0] * inv3[c][0] + n[1] * inv3[c][1] + n[2] * inv3[c][2];
+  }
   return out;
 }
 
