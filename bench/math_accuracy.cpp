@@ -265,7 +265,7 @@ void run_matrix(Ctx &c)
     }
     {
         Stat &s = stat(c, "D3DXMatrixInverse", 1, "scale*rotation*translation and diagonally dominant");
-        Stat &d = stat(c, "D3DXMatrixDeterminant", 0, "same matrices; scale = largest |a0j*C0j|");
+        Stat &d = stat(c, "D3DXMatrixfDeterminant", 0, "same matrices; scale = largest |a0j*C0j|");
         Rng rng(kSeed + 3);
         for (long i = 0; i < c.n; ++i) {
             const D3DXMATRIX a = rng.well_conditioned((int)(i & 1));
@@ -279,7 +279,7 @@ void run_matrix(Ctx &c)
             inverse(to_m<double>(a), &rd, &dd);
             inverse(to_m<float>(a), &rf, &df);
             acc_m(s, o, rd, rf);
-            const float dg = D3DXMatrixDeterminant(&a);
+            const float dg = D3DXMatrixfDeterminant(&a);
             // Scale for a sum of four terms: the largest term (cancellation-proof).
             M4<double> ad = to_m<double>(a), tmp;
             double dscale = 0, ddet = 0;

@@ -99,7 +99,7 @@ int main(int argc, char **argv)
     std::printf("step 2: mirror plane = (%g, %g, %g, %g)  (D3DXPlaneFromPoints)\n", s.plane.a, s.plane.b, s.plane.c,
                 s.plane.d);
     print_matrix("        reflection (D3DXMatrixReflect)", s.reflect);
-    std::printf("        determinant = %g (a mirror flips winding)\n\n", D3DXMatrixDeterminant(&s.reflect));
+    std::printf("        determinant = %g (a mirror flips winding)\n\n", D3DXMatrixfDeterminant(&s.reflect));
 
     step3_vcp(&s, camera);
     std::printf("step 3: VCP = (%g, %g, %g)\n\n", s.vcp.x, s.vcp.y, s.vcp.z);

@@ -1,7 +1,7 @@
 // fuzz_math - every d3dx8math.h function on arbitrary float bit patterns
 // (NaN, inf, denormals, huge). Checks, besides "no crash / no UB / no hang":
 //  - every function returns pOut (Inverse / PlaneIntersectLine: pOut or NULL);
-//  - D3DXMatrixInverse returns NULL exactly when D3DXMatrixDeterminant == 0, and
+//  - D3DXMatrixInverse returns NULL exactly when D3DXMatrixfDeterminant == 0, and
 //    then writes neither *pOut nor *pDeterminant; otherwise *pDeterminant is that
 //    determinant, bit for bit (shared adjugate);
 //  - PlaneIntersectLine returns NULL (pOut untouched) exactly when the line is
@@ -121,7 +121,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     { D3DXVECTOR4 o = poison<D3DXVECTOR4>(), in = V4; CHECK(D3DXVec4Transform(&o, &V4, &M1) == &o); CHECK(D3DXVec4Transform(&in, &in, &M1) == &in); CHECK(same_bits(o, in)); }
 
     // ---- matrices ----
-    const float det = D3DXMatrixDeterminant(&M1);
+    const float det = D3DXMatrixfDeterminant(&M1);
     { D3DXMATRIX o = poison<D3DXMATRIX>(), in = M1; CHECK(D3DXMatrixTranspose(&o, &M1) == &o); CHECK(D3DXMatrixTranspose(&in, &in) == &in); CHECK(same_bits(o, in)); }
     { D3DXMATRIX o = poison<D3DXMATRIX>(), in = M1; CHECK(D3DXMatrixMultiply(&o, &M1, &M2) == &o); CHECK(D3DXMatrixMultiply(&in, &in, &M2) == &in); CHECK(same_bits(o, in)); }
     { D3DXMATRIX o = poison<D3DXMATRIX>(), in = M2; CHECK(D3DXMatrixMultiply(&o, &M1, &M2) == &o); CHECK(D3DXMatrixMultiply(&in, &M1, &in) == &in); CHECK(same_bits(o, in)); }

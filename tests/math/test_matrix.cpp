@@ -82,16 +82,16 @@ TEST(MatrixTranspose, SwapsAndAliases)
     EXPECT_TRUE(a == t);
 }
 
-TEST(MatrixDeterminant, HandDerived)
+TEST(MatrixfDeterminant, HandDerived)
 {
-    EXPECT_EQ(D3DXMatrixDeterminant(&kM), 16.0f);
-    EXPECT_EQ(D3DXMatrixDeterminant(&kA), 0.0f);  // rank 2
+    EXPECT_EQ(D3DXMatrixfDeterminant(&kM), 16.0f);
+    EXPECT_EQ(D3DXMatrixfDeterminant(&kA), 0.0f);  // rank 2
     const D3DXMATRIX d(2, 0, 0, 0, 0, 4, 0, 0, 0, 0, 8, 0, 1, 2, 3, 1);
-    EXPECT_EQ(D3DXMatrixDeterminant(&d), 64.0f);
+    EXPECT_EQ(D3DXMatrixfDeterminant(&d), 64.0f);
     // An odd permutation (swap rows 0 and 1) flips the sign. Dropping a cofactor sign fails this.
     const D3DXMATRIX p(0, 1, 0, 0, 1, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1);
-    EXPECT_EQ(D3DXMatrixDeterminant(&p), -1.0f);
-    EXPECT_EQ(D3DXMatrixDeterminant(&kB), 6.0f);
+    EXPECT_EQ(D3DXMatrixfDeterminant(&p), -1.0f);
+    EXPECT_EQ(D3DXMatrixfDeterminant(&kB), 6.0f);
 }
 
 TEST(MatrixInverse, HandDerivedExactWithDeterminant)
@@ -101,7 +101,7 @@ TEST(MatrixInverse, HandDerivedExactWithDeterminant)
     EXPECT_EQ(D3DXMatrixInverse(&out, &det, &kM), &out);
     EXPECT_TRUE(matrix_ulp(out, kMInv, budget::kInverse));
     EXPECT_EQ(det, 16.0f);  // determinant exact
-    EXPECT_EQ(det, D3DXMatrixDeterminant(&kM));
+    EXPECT_EQ(det, D3DXMatrixfDeterminant(&kM));
 }
 
 TEST(MatrixInverse, AffineHasExactStructuralZeros)

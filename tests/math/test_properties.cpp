@@ -51,7 +51,7 @@ TEST(ReflectProperties, InvolutionDetMinusOneFixesPlaneFlipsNormal)
         CHECK_CASE(i, matrix_near(rr, identity(), 16 * kEps * scale));
 
         // det = -1 (a mirror flips winding). Reflecting with I - n n^T (a projection) fails this.
-        CHECK_CASE(i, near_value(D3DXMatrixDeterminant(&r), -1.0f, 16 * kEps, "det"));
+        CHECK_CASE(i, near_value(D3DXMatrixfDeterminant(&r), -1.0f, 16 * kEps, "det"));
 
         // Points on the plane stay put. Using +2da in row 3, or not dividing d by |n|, fails this.
         const D3DXVECTOR3 q = rng.vec3(-10.0f, 10.0f);
@@ -194,7 +194,7 @@ TEST(InverseProperties, InverseTimesMatrixIsIdentity)
         D3DXMATRIX inv, prod;
         float det = 0;
         ASSERT_NE(D3DXMatrixInverse(&inv, &det, &m), (D3DXMATRIX *)NULL) << "case " << i;
-        EXPECT_EQ(det, D3DXMatrixDeterminant(&m));  // the same determinant, bit for bit
+        EXPECT_EQ(det, D3DXMatrixfDeterminant(&m));  // the same determinant, bit for bit
         // Inv * M = I. A wrong cofactor sign or transposing the adjugate fails this.
         D3DXMatrixMultiply(&prod, &inv, &m);
         CHECK_CASE(i, matrix_near(prod, identity(), kind == 0 ? 256 * kEps : 64 * kEps));

@@ -75,7 +75,7 @@ TEST(MirrorSteps, Step2ReflectionOfYZPlaneFlipsX)
     EXPECT_EQ(r._22, 1.0f);
     EXPECT_EQ(r._33, 1.0f);
     EXPECT_EQ(r._44, 1.0f);
-    EXPECT_NEAR(D3DXMatrixDeterminant(&r), -1.0f, 1e-6f);
+    EXPECT_NEAR(D3DXMatrixfDeterminant(&r), -1.0f, 1e-6f);
 }
 
 // Steps 2-3. Mutation caught: VCP = eye (step 3 skipped) or a sign error in the plane's d.
@@ -284,7 +284,7 @@ TEST(MirrorCamera, FloorMirrorUsesTheMirrorsOwnAxis)
         for (vcp::Precision pr : {vcp::Precision::float32, vcp::Precision::float64, vcp::Precision::camera_relative}) {
             vcp::MirrorCamera c = vcp::compute_mirror_camera(input(floor, eye, vcp::Rotation::basis, pr));
             expect_fitted(c);
-            EXPECT_NE(D3DXMatrixDeterminant(&c.view), 0.0f);
+            EXPECT_NE(D3DXMatrixfDeterminant(&c.view), 0.0f);
         }
     EXPECT_TRUE(vcp::compute_mirror_camera(input(floor, {0, 2, 0})).up.fallback);
 }

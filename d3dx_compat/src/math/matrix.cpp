@@ -26,7 +26,7 @@ inline lanes4 operator+(lanes4 a, lanes4 b) { return {{a.v[0] + b.v[0], a.v[1] +
 // determinant expanded along row 0. Cofactor C[i][j] = (-1)^(i+j) minor(i,j) is
 // evaluated as sign * ((p*x - q*y) + r*z) from the 2x2 minors of rows 2,3 (s_kl,
 // for cofactors of rows 0,1) and rows 0,1 (t_kl, for rows 2,3). Lane k of
-// adjugate row i is C[k][i]. D3DXMatrixInverse and D3DXMatrixDeterminant share
+// adjugate row i is C[k][i]. D3DXMatrixInverse and D3DXMatrixfDeterminant share
 // this, so the determinant they report is identical.
 struct Adjugate {
     lanes4 row[4];
@@ -78,7 +78,7 @@ void set_identity(D3DMATRIX *m)
 
 extern "C" {
 
-FLOAT WINAPI D3DXMatrixDeterminant(CONST D3DXMATRIX *pM)
+FLOAT WINAPI D3DXMatrixfDeterminant(CONST D3DXMATRIX *pM)
 {
     Adjugate adj;
     compute_adjugate(*pM, &adj);
