@@ -7,6 +7,10 @@ d3dx_compat_add_gtest(math_tests LABELS math
     test_vector.cpp
     test_properties.cpp
     test_extremes.cpp
+    test_native_transform.cpp
+    test_native_quaternion.cpp
+    test_native_vector_color.cpp
+    test_matrix_stack.cpp
   LIBS d3dx_compat::math)
 
 # The public header compiles as C++11 and as C11 (built as part of `all`).
