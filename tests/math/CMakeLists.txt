@@ -11,6 +11,7 @@ d3dx_compat_add_gtest(math_tests LABELS math
     test_native_quaternion.cpp
     test_native_vector_color.cpp
     test_matrix_stack.cpp
+    test_d3dx9_names.cpp
   LIBS d3dx_compat::math)
 
 # The public header compiles as C++11 and as C11 (built as part of `all`).
