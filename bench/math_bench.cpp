@@ -16,6 +16,9 @@
 #include <glm/ext/matrix_transform.hpp>
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_inverse.hpp>
+#include <glm/gtc/quaternion.hpp>
+#define GLM_ENABLE_EXPERIMENTAL
+#include <glm/gtx/euler_angles.hpp>
 
 #include <algorithm>
 #include <cerrno>
@@ -84,6 +87,47 @@ const Inputs &inputs()
 }
 
 glm::vec3 gv(const D3DXVECTOR3 &v) { return glm::vec3(v.x, v.y, v.z); }
+
+// Inputs of the quaternion / composite-transform benchmarks (a separate seed, so
+// the inputs of the benchmarks above are unchanged).
+struct QInputs {
+    std::vector<D3DXQUATERNION> q1, q2;
+    std::vector<glm::quat> g1, g2;
+    std::vector<D3DXVECTOR3> scale, center, center2, trans;
+    std::vector<float> yaw, pitch, roll, t;
+};
+
+D3DXQUATERNION unit_quat(std::mt19937 &g)
+{
+    D3DXQUATERNION q(uniform(g, -1, 1), uniform(g, -1, 1), uniform(g, -1, 1), uniform(g, -1, 1));
+    D3DXQuaternionNormalize(&q, &q);
+    return q;
+}
+
+const QInputs &qinputs()
+{
+    static const QInputs in = [] {
+        QInputs x;
+        std::mt19937 g(20260514u);
+        for (size_t i = 0; i < kRing; ++i) {
+            const D3DXQUATERNION a = unit_quat(g), b = unit_quat(g);
+            x.q1.push_back(a);
+            x.q2.push_back(b);
+            x.g1.push_back(glm::quat(a.w, a.x, a.y, a.z));
+            x.g2.push_back(glm::quat(b.w, b.x, b.y, b.z));
+            x.scale.push_back(D3DXVECTOR3(uniform(g, 0.5f, 2), uniform(g, 0.5f, 2), uniform(g, 0.5f, 2)));
+            x.center.push_back(D3DXVECTOR3(uniform(g, -5, 5), uniform(g, -5, 5), uniform(g, -5, 5)));
+            x.center2.push_back(D3DXVECTOR3(uniform(g, -5, 5), uniform(g, -5, 5), uniform(g, -5, 5)));
+            x.trans.push_back(D3DXVECTOR3(uniform(g, -50, 50), uniform(g, -50, 50), uniform(g, -50, 50)));
+            x.yaw.push_back(uniform(g, -3.14f, 3.14f));
+            x.pitch.push_back(uniform(g, -1.5f, 1.5f));
+            x.roll.push_back(uniform(g, -3.14f, 3.14f));
+            x.t.push_back(uniform(g, 0, 1));
+        }
+        return x;
+    }();
+    return in;
+}
 
 // ---- Reflect: GLM has no plane-reflection matrix; this is the GLM-idiomatic
 // version of the same formula (normalize the plane, I - 2nn^T, translation -2dn).
@@ -280,6 +324,113 @@ void BM_PlaneFromPoints_glm(benchmark::State &st)
     }
 }
 
+// ---- QuaternionSlerp: glm::slerp (also the shorter arc, linear when nearly parallel).
+void BM_QuaternionSlerp_d3dx(benchmark::State &st)
+{
+    const QInputs &in = qinputs();
+    size_t i = 0;
+    D3DXQUATERNION o;
+    for (auto _ : st) {
+        benchmark::DoNotOptimize(D3DXQuaternionSlerp(&o, &in.q1[i], &in.q2[i], in.t[i]));
+        benchmark::DoNotOptimize(o);
+        i = (i + 1) & (kRing - 1);
+    }
+}
+void BM_QuaternionSlerp_glm(benchmark::State &st)
+{
+    const QInputs &in = qinputs();
+    size_t i = 0;
+    for (auto _ : st) {
+        glm::quat o = glm::slerp(in.g1[i], in.g2[i], in.t[i]);
+        benchmark::DoNotOptimize(o);
+        i = (i + 1) & (kRing - 1);
+    }
+}
+
+// ---- RotationYawPitchRoll: glm::yawPitchRoll (the same Y, X, Z angles).
+void BM_RotationYawPitchRoll_d3dx(benchmark::State &st)
+{
+    const QInputs &in = qinputs();
+    size_t i = 0;
+    D3DXMATRIX o;
+    for (auto _ : st) {
+        benchmark::DoNotOptimize(D3DXMatrixRotationYawPitchRoll(&o, in.yaw[i], in.pitch[i], in.roll[i]));
+        benchmark::DoNotOptimize(o);
+        i = (i + 1) & (kRing - 1);
+    }
+}
+void BM_RotationYawPitchRoll_glm(benchmark::State &st)
+{
+    const QInputs &in = qinputs();
+    size_t i = 0;
+    for (auto _ : st) {
+        glm::mat4 o = glm::yawPitchRoll(in.yaw[i], in.pitch[i], in.roll[i]);
+        benchmark::DoNotOptimize(o);
+        i = (i + 1) & (kRing - 1);
+    }
+}
+
+// ---- Transformation (every argument given): GLM has no single call; this is the
+// GLM-idiomatic composition of the same factors (column vectors, so right to left):
+// T(t) T(rc) R T(-rc) T(sc) Rs S Rs^-1 T(-sc).
+glm::mat4 glm_transformation(const glm::vec3 &sc, const glm::quat &sr, const glm::vec3 &s, const glm::vec3 &rc,
+                             const glm::quat &r, const glm::vec3 &t)
+{
+    glm::mat4 m = glm::translate(glm::mat4(1.0f), t + rc);
+    m = m * glm::mat4_cast(r);
+    m = glm::translate(m, sc - rc);
+    m = m * glm::mat4_cast(sr);
+    m = glm::scale(m, s);
+    m = m * glm::mat4_cast(glm::conjugate(sr));
+    return glm::translate(m, -sc);
+}
+void BM_Transformation_d3dx(benchmark::State &st)
+{
+    const QInputs &in = qinputs();
+    size_t i = 0;
+    D3DXMATRIX o;
+    for (auto _ : st) {
+        benchmark::DoNotOptimize(D3DXMatrixTransformation(&o, &in.center[i], &in.q1[i], &in.scale[i], &in.center2[i],
+                                                          &in.q2[i], &in.trans[i]));
+        benchmark::DoNotOptimize(o);
+        i = (i + 1) & (kRing - 1);
+    }
+}
+void BM_Transformation_glm(benchmark::State &st)
+{
+    const QInputs &in = qinputs();
+    size_t i = 0;
+    for (auto _ : st) {
+        glm::mat4 o = glm_transformation(gv(in.center[i]), in.g1[i], gv(in.scale[i]), gv(in.center2[i]), in.g2[i],
+                                         gv(in.trans[i]));
+        benchmark::DoNotOptimize(o);
+        i = (i + 1) & (kRing - 1);
+    }
+}
+
+// ---- RotationQuaternion: glm::mat4_cast.
+void BM_RotationQuaternion_d3dx(benchmark::State &st)
+{
+    const QInputs &in = qinputs();
+    size_t i = 0;
+    D3DXMATRIX o;
+    for (auto _ : st) {
+        benchmark::DoNotOptimize(D3DXMatrixRotationQuaternion(&o, &in.q1[i]));
+        benchmark::DoNotOptimize(o);
+        i = (i + 1) & (kRing - 1);
+    }
+}
+void BM_RotationQuaternion_glm(benchmark::State &st)
+{
+    const QInputs &in = qinputs();
+    size_t i = 0;
+    for (auto _ : st) {
+        glm::mat4 o = glm::mat4_cast(in.g1[i]);
+        benchmark::DoNotOptimize(o);
+        i = (i + 1) & (kRing - 1);
+    }
+}
+
 #define PAIR(name)                       \
     BENCHMARK(BM_##name##_d3dx)->Name(#name "/d3dx"); \
     BENCHMARK(BM_##name##_glm)->Name(#name "/glm")
@@ -292,12 +443,28 @@ PAIR(Multiply);
 PAIR(Inverse);
 PAIR(Vec3TransformCoord);
 PAIR(PlaneFromPoints);
+PAIR(QuaternionSlerp);
+PAIR(RotationYawPitchRoll);
+PAIR(Transformation);
+PAIR(RotationQuaternion);
 
-const char *const kPairs[] = {"Reflect",  "PerspectiveOffCenterLH", "LookAtLH", "LookAtRH",
-                              "Multiply", "Inverse",                "Vec3TransformCoord", "PlaneFromPoints"};
-const char *const kGlmName[] = {"glm_reflect (GLM ops, same formula)", "glm::frustumLH_ZO", "glm::lookAtLH",
-                                "glm::lookAtRH", "glm::mat4 operator*", "glm::inverse",
-                                "mat4 * vec4, divide by w", "normalize(cross), -dot"};
+const char *const kPairs[] = {"Reflect",         "PerspectiveOffCenterLH", "LookAtLH",
+                              "LookAtRH",        "Multiply",               "Inverse",
+                              "Vec3TransformCoord", "PlaneFromPoints",     "QuaternionSlerp",
+                              "RotationYawPitchRoll", "Transformation",    "RotationQuaternion"};
+const char *const kGlmName[] = {"glm_reflect (GLM ops, same formula)",
+                                "glm::frustumLH_ZO",
+                                "glm::lookAtLH",
+                                "glm::lookAtRH",
+                                "glm::mat4 operator*",
+                                "glm::inverse",
+                                "mat4 * vec4, divide by w",
+                                "normalize(cross), -dot",
+                                "glm::slerp",
+                                "glm::yawPitchRoll",
+                                "glm_transformation (translate/mat4_cast/scale, same factors)",
+                                "glm::mat4_cast"};
+constexpr int kPairCount = (int)(sizeof kPairs / sizeof kPairs[0]);
 
 // Collects per-run times while printing the normal console output. The ratio
 // uses the fastest repetition of each benchmark: on a shared, loaded machine the
@@ -340,7 +507,8 @@ std::string table(const RatioReporter &rep, int *over)
         std::snprintf(buf, sizeof buf, "| D3DXMatrix%s | %.2f | %s | %.2f | %.2f | %s |\n", kPairs[k], d,
                       kGlmName[k], g, ratio, ratio <= 1.25 ? "yes" : "**no**");
         std::string line = buf;
-        if (std::strncmp(kPairs[k], "Vec3", 4) == 0 || std::strncmp(kPairs[k], "Plane", 5) == 0)
+        if (std::strncmp(kPairs[k], "Vec3", 4) == 0 || std::strncmp(kPairs[k], "Plane", 5) == 0 ||
+            std::strncmp(kPairs[k], "Quaternion", 10) == 0)
             line.replace(line.find("D3DXMatrix"), 10, "D3DX");
         o += line;
     }
@@ -385,6 +553,15 @@ std::string notes()
          "column stays 0).\n";
     n += "- PerspectiveOffCenterLH's GLM counterpart glm::frustumLH_ZO has the opposite sign on m20/m21 (GLM 0.9.9; "
          "see math-accuracy.md): the timing is comparable, the result is not.\n";
+    n += "- Transformation: GLM has no single call; its row is the GLM-idiomatic composition of the same factors "
+         "(glm::translate, glm::mat4_cast, glm::scale, three 4x4 products). D3DX8's chain has nine factors; every one "
+         "is affine, so we evaluate each product as a 4x3 times 3x3 (rotations) or a row update (translations, "
+         "scaling), dropping only terms that are exact zeros or exact copies (the unit tests pin Wine's native "
+         "vectors).\n";
+    n += "- QuaternionSlerp: both take the shorter arc and fall back to linear weights for nearly parallel inputs "
+         "(D3DX: 1 - |dot| <= 0.001); inputs are random unit quaternions, t in [0, 1].\n";
+    n += "- RotationYawPitchRoll / RotationQuaternion: the closed forms, with the shared products formed once "
+         "(the same IEEE operations as the written-out native expressions).\n";
     return n;
 }
 
@@ -425,8 +602,8 @@ int main(int argc, char **argv)
     benchmark::Shutdown();
     int over = 0;
     const std::string t = table(rep, &over);
-    std::printf("\nRatio ours/GLM (fastest repetition of each):\n\n%s\n%d of 8 pairs above 1.25x\n",
-                t.c_str(), over);
+    std::printf("\nRatio ours/GLM (fastest repetition of each):\n\n%s\n%d of %d pairs above 1.25x\n",
+                t.c_str(), over, kPairCount);
     if (!md_out.empty()) {
         std::string doc;
         doc += "# D3DX8 math benchmark: d3dx_compat vs GLM\n\n";

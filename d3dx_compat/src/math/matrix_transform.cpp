@@ -58,12 +58,26 @@ extern "C" {
 
 D3DXMATRIX *WINAPI D3DXMatrixRotationQuaternion(D3DXMATRIX *pOut, CONST D3DXQUATERNION *pQ)
 {
-    const Rot3 r = rotation_of(pQ->x, pQ->y, pQ->z, pQ->w);
-    Affine a;
-    for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) a.m[i][j] = r.m[i][j];
-    a.m[3][0] = a.m[3][1] = a.m[3][2] = 0.0f;
-    write(pOut, a);
+    // The rotation_of() expressions with the shared products formed once (same operations).
+    const FLOAT x = pQ->x, y = pQ->y, z = pQ->z, w = pQ->w;
+    const FLOAT xx = x * x, yy = y * y, zz = z * z, xy = x * y, xz = x * z, yz = y * z, xw = x * w, yw = y * w,
+                zw = z * w;
+    D3DMATRIX r;
+    r.m[0][0] = 1.0f - 2.0f * (yy + zz);
+    r.m[0][1] = 2.0f * (xy + zw);
+    r.m[0][2] = 2.0f * (xz - yw);
+    r.m[0][3] = 0.0f;
+    r.m[1][0] = 2.0f * (xy - zw);
+    r.m[1][1] = 1.0f - 2.0f * (xx + zz);
+    r.m[1][2] = 2.0f * (yz + xw);
+    r.m[1][3] = 0.0f;
+    r.m[2][0] = 2.0f * (xz + yw);
+    r.m[2][1] = 2.0f * (yz - xw);
+    r.m[2][2] = 1.0f - 2.0f * (xx + yy);
+    r.m[2][3] = 0.0f;
+    r.m[3][0] = r.m[3][1] = r.m[3][2] = 0.0f;
+    r.m[3][3] = 1.0f;
+    *static_cast<D3DMATRIX *>(pOut) = r;
     return pOut;
 }
 
@@ -73,18 +87,23 @@ D3DXMATRIX *WINAPI D3DXMatrixRotationYawPitchRoll(D3DXMATRIX *pOut, FLOAT Yaw, F
     const FLOAT sr = sinf(Roll), cr = cosf(Roll);
     const FLOAT sp = sinf(Pitch), cp = cosf(Pitch);
     const FLOAT sy = sinf(Yaw), cy = cosf(Yaw);
-    Affine a;
-    a.m[0][0] = sr * sp * sy + cr * cy;
-    a.m[0][1] = sr * cp;
-    a.m[0][2] = sr * sp * cy - cr * sy;
-    a.m[1][0] = cr * sp * sy - sr * cy;
-    a.m[1][1] = cr * cp;
-    a.m[1][2] = cr * sp * cy + sr * sy;
-    a.m[2][0] = cp * sy;
-    a.m[2][1] = -sp;
-    a.m[2][2] = cp * cy;
-    a.m[3][0] = a.m[3][1] = a.m[3][2] = 0.0f;
-    write(pOut, a);
+    const FLOAT srsp = sr * sp, crsp = cr * sp;  // the left-to-right partial products, formed once
+    D3DMATRIX r;
+    r.m[0][0] = srsp * sy + cr * cy;
+    r.m[0][1] = sr * cp;
+    r.m[0][2] = srsp * cy - cr * sy;
+    r.m[0][3] = 0.0f;
+    r.m[1][0] = crsp * sy - sr * cy;
+    r.m[1][1] = cr * cp;
+    r.m[1][2] = crsp * cy + sr * sy;
+    r.m[1][3] = 0.0f;
+    r.m[2][0] = cp * sy;
+    r.m[2][1] = -sp;
+    r.m[2][2] = cp * cy;
+    r.m[2][3] = 0.0f;
+    r.m[3][0] = r.m[3][1] = r.m[3][2] = 0.0f;
+    r.m[3][3] = 1.0f;
+    *static_cast<D3DMATRIX *>(pOut) = r;
     return pOut;
 }
 
