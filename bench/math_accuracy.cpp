@@ -704,6 +704,261 @@ void run_vector(Ctx &c)
     }
 }
 
+// ---- DX8.1 additions ---------------------------------------------------------
+template <class T> Q4<T> to_q(const D3DXQUATERNION &q) { return {(T)q.x, (T)q.y, (T)q.z, (T)q.w}; }
+D3DXQUATERNION unit_quat(Rng &rng)
+{
+    for (;;) {
+        D3DXQUATERNION q(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+        const float l = D3DXQuaternionLength(&q);
+        if (l < 0.25f || l > 1.0f) continue;
+        D3DXQuaternionNormalize(&q, &q);
+        return q;
+    }
+}
+void acc_q(Stat &s, const D3DXQUATERNION &got, const Q4<double> &ref, const Q4<float> &model)
+{
+    accumulate(s, &got.x, &ref.x, &model.x, 4, 4);
+}
+
+void run_dx81(Ctx &c)
+{
+    {
+        Stat &s = stat(c, "D3DXMatrixRotationQuaternion", 0, "unit quaternions");
+        Stat &t = stat(c, "D3DXMatrixTransformation", 32,
+                       "every argument: unit quaternions, scaling in [0.5,2], centres in [-5,5]^3, translation in "
+                       "[-50,50]^3; model = the 4x4 product chain");
+        Stat &a = stat(c, "D3DXMatrixAffineTransformation", 0,
+                       "scaling in [0.5,2], unit quaternion, centre in [-5,5]^3, translation in [-50,50]^3; row 3 scale "
+                       "= sum of |terms|");
+        Rng rng(kSeed + 60);
+        for (long i = 0; i < c.n; ++i) {
+            const D3DXQUATERNION q = unit_quat(rng), r = unit_quat(rng);
+            const D3DXVECTOR3 sv(rng.uniform(0.5f, 2), rng.uniform(0.5f, 2), rng.uniform(0.5f, 2));
+            const D3DXVECTOR3 sc = rng.vec3(-5, 5), rc = rng.vec3(-5, 5), tr = rng.vec3(-50, 50);
+            D3DXMATRIX o;
+            D3DXMatrixRotationQuaternion(&o, &q);
+            acc_m(s, o, rotation_quaternion(to_q<double>(q)), rotation_quaternion(to_q<float>(q)));
+            D3DXMatrixTransformation(&o, &sc, &q, &sv, &rc, &r, &tr);
+            acc_m(t, o,
+                  transformation(to_v<double>(sc), to_q<double>(q), to_v<double>(sv), to_v<double>(rc),
+                                 to_q<double>(r), to_v<double>(tr)),
+                  transformation(to_v<float>(sc), to_q<float>(q), to_v<float>(sv), to_v<float>(rc), to_q<float>(r),
+                                 to_v<float>(tr)));
+            const float k = sv.x;
+            D3DXMatrixAffineTransformation(&o, k, &rc, &q, &tr);
+            // Reference: k R, translation rc (I - R) + t, in double; model: the same in float, native order.
+            const M4<double> rd = rotation_quaternion(to_q<double>(q));
+            const M4<float> rf = rotation_quaternion(to_q<float>(q));
+            M4<double> ad = zero<double>(), sc_ = zero<double>();
+            M4<float> af = zero<float>();
+            const double cd[3] = {rc.x, rc.y, rc.z}, td[3] = {tr.x, tr.y, tr.z};
+            for (int ii = 0; ii < 3; ++ii)
+                for (int j = 0; j < 3; ++j) {
+                    ad.m[ii][j] = (double)k * rd.m[ii][j];
+                    af.m[ii][j] = k * rf.m[ii][j];
+                }
+            for (int ii = 0; ii < 3; ++ii)  // the 3x3 part: the largest element of its row, as acc_m
+                for (int j = 0; j < 3; ++j)
+                    sc_.m[ii][j] = std::fmax(std::fabs(ad.m[ii][0]), std::fmax(std::fabs(ad.m[ii][1]), std::fabs(ad.m[ii][2])));
+            for (int j = 0; j < 3; ++j) {
+                double v = td[j], sum = std::fabs(td[j]);
+                for (int ii = 0; ii < 3; ++ii) {
+                    const double term = cd[ii] * ((ii == j ? 1.0 : 0.0) - rd.m[ii][j]);
+                    v += term;
+                    sum += std::fabs(cd[ii]) * (std::fabs(rd.m[ii][j]) + (ii == j ? 1.0 : 0.0));
+                }
+                ad.m[3][j] = v;
+                sc_.m[3][j] = sum;
+            }
+            const float cf[3] = {rc.x, rc.y, rc.z};
+            af.m[3][0] = cf[0] * (1.0f - rf.m[0][0]) - cf[1] * rf.m[1][0] - cf[2] * rf.m[2][0] + tr.x;
+            af.m[3][1] = cf[1] * (1.0f - rf.m[1][1]) - cf[0] * rf.m[0][1] - cf[2] * rf.m[2][1] + tr.y;
+            af.m[3][2] = cf[2] * (1.0f - rf.m[2][2]) - cf[0] * rf.m[0][2] - cf[1] * rf.m[1][2] + tr.z;
+            ad.m[3][3] = af.m[3][3] = 1;
+            sc_.m[3][3] = 1;
+            accumulate_each(a, &o.m[0][0], &ad.m[0][0], &af.m[0][0], 16, &sc_.m[0][0]);
+        }
+    }
+    {
+        Stat &s = stat(c, "D3DXMatrixRotationYawPitchRoll", 64, "angles in [-pi,pi]; libm sinf/cosf vs sin/cos");
+        Stat &q = stat(c, "D3DXQuaternionRotationYawPitchRoll", 16, "angles in [-pi,pi]; libm sinf/cosf vs sin/cos");
+        Rng rng(kSeed + 61);
+        for (long i = 0; i < c.n; ++i) {
+            const float y = rng.uniform(-3.14159f, 3.14159f), p = rng.uniform(-3.14159f, 3.14159f),
+                        r = rng.uniform(-3.14159f, 3.14159f);
+            D3DXMATRIX o;
+            D3DXMatrixRotationYawPitchRoll(&o, y, p, r);
+            acc_m(s, o, yaw_pitch_roll<double>(y, p, r), yaw_pitch_roll<float>(y, p, r));
+            D3DXQUATERNION oq;
+            D3DXQuaternionRotationYawPitchRoll(&oq, y, p, r);
+            acc_q(q, oq, quat_yaw_pitch_roll<double>(y, p, r), quat_yaw_pitch_roll<float>(y, p, r));
+        }
+    }
+    {
+        Stat &s = stat(c, "D3DXMatrixShadow", 8,
+                       "light in [-10,10]^4, unnormalized plane; scale = |P.L| + |p_i l_j| per element");
+        Rng rng(kSeed + 62);
+        for (long i = 0; i < c.n; ++i) {
+            const D3DXVECTOR3 n = rng.direction() * rng.uniform(0.1f, 10.0f);
+            const D3DXPLANE pl(n.x, n.y, n.z, rng.uniform(-10, 10));
+            const D3DXVECTOR4 l(rng.uniform(-10, 10), rng.uniform(-10, 10), rng.uniform(-10, 10), rng.uniform(-1, 1));
+            D3DXMATRIX o;
+            D3DXMatrixShadow(&o, &l, &pl);
+            const V4<double> pd = plane_normalize(V4<double>{pl.a, pl.b, pl.c, pl.d});
+            const V4<float> pf = plane_normalize(V4<float>{pl.a, pl.b, pl.c, pl.d});
+            const double P[4] = {pd.x, pd.y, pd.z, pd.w}, L[4] = {l.x, l.y, l.z, l.w};
+            const float Pf[4] = {pf.x, pf.y, pf.z, pf.w}, Lf[4] = {l.x, l.y, l.z, l.w};
+            const double dd = P[0] * L[0] + P[1] * L[1] + P[2] * L[2] + P[3] * L[3];
+            const double dsc = std::fabs(P[0] * L[0]) + std::fabs(P[1] * L[1]) + std::fabs(P[2] * L[2]) +
+                               std::fabs(P[3] * L[3]);
+            const float df = Pf[0] * Lf[0] + Pf[1] * Lf[1] + Pf[2] * Lf[2] + Pf[3] * Lf[3];
+            M4<double> rd, sc;
+            M4<float> rf;
+            for (int ii = 0; ii < 4; ++ii)
+                for (int j = 0; j < 4; ++j) {
+                    rd.m[ii][j] = (ii == j ? dd : 0.0) - P[ii] * L[j];
+                    rf.m[ii][j] = ii == j ? df - Pf[ii] * Lf[j] : -Pf[ii] * Lf[j];
+                    sc.m[ii][j] = (ii == j ? dsc : 0.0) + std::fabs(P[ii] * L[j]);
+                }
+            accumulate_each(s, &o.m[0][0], &rd.m[0][0], &rf.m[0][0], 16, &sc.m[0][0]);
+        }
+    }
+    {
+        Stat &m = stat(c, "D3DXQuaternionMultiply", 0, "components in [-2,2]; scale = sum of |terms|");
+        Stat &sl = stat(c, "D3DXQuaternionSlerp", 32, "unit quaternions, t in [0,1]; libm acosf/sinf vs acos/sin");
+        Stat &rm = stat(c, "D3DXQuaternionRotationMatrix", 16,
+                        "rotation matrices of unit quaternions (all four branches)");
+        Stat &ln = stat(c, "D3DXQuaternionLn", 64, "unit quaternions with |w| <= 0.99 (1 - w^2 cancels as |w| -> 1)");
+        Stat &ex = stat(c, "D3DXQuaternionExp", 16, "pure quaternions, |v| in [0.01,3]");
+        Rng rng(kSeed + 63);
+        for (long i = 0; i < c.n; ++i) {
+            D3DXQUATERNION a(rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-2, 2));
+            D3DXQUATERNION b(rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-2, 2));
+            D3DXQUATERNION o;
+            D3DXQuaternionMultiply(&o, &a, &b);
+            const Q4<double> ad = to_q<double>(a), bd = to_q<double>(b);
+            const Q4<double> md = quat_multiply(ad, bd);
+            const Q4<float> mf = quat_multiply(to_q<float>(a), to_q<float>(b));
+            const Q4<double> aa = {std::fabs(ad.x), std::fabs(ad.y), std::fabs(ad.z), std::fabs(ad.w)};
+            const Q4<double> ba = {std::fabs(bd.x), std::fabs(bd.y), std::fabs(bd.z), std::fabs(bd.w)};
+            const Q4<double> ms = {ba.w * aa.x + ba.x * aa.w + ba.y * aa.z + ba.z * aa.y,
+                                   ba.w * aa.y + ba.x * aa.z + ba.y * aa.w + ba.z * aa.x,
+                                   ba.w * aa.z + ba.x * aa.y + ba.y * aa.x + ba.z * aa.w,
+                                   ba.w * aa.w + ba.x * aa.x + ba.y * aa.y + ba.z * aa.z};
+            accumulate_each(m, &o.x, &md.x, &mf.x, 4, &ms.x);
+            a = unit_quat(rng);
+            b = unit_quat(rng);
+            const float t = rng.uniform(0, 1);
+            D3DXQuaternionSlerp(&o, &a, &b, t);
+            acc_q(sl, o, quat_slerp(to_q<double>(a), to_q<double>(b), (double)t),
+                  quat_slerp(to_q<float>(a), to_q<float>(b), t));
+            D3DXMATRIX r;
+            D3DXMatrixRotationQuaternion(&r, &a);
+            D3DXQuaternionRotationMatrix(&o, &r);
+            acc_q(rm, o, quat_rotation_matrix(to_m<double>(r)), quat_rotation_matrix(to_m<float>(r)));
+            if (std::fabs(a.w) <= 0.99f) {
+                D3DXQuaternionLn(&o, &a);
+                acc_q(ln, o, quat_ln(to_q<double>(a)), quat_ln(to_q<float>(a)));
+            }
+            const D3DXVECTOR3 dir = rng.direction();
+            const float len = rng.uniform(0.01f, 3.0f) / D3DXVec3Length(&dir);
+            const D3DXQUATERNION p(dir.x * len, dir.y * len, dir.z * len, 0.0f);
+            D3DXQuaternionExp(&o, &p);
+            acc_q(ex, o, quat_exp(to_q<double>(p)), quat_exp(to_q<float>(p)));
+        }
+    }
+    {
+        Stat &h = stat(c, "D3DXVec3Hermite", 0, "points/tangents in [-10,10]^3, s in [0,1]; scale = sum of |terms|");
+        Stat &cr = stat(c, "D3DXVec3CatmullRom", 0, "points in [-10,10]^3, s in [0,1]; scale = sum of |terms|");
+        Stat &bc = stat(c, "D3DXVec3BaryCentric", 0, "points in [-10,10]^3, f,g in [0,1]; scale = sum of |terms|");
+        Stat &x4 = stat(c, "D3DXVec4Cross", 0, "components in [-10,10]; scale = sum of |terms|");
+        Rng rng(kSeed + 64);
+        for (long i = 0; i < c.n; ++i) {
+            const D3DXVECTOR3 v0 = rng.vec3(-10, 10), v1 = rng.vec3(-10, 10), v2 = rng.vec3(-10, 10),
+                              v3 = rng.vec3(-10, 10);
+            const float s = rng.uniform(0, 1), f = rng.uniform(0, 1), g = rng.uniform(0, 1);
+            D3DXVECTOR3 o;
+            const float *p0 = &v0.x, *p1 = &v1.x, *p2 = &v2.x, *p3 = &v3.x;
+            double rd[3], sc[3];
+            float rf[3];
+            D3DXVec3Hermite(&o, &v0, &v1, &v2, &v3, s);
+            for (int k = 0; k < 3; ++k) {
+                rd[k] = hermite1<double>(p0[k], p1[k], p2[k], p3[k], s);
+                rf[k] = hermite1<float>(p0[k], p1[k], p2[k], p3[k], s);
+                const double sd = s;
+                sc[k] = std::fabs(2 * sd * sd * sd - 3 * sd * sd + 1) * std::fabs(p0[k]) +
+                        std::fabs(sd * sd * sd - 2 * sd * sd + sd) * std::fabs(p1[k]) +
+                        std::fabs(-2 * sd * sd * sd + 3 * sd * sd) * std::fabs(p2[k]) +
+                        std::fabs(sd * sd * sd - sd * sd) * std::fabs(p3[k]) + 3 * std::fabs(p0[k]) + std::fabs(p1[k]) +
+                        3 * std::fabs(p2[k]) + std::fabs(p3[k]);  // plus the basis polynomials' own cancellation
+            }
+            accumulate_each(h, &o.x, rd, rf, 3, sc);
+            D3DXVec3CatmullRom(&o, &v0, &v1, &v2, &v3, s);
+            for (int k = 0; k < 3; ++k) {
+                rd[k] = catmull_rom1<double>(p0[k], p1[k], p2[k], p3[k], s);
+                rf[k] = catmull_rom1<float>(p0[k], p1[k], p2[k], p3[k], s);
+                const double a = std::fabs(p0[k]), b = std::fabs(p1[k]), cc = std::fabs(p2[k]), d = std::fabs(p3[k]);
+                sc[k] = 0.5 * (2 * b + (cc + a) * s + (2 * a + 5 * b + 4 * cc + d) * s * s + (d + 3 * cc + 3 * b + a) * s * s * s);
+            }
+            accumulate_each(cr, &o.x, rd, rf, 3, sc);
+            D3DXVec3BaryCentric(&o, &v0, &v1, &v2, f, g);
+            for (int k = 0; k < 3; ++k) {
+                const double kd = 1.0 - (double)f - (double)g;
+                const float kf = 1.0f - f - g;
+                rd[k] = kd * p0[k] + (double)f * p1[k] + (double)g * p2[k];
+                rf[k] = kf * p0[k] + f * p1[k] + g * p2[k];
+                sc[k] = (1.0 + f + g) * std::fabs(p0[k]) + f * std::fabs(p1[k]) + g * std::fabs(p2[k]);
+            }
+            accumulate_each(bc, &o.x, rd, rf, 3, sc);
+            const D3DXVECTOR4 a4(v0.x, v0.y, v0.z, v3.x), b4(v1.x, v1.y, v1.z, v3.y), c4(v2.x, v2.y, v2.z, v3.z);
+            D3DXVECTOR4 o4;
+            D3DXVec4Cross(&o4, &a4, &b4, &c4);
+            const V4<double> ad{a4.x, a4.y, a4.z, a4.w}, bd{b4.x, b4.y, b4.z, b4.w}, cd{c4.x, c4.y, c4.z, c4.w};
+            const V4<double> xd = vec4_cross(ad, bd, cd), xs = vec4_cross_abs(ad, bd, cd);
+            const V4<float> xf = vec4_cross(V4<float>{a4.x, a4.y, a4.z, a4.w}, V4<float>{b4.x, b4.y, b4.z, b4.w},
+                                            V4<float>{c4.x, c4.y, c4.z, c4.w});
+            accumulate_each(x4, &o4.x, &xd.x, &xf.x, 4, &xs.x);
+        }
+    }
+    {
+        Stat &sa = stat(c, "D3DXColorAdjustSaturation", 16, "channels in [0,1], s in [0,2]; scale = sum of |terms|");
+        Stat &ct = stat(c, "D3DXColorAdjustContrast", 0, "channels in [0,1], c in [0,2]; scale = sum of |terms|");
+        Stat &fr = stat(c, "D3DXFresnelTerm", 1, "cos theta in [0.05,1], refraction index in [1.3,2.5]");
+        Rng rng(kSeed + 65);
+        for (long i = 0; i < c.n; ++i) {
+            const D3DXCOLOR col(rng.uniform(0, 1), rng.uniform(0, 1), rng.uniform(0, 1), rng.uniform(0, 1));
+            const float k = rng.uniform(0, 2);
+            D3DXCOLOR o;
+            D3DXColorAdjustSaturation(&o, &col, k);
+            const float *cf = &col.r;
+            const double gd = cf[0] * (double)0.2125f + cf[1] * (double)0.7154f + cf[2] * (double)0.0721f;
+            const float gf = cf[0] * 0.2125f + cf[1] * 0.7154f + cf[2] * 0.0721f;
+            double rd[4], sc[4];
+            float rf[4];
+            for (int j = 0; j < 3; ++j) {
+                rd[j] = gd + k * (cf[j] - gd);
+                rf[j] = gf + k * (cf[j] - gf);
+                sc[j] = std::fabs(gd) + k * (std::fabs(cf[j]) + std::fabs(gd));
+            }
+            rd[3] = rf[3] = cf[3], sc[3] = std::fabs(cf[3]);
+            accumulate_each(sa, &o.r, rd, rf, 4, sc);
+            D3DXColorAdjustContrast(&o, &col, k);
+            for (int j = 0; j < 3; ++j) {
+                rd[j] = 0.5 + k * (cf[j] - 0.5);
+                rf[j] = 0.5f + k * (cf[j] - 0.5f);
+                sc[j] = 0.5 + k * (std::fabs(cf[j]) + 0.5);
+            }
+            accumulate_each(ct, &o.r, rd, rf, 4, sc);
+            const float cth = rng.uniform(0.05f, 1.0f), n = rng.uniform(1.3f, 2.5f);
+            const float fg = D3DXFresnelTerm(cth, n);
+            const double fd = fresnel<double>(cth, n);
+            const float ff = fresnel<float>(cth, n);
+            accumulate(fr, &fg, &fd, &ff, 1, 1);
+        }
+    }
+}
+
 #ifdef D3DX_COMPAT_HAVE_GLM
 void run_glm(Ctx &c)
 {
@@ -799,6 +1054,7 @@ std::string cell(const std::string &s)
 }
 
 std::string extremes();
+std::string native_vectors();
 
 std::string render(const Ctx &c)
 {
@@ -844,12 +1100,74 @@ std::string render(const Ctx &c)
          "- Exact-budget functions (Multiply, Transform, ...) are exact *against native*, because the order of "
          "operations is the same (the ULP-vs-native-order column is 0); against the exact real result a "
          "4-term float dot product is of course off by up to a couple of ULPs.\n"
-         "- Structural zeros are exactly zero in every function (pinned by the unit tests).\n";
+         "- Structural zeros are exactly zero in every function (pinned by the unit tests).\n"
+         "- Quaternion Ln, Fresnel: the native formulas lose accuracy through cancellation near |w| = 1 "
+         "(1 - w^2) and for refraction indices near 1 (g - cos theta); the input ranges stop short of those "
+         "limits, and native D3DX, evaluating the same formulas, loses the same.\n";
+    o += native_vectors();
     o += extremes();
     if (!c.glm_notes.empty()) {
         o += "\n## GLM comparison (issue 2: \"GLM's lookAtLH orders operations differently\")\n\n";
         for (const std::string &n : c.glm_notes) o += "- " + n + "\n";
     }
+    return o;
+}
+
+// The DX8.1 functions whose native numbers are pinned by tests/math with the
+// vectors of Wine's d3dx9 math tests (recorded on Windows) and Wine's budgets.
+std::string native_vectors()
+{
+    struct Row {
+        const char *functions, *budget, *test;
+    };
+    static const Row rows[] = {
+        {"D3DXMatrixTransformation (63 NULL/non-NULL argument combinations; integer scaling-rotation cases)",
+         "0 / 8 / 32; 512 and 2048 for the three combinations where native treats the centres differently",
+         "NativeTransformation.*"},
+        {"D3DXMatrixAffineTransformation (every NULL combination)", "0", "NativeAffineTransformation.*"},
+        {"D3DXMatrixRotationQuaternion (unnormalized q)", "0", "NativeRotationQuaternion.*"},
+        {"D3DXMatrixRotationYawPitchRoll", "64", "NativeRotationYawPitchRoll.*"},
+        {"D3DXMatrixShadow", "8", "NativeShadow.*"},
+        {"D3DXQuaternionBaryCentric", "1", "NativeQuaternion.BaryCentric"},
+        {"D3DXQuaternionExp (incl. the zero vector)", "0 / 8 / 16", "NativeQuaternion.ExpLnAndNormCases"},
+        {"D3DXQuaternionLn (incl. w >= 1 and w == -1)", "0 / 1 / 32 / 64", "NativeQuaternion.ExpLnAndNormCases"},
+        {"D3DXQuaternionInverse, Multiply, Normalize", "0, 0, 1", "NativeQuaternion.InverseMultiplyNormalize"},
+        {"D3DXQuaternionRotationAxis (incl. zero axis), RotationYawPitchRoll", "64 / 8, 16",
+         "NativeQuaternion.RotationAxisAndYawPitchRoll"},
+        {"D3DXQuaternionRotationMatrix (all branches, traces 0.49 to 2.0)", "4 to 64",
+         "NativeQuaternion.RotationMatrixAllBranches"},
+        {"D3DXQuaternionSlerp (linear, shorter-arc and spherical branches)", "2 / 4 / 32", "NativeQuaternion.Slerp"},
+        {"D3DXQuaternionSquad", "2", "NativeQuaternion.Squad"},
+        {"D3DXQuaternionSquadSetup (incl. aliased outputs, hemisphere flips)", "0 / 4 / 16 / 32",
+         "NativeQuaternion.SquadSetupWineVectorsAndAliasing"},
+        {"D3DXQuaternionToAxisAngle (incl. NULL outputs)", "0 / 1", "NativeQuaternion.ToAxisAngle"},
+        {"D3DXQuaternionLength, LengthSq, Dot, Identity, IsIdentity, Conjugate", "0",
+         "NativeQuaternion.InlineHelpersAndNull"},
+        {"D3DXVec2 Add, BaryCentric, CatmullRom, CCW, Dot, Hermite, Length, LengthSq, Lerp, Maximize, Minimize, "
+         "Normalize, Scale, Subtract, Transform, TransformCoord, TransformNormal",
+         "0 (TransformCoord 1)", "NativeVector2.AllFunctions"},
+        {"D3DXVec3 BaryCentric, CatmullRom, Hermite", "0", "NativeVector3.SplinesAndBaryCentric"},
+        {"D3DXVec4 Add, BaryCentric, CatmullRom, Cross, Dot, Hermite, Length, LengthSq, Lerp, Maximize, Minimize, "
+         "Normalize, Scale, Subtract, Transform",
+         "0 (Normalize 1)", "NativeVector4.AllFunctions"},
+        {"D3DXColor Add, AdjustContrast, AdjustSaturation, Lerp, Modulate, Negative, Scale, Subtract",
+         "0 / 1; AdjustSaturation 16; Lerp 1 (see below)", "NativeColor.AllFunctions"},
+        {"D3DXFresnelTerm", "1", "NativeFresnel.WineVector"},
+        {"ID3DXMatrixStack (Wine's push/pop/load sequence), D3DXCreateMatrixStack", "0 (bitwise)",
+         "MatrixStack.*"},
+    };
+    std::string o = "\n## DX8.1 functions pinned to native vectors\n\n"
+                    "tests/math checks these with the vectors of Wine's d3dx9 math tests (expected values recorded "
+                    "on native Windows D3DX) and Wine's per-assertion ULP budgets; the random-input rows above "
+                    "measure the same functions' rounding.\n\n"
+                    "| functions | ULP budget (per case) | test |\n|---|---|---|\n";
+    for (const Row &r : rows) o += std::string("| ") + r.functions + " | " + r.budget + " | `" + r.test + "` |\n";
+    o += "\n- D3DXColorLerp and the other inline helpers are compiled from the header, so on Windows Wine's "
+         "expectations come from Wine's header formula ((1-s)c1 + s c2 for ColorLerp). DX8.1 programs compile the "
+         "SDK's d3dx8math.inl, whose c1 + s(c2 - c1) we keep: 1 ULP from Wine's value in one channel of Wine's "
+         "vector.\n"
+         "- D3DXMatrixTransformation: D3DX8 documents the nine-factor chain; a NULL scaling drops the scaling "
+         "centre and scaling rotation, a NULL rotation drops the rotation centre.\n";
     return o;
 }
 
@@ -965,11 +1283,12 @@ int main(int argc, char **argv)
     }
     Ctx c;
     c.n = n;
-    c.stats.reserve(64);  // Stat references stay valid while a section fills them
+    c.stats.reserve(128);  // Stat references stay valid while a section fills them
     run_matrix(c);
     run_view_projection(c);
     run_plane(c);
     run_vector(c);
+    run_dx81(c);
 #ifdef D3DX_COMPAT_HAVE_GLM
     run_glm(c);
 #endif

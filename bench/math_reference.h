@@ -229,6 +229,168 @@ template <class T> V3<T> transform_normal(const V3<T> &v, const M4<T> &m)
             m.m[0][2] * v.x + m.m[1][2] * v.y + m.m[2][2] * v.z};
 }
 
+
+// ---- the DX8.1 additions: quaternions, composite transforms, splines, colour ----
+template <class T> struct Q4 { T x, y, z, w; };
+
+template <class T> M4<T> rotation_quaternion(const Q4<T> &q)
+{
+    M4<T> r = zero<T>();
+    r.m[0][0] = T(1) - T(2) * (q.y * q.y + q.z * q.z);
+    r.m[0][1] = T(2) * (q.x * q.y + q.z * q.w);
+    r.m[0][2] = T(2) * (q.x * q.z - q.y * q.w);
+    r.m[1][0] = T(2) * (q.x * q.y - q.z * q.w);
+    r.m[1][1] = T(1) - T(2) * (q.x * q.x + q.z * q.z);
+    r.m[1][2] = T(2) * (q.y * q.z + q.x * q.w);
+    r.m[2][0] = T(2) * (q.x * q.z + q.y * q.w);
+    r.m[2][1] = T(2) * (q.y * q.z - q.x * q.w);
+    r.m[2][2] = T(1) - T(2) * (q.x * q.x + q.y * q.y);
+    r.m[3][3] = T(1);
+    return r;
+}
+template <class T> M4<T> translation(T x, T y, T z)
+{
+    M4<T> r = zero<T>();
+    for (int i = 0; i < 4; ++i) r.m[i][i] = T(1);
+    r.m[3][0] = x, r.m[3][1] = y, r.m[3][2] = z;
+    return r;
+}
+template <class T> M4<T> scaling(T x, T y, T z)
+{
+    M4<T> r = zero<T>();
+    r.m[0][0] = x, r.m[1][1] = y, r.m[2][2] = z, r.m[3][3] = T(1);
+    return r;
+}
+// D3DXMatrixRotationYawPitchRoll's closed form of Rz(roll) Rx(pitch) Ry(yaw).
+template <class T> M4<T> yaw_pitch_roll(float yaw, float pitch, float roll)
+{
+    const T sr = (T)std::sin((T)roll), cr = (T)std::cos((T)roll), sp = (T)std::sin((T)pitch),
+            cp = (T)std::cos((T)pitch), sy = (T)std::sin((T)yaw), cy = (T)std::cos((T)yaw);
+    M4<T> r = zero<T>();
+    r.m[0][0] = sr * sp * sy + cr * cy;
+    r.m[0][1] = sr * cp;
+    r.m[0][2] = sr * sp * cy - cr * sy;
+    r.m[1][0] = cr * sp * sy - sr * cy;
+    r.m[1][1] = cr * cp;
+    r.m[1][2] = cr * sp * cy + sr * sy;
+    r.m[2][0] = cp * sy;
+    r.m[2][1] = -sp;
+    r.m[2][2] = cp * cy;
+    r.m[3][3] = T(1);
+    return r;
+}
+// D3DXMatrixTransformation with every argument: the full 4x4 product chain
+// Msc^-1 Msr^-1 Ms Msr Msc Mrc^-1 Mr Mrc Mt, left to right.
+template <class T> M4<T> transformation(const V3<T> &sc, const Q4<T> &sr, const V3<T> &s, const V3<T> &rc,
+                                        const Q4<T> &r, const V3<T> &t)
+{
+    M4<T> m = translation(-sc.x, -sc.y, -sc.z);
+    m = multiply(m, rotation_quaternion(Q4<T>{-sr.x, -sr.y, -sr.z, sr.w}));
+    m = multiply(m, scaling(s.x, s.y, s.z));
+    m = multiply(m, rotation_quaternion(sr));
+    m = multiply(m, translation(sc.x, sc.y, sc.z));
+    m = multiply(m, translation(-rc.x, -rc.y, -rc.z));
+    m = multiply(m, rotation_quaternion(r));
+    m = multiply(m, translation(rc.x, rc.y, rc.z));
+    return multiply(m, translation(t.x, t.y, t.z));
+}
+template <class T> Q4<T> quat_multiply(const Q4<T> &a, const Q4<T> &b)  // D3DX order: b a
+{
+    return {b.w * a.x + b.x * a.w + b.y * a.z - b.z * a.y, b.w * a.y - b.x * a.z + b.y * a.w + b.z * a.x,
+            b.w * a.z + b.x * a.y - b.y * a.x + b.z * a.w, b.w * a.w - b.x * a.x - b.y * a.y - b.z * a.z};
+}
+template <class T> Q4<T> quat_slerp(const Q4<T> &a, const Q4<T> &b, T t)
+{
+    T k0 = T(1) - t, k1 = t, d = a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w;
+    if (d < T(0)) k1 = -k1, d = -d;
+    if (T(1) - d > T(0.001)) {
+        const T th = std::acos(d), st = std::sin(th);
+        k0 = std::sin(th * k0) / st;
+        k1 = std::sin(th * k1) / st;
+    }
+    return {k0 * a.x + k1 * b.x, k0 * a.y + k1 * b.y, k0 * a.z + k1 * b.z, k0 * a.w + k1 * b.w};
+}
+template <class T> Q4<T> quat_rotation_matrix(const M4<T> &mm)
+{
+    const T(&m)[4][4] = mm.m;
+    const T trace = m[0][0] + m[1][1] + m[2][2] + T(1);
+    if (trace > T(1)) {
+        const T s = T(2) * std::sqrt(trace);
+        return {(m[1][2] - m[2][1]) / s, (m[2][0] - m[0][2]) / s, (m[0][1] - m[1][0]) / s, T(0.25) * s};
+    }
+    int k = 0;
+    if (m[1][1] > m[k][k]) k = 1;
+    if (m[2][2] > m[k][k]) k = 2;
+    if (k == 0) {
+        const T s = T(2) * std::sqrt(T(1) + m[0][0] - m[1][1] - m[2][2]);
+        return {T(0.25) * s, (m[0][1] + m[1][0]) / s, (m[0][2] + m[2][0]) / s, (m[1][2] - m[2][1]) / s};
+    }
+    if (k == 1) {
+        const T s = T(2) * std::sqrt(T(1) + m[1][1] - m[0][0] - m[2][2]);
+        return {(m[0][1] + m[1][0]) / s, T(0.25) * s, (m[1][2] + m[2][1]) / s, (m[2][0] - m[0][2]) / s};
+    }
+    const T s = T(2) * std::sqrt(T(1) + m[2][2] - m[0][0] - m[1][1]);
+    return {(m[0][2] + m[2][0]) / s, (m[1][2] + m[2][1]) / s, T(0.25) * s, (m[0][1] - m[1][0]) / s};
+}
+template <class T> Q4<T> quat_ln(const Q4<T> &q)
+{
+    const T t = (q.w >= T(1) || q.w == T(-1)) ? T(1) : std::acos(q.w) / std::sqrt(T(1) - q.w * q.w);
+    return {t * q.x, t * q.y, t * q.z, T(0)};
+}
+template <class T> Q4<T> quat_exp(const Q4<T> &q)
+{
+    const T n = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z);
+    if (n == T(0)) return {T(0), T(0), T(0), T(1)};
+    const T s = std::sin(n);
+    return {s * q.x / n, s * q.y / n, s * q.z / n, std::cos(n)};
+}
+template <class T> Q4<T> quat_yaw_pitch_roll(float yaw, float pitch, float roll)
+{
+    const T sy = std::sin((T)yaw / T(2)), cy = std::cos((T)yaw / T(2)), sp = std::sin((T)pitch / T(2)),
+            cp = std::cos((T)pitch / T(2)), sr = std::sin((T)roll / T(2)), cr = std::cos((T)roll / T(2));
+    return {sy * cp * sr + cy * sp * cr, sy * cp * cr - cy * sp * sr, cy * cp * sr - sy * sp * cr,
+            cy * cp * cr + sy * sp * sr};
+}
+// Hermite and Catmull-Rom of one component, in native order.
+template <class T> T hermite1(T v1, T t1, T v2, T t2, T s)
+{
+    const T h1 = T(2) * s * s * s - T(3) * s * s + T(1), h2 = s * s * s - T(2) * s * s + s;
+    const T h3 = T(-2) * s * s * s + T(3) * s * s, h4 = s * s * s - s * s;
+    return h1 * v1 + h2 * t1 + h3 * v2 + h4 * t2;
+}
+template <class T> T catmull_rom1(T a, T b, T c, T d, T s)
+{
+    return T(0.5) * (T(2) * b + (c - a) * s + (T(2) * a - T(5) * b + T(4) * c - d) * s * s +
+                     (d - T(3) * c + T(3) * b - a) * s * s * s);
+}
+template <class T> V4<T> vec4_cross(const V4<T> &a, const V4<T> &b, const V4<T> &c)
+{
+    return {a.y * (b.z * c.w - c.z * b.w) - a.z * (b.y * c.w - c.y * b.w) + a.w * (b.y * c.z - b.z * c.y),
+            -(a.x * (b.z * c.w - c.z * b.w) - a.z * (b.x * c.w - c.x * b.w) + a.w * (b.x * c.z - c.x * b.z)),
+            a.x * (b.y * c.w - c.y * b.w) - a.y * (b.x * c.w - c.x * b.w) + a.w * (b.x * c.y - c.x * b.y),
+            -(a.x * (b.y * c.z - c.y * b.z) - a.y * (b.x * c.z - c.x * b.z) + a.z * (b.x * c.y - c.x * b.y))};
+}
+// The same expansion with every term's magnitude added: the condition of each component.
+inline V4<double> vec4_cross_abs(const V4<double> &a, const V4<double> &b, const V4<double> &c)
+{
+    auto m = [](double p, double q, double r, double s) { return std::fabs(p * q) + std::fabs(r * s); };
+    return {std::fabs(a.y) * m(b.z, c.w, c.z, b.w) + std::fabs(a.z) * m(b.y, c.w, c.y, b.w) +
+                std::fabs(a.w) * m(b.y, c.z, b.z, c.y),
+            std::fabs(a.x) * m(b.z, c.w, c.z, b.w) + std::fabs(a.z) * m(b.x, c.w, c.x, b.w) +
+                std::fabs(a.w) * m(b.x, c.z, c.x, b.z),
+            std::fabs(a.x) * m(b.y, c.w, c.y, b.w) + std::fabs(a.y) * m(b.x, c.w, c.x, b.w) +
+                std::fabs(a.w) * m(b.x, c.y, c.x, b.y),
+            std::fabs(a.x) * m(b.y, c.z, c.y, b.z) + std::fabs(a.y) * m(b.x, c.z, c.x, b.z) +
+                std::fabs(a.z) * m(b.x, c.y, c.x, b.y)};
+}
+template <class T> T fresnel(T c, T n)
+{
+    const T g = std::sqrt(n * n + c * c - T(1)), a = g + c, d = g - c;
+    T r = (c * a - T(1)) * (c * a - T(1)) / ((c * d + T(1)) * (c * d + T(1))) + T(1);
+    r *= T(0.5) * d * d / (a * a);
+    return r;
+}
+
 }  // namespace d3dx_compat_ref
 
 #endif
