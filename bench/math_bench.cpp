@@ -562,6 +562,9 @@ std::string notes()
          "(D3DX: 1 - |dot| <= 0.001); inputs are random unit quaternions, t in [0, 1].\n";
     n += "- RotationYawPitchRoll / RotationQuaternion: the closed forms, with the shared products formed once "
          "(the same IEEE operations as the written-out native expressions).\n";
+    n += "- One run on a shared, loaded machine: the few-nanosecond rows move by up to about 15% between runs "
+         "(D3DXMatrixMultiply, unchanged code, has measured 1.19 and 1.33 in consecutive runs); compare ratios "
+         "within a run, and rerun before reading a single row above 1.25 as a regression.\n";
     return n;
 }
 

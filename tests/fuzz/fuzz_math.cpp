@@ -210,6 +210,120 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         }
     }
 
+    // ---- the DX8.1 additions: Vec2/Vec4 families, splines, quaternions, composites, colours ----
+#define ALIAS_CHECK(T, init, call_out, call_in) \
+    do { \
+        T o = poison<T>(), in = (init); \
+        CHECK((call_out) == &o); \
+        CHECK((call_in) == &in); \
+        CHECK(same_bits(o, in)); \
+    } while (0)
+    {
+        const D3DXVECTOR2 a2(A.x, A.y), b2(B.x, B.y), c2(C.x, C.y), d2(V4.x, V4.y);
+        (void)D3DXVec2Length(&a2); (void)D3DXVec2LengthSq(&a2); (void)D3DXVec2Dot(&a2, &b2); (void)D3DXVec2CCW(&a2, &b2);
+        ALIAS_CHECK(D3DXVECTOR2, a2, D3DXVec2Add(&o, &a2, &b2), D3DXVec2Add(&in, &in, &b2));
+        ALIAS_CHECK(D3DXVECTOR2, a2, D3DXVec2Subtract(&o, &a2, &b2), D3DXVec2Subtract(&in, &in, &b2));
+        ALIAS_CHECK(D3DXVECTOR2, a2, D3DXVec2Minimize(&o, &a2, &b2), D3DXVec2Minimize(&in, &in, &b2));
+        ALIAS_CHECK(D3DXVECTOR2, a2, D3DXVec2Maximize(&o, &a2, &b2), D3DXVec2Maximize(&in, &in, &b2));
+        ALIAS_CHECK(D3DXVECTOR2, a2, D3DXVec2Scale(&o, &a2, s), D3DXVec2Scale(&in, &in, s));
+        ALIAS_CHECK(D3DXVECTOR2, b2, D3DXVec2Lerp(&o, &a2, &b2, s), D3DXVec2Lerp(&in, &a2, &in, s));
+        ALIAS_CHECK(D3DXVECTOR2, a2, D3DXVec2Normalize(&o, &a2), D3DXVec2Normalize(&in, &in));
+        ALIAS_CHECK(D3DXVECTOR2, c2, D3DXVec2Hermite(&o, &a2, &b2, &c2, &d2, s), D3DXVec2Hermite(&in, &a2, &b2, &in, &d2, s));
+        ALIAS_CHECK(D3DXVECTOR2, d2, D3DXVec2CatmullRom(&o, &a2, &b2, &c2, &d2, s), D3DXVec2CatmullRom(&in, &a2, &b2, &c2, &in, s));
+        ALIAS_CHECK(D3DXVECTOR2, a2, D3DXVec2BaryCentric(&o, &a2, &b2, &c2, s, t), D3DXVec2BaryCentric(&in, &in, &b2, &c2, s, t));
+        ALIAS_CHECK(D3DXVECTOR2, a2, D3DXVec2TransformCoord(&o, &a2, &M1), D3DXVec2TransformCoord(&in, &in, &M1));
+        ALIAS_CHECK(D3DXVECTOR2, a2, D3DXVec2TransformNormal(&o, &a2, &M1), D3DXVec2TransformNormal(&in, &in, &M1));
+        { D3DXVECTOR4 o = poison<D3DXVECTOR4>(); CHECK(D3DXVec2Transform(&o, &a2, &M1) == &o); }
+        ALIAS_CHECK(D3DXVECTOR3, A, D3DXVec3Hermite(&o, &A, &B, &C, &A, s), D3DXVec3Hermite(&in, &in, &B, &C, &A, s));
+        ALIAS_CHECK(D3DXVECTOR3, C, D3DXVec3CatmullRom(&o, &A, &B, &C, &A, s), D3DXVec3CatmullRom(&in, &A, &B, &in, &A, s));
+        ALIAS_CHECK(D3DXVECTOR3, B, D3DXVec3BaryCentric(&o, &A, &B, &C, s, t), D3DXVec3BaryCentric(&in, &A, &in, &C, s, t));
+        const D3DXVECTOR4 b4(B.x, B.y, B.z, s), c4(C.x, C.y, C.z, t);
+        (void)D3DXVec4Length(&V4); (void)D3DXVec4LengthSq(&V4); (void)D3DXVec4Dot(&V4, &b4);
+        ALIAS_CHECK(D3DXVECTOR4, V4, D3DXVec4Add(&o, &V4, &b4), D3DXVec4Add(&in, &in, &b4));
+        ALIAS_CHECK(D3DXVECTOR4, V4, D3DXVec4Subtract(&o, &V4, &b4), D3DXVec4Subtract(&in, &in, &b4));
+        ALIAS_CHECK(D3DXVECTOR4, V4, D3DXVec4Minimize(&o, &V4, &b4), D3DXVec4Minimize(&in, &in, &b4));
+        ALIAS_CHECK(D3DXVECTOR4, V4, D3DXVec4Maximize(&o, &V4, &b4), D3DXVec4Maximize(&in, &in, &b4));
+        ALIAS_CHECK(D3DXVECTOR4, V4, D3DXVec4Scale(&o, &V4, s), D3DXVec4Scale(&in, &in, s));
+        ALIAS_CHECK(D3DXVECTOR4, b4, D3DXVec4Lerp(&o, &V4, &b4, s), D3DXVec4Lerp(&in, &V4, &in, s));
+        ALIAS_CHECK(D3DXVECTOR4, V4, D3DXVec4Cross(&o, &V4, &b4, &c4), D3DXVec4Cross(&in, &in, &b4, &c4));
+        ALIAS_CHECK(D3DXVECTOR4, V4, D3DXVec4Normalize(&o, &V4), D3DXVec4Normalize(&in, &in));
+        ALIAS_CHECK(D3DXVECTOR4, b4, D3DXVec4Hermite(&o, &V4, &b4, &c4, &V4, s), D3DXVec4Hermite(&in, &V4, &in, &c4, &V4, s));
+        ALIAS_CHECK(D3DXVECTOR4, V4, D3DXVec4CatmullRom(&o, &V4, &b4, &c4, &V4, s), D3DXVec4CatmullRom(&in, &in, &b4, &c4, &V4, s));
+        ALIAS_CHECK(D3DXVECTOR4, c4, D3DXVec4BaryCentric(&o, &V4, &b4, &c4, s, t), D3DXVec4BaryCentric(&in, &V4, &b4, &in, s, t));
+
+        const D3DXQUATERNION q1(P.a, P.b, P.c, P.d), q2(V4.x, V4.y, V4.z, V4.w), q3(A.x, A.y, A.z, s), q4(B.x, B.y, B.z, t);
+        (void)D3DXQuaternionLength(&q1); (void)D3DXQuaternionLengthSq(&q1); (void)D3DXQuaternionDot(&q1, &q2);
+        (void)D3DXQuaternionIsIdentity(&q1);
+        { D3DXQUATERNION o = poison<D3DXQUATERNION>(); CHECK(D3DXQuaternionIdentity(&o) == &o); CHECK(D3DXQuaternionIsIdentity(&o)); }
+        ALIAS_CHECK(D3DXQUATERNION, q1, D3DXQuaternionConjugate(&o, &q1), D3DXQuaternionConjugate(&in, &in));
+        ALIAS_CHECK(D3DXQUATERNION, q1, D3DXQuaternionMultiply(&o, &q1, &q2), D3DXQuaternionMultiply(&in, &in, &q2));
+        ALIAS_CHECK(D3DXQUATERNION, q2, D3DXQuaternionMultiply(&o, &q1, &q2), D3DXQuaternionMultiply(&in, &q1, &in));
+        ALIAS_CHECK(D3DXQUATERNION, q1, D3DXQuaternionNormalize(&o, &q1), D3DXQuaternionNormalize(&in, &in));
+        ALIAS_CHECK(D3DXQUATERNION, q1, D3DXQuaternionInverse(&o, &q1), D3DXQuaternionInverse(&in, &in));
+        ALIAS_CHECK(D3DXQUATERNION, q1, D3DXQuaternionLn(&o, &q1), D3DXQuaternionLn(&in, &in));
+        ALIAS_CHECK(D3DXQUATERNION, q1, D3DXQuaternionExp(&o, &q1), D3DXQuaternionExp(&in, &in));
+        ALIAS_CHECK(D3DXQUATERNION, q2, D3DXQuaternionSlerp(&o, &q1, &q2, s), D3DXQuaternionSlerp(&in, &q1, &in, s));
+        ALIAS_CHECK(D3DXQUATERNION, q3, D3DXQuaternionSquad(&o, &q1, &q2, &q3, &q4, s), D3DXQuaternionSquad(&in, &q1, &q2, &in, &q4, s));
+        ALIAS_CHECK(D3DXQUATERNION, q1, D3DXQuaternionBaryCentric(&o, &q1, &q2, &q3, s, t), D3DXQuaternionBaryCentric(&in, &in, &q2, &q3, s, t));
+        { D3DXQUATERNION o = poison<D3DXQUATERNION>(); CHECK(D3DXQuaternionRotationMatrix(&o, &M1) == &o); }
+        { D3DXQUATERNION o = poison<D3DXQUATERNION>(); CHECK(D3DXQuaternionRotationAxis(&o, &A, s) == &o); }
+        { D3DXQUATERNION o = poison<D3DXQUATERNION>(); CHECK(D3DXQuaternionRotationYawPitchRoll(&o, s, t, u) == &o); }
+        {
+            D3DXVECTOR3 axis = poison<D3DXVECTOR3>();
+            float angle = 0.0f;
+            D3DXQuaternionToAxisAngle(&q1, &axis, &angle);
+            D3DXQuaternionToAxisAngle(&q1, nullptr, nullptr);
+            CHECK(same_bits(axis, D3DXVECTOR3(q1.x, q1.y, q1.z)));
+        }
+        {
+            // Squad setup: out of place vs the A output aliasing Q1 and the C output aliasing Q3.
+            D3DXQUATERNION a = poison<D3DXQUATERNION>(), b = a, c = a;
+            D3DXQuaternionSquadSetup(&a, &b, &c, &q1, &q2, &q3, &q4);
+            D3DXQUATERNION ai = q2, bi = poison<D3DXQUATERNION>(), ci = q4;
+            D3DXQuaternionSquadSetup(&ai, &bi, &ci, &q1, &ai, &q3, &ci);
+            CHECK(same_bits(a, ai) && same_bits(b, bi) && same_bits(c, ci));
+        }
+        { D3DXMATRIX o = poison<D3DXMATRIX>(); CHECK(D3DXMatrixRotationQuaternion(&o, &q1) == &o); }
+        { D3DXMATRIX o = poison<D3DXMATRIX>(); CHECK(D3DXMatrixRotationYawPitchRoll(&o, s, t, u) == &o); }
+        { D3DXMATRIX o = poison<D3DXMATRIX>(); CHECK(D3DXMatrixShadow(&o, &V4, &P) == &o); }
+        {
+            D3DXMATRIX o = poison<D3DXMATRIX>();
+            CHECK(D3DXMatrixTransformation(&o, &A, &q1, &B, &C, &q2, &A) == &o);
+            // Inputs living inside pOut give the same bits.
+            D3DXMATRIX in;
+            reinterpret_cast<D3DXVECTOR3 *>(&in._11)[0] = A;
+            reinterpret_cast<D3DXQUATERNION *>(&in._31)[0] = q1;
+            CHECK(D3DXMatrixTransformation(&in, reinterpret_cast<D3DXVECTOR3 *>(&in._11), reinterpret_cast<D3DXQUATERNION *>(&in._31), &B, &C, &q2, &A) == &in);
+            CHECK(same_bits(o, in));
+            CHECK(D3DXMatrixTransformation(&o, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr) == &o);
+            CHECK(D3DXMatrixIsIdentity(&o));
+        }
+        {
+            D3DXMATRIX o = poison<D3DXMATRIX>(), in;
+            CHECK(D3DXMatrixAffineTransformation(&o, s, &A, &q1, &B) == &o);
+            reinterpret_cast<D3DXQUATERNION *>(&in._11)[0] = q1;
+            CHECK(D3DXMatrixAffineTransformation(&in, s, &A, reinterpret_cast<D3DXQUATERNION *>(&in._11), &B) == &in);
+            CHECK(same_bits(o, in));
+        }
+        const D3DXCOLOR k1(P.a, P.b, P.c, P.d), k2(V4.x, V4.y, V4.z, V4.w);
+        ALIAS_CHECK(D3DXCOLOR, k1, D3DXColorNegative(&o, &k1), D3DXColorNegative(&in, &in));
+        ALIAS_CHECK(D3DXCOLOR, k1, D3DXColorAdd(&o, &k1, &k2), D3DXColorAdd(&in, &in, &k2));
+        ALIAS_CHECK(D3DXCOLOR, k1, D3DXColorSubtract(&o, &k1, &k2), D3DXColorSubtract(&in, &in, &k2));
+        ALIAS_CHECK(D3DXCOLOR, k1, D3DXColorScale(&o, &k1, s), D3DXColorScale(&in, &in, s));
+        ALIAS_CHECK(D3DXCOLOR, k2, D3DXColorModulate(&o, &k1, &k2), D3DXColorModulate(&in, &k1, &in));
+        ALIAS_CHECK(D3DXCOLOR, k2, D3DXColorLerp(&o, &k1, &k2, s), D3DXColorLerp(&in, &k1, &in, s));
+        ALIAS_CHECK(D3DXCOLOR, k1, D3DXColorAdjustSaturation(&o, &k1, s), D3DXColorAdjustSaturation(&in, &in, s));
+        ALIAS_CHECK(D3DXCOLOR, k1, D3DXColorAdjustContrast(&o, &k1, s), D3DXColorAdjustContrast(&in, &in, s));
+        (void)D3DXFresnelTerm(s, t);
+        const DWORD argb = k1;  // NaN/inf channels: clamped (NaN -> 0), never undefined
+        const D3DXCOLOR back(argb);
+        CHECK((DWORD)back == argb);  // every A8R8G8B8 value round-trips
+        D3DXQUATERNION qq = q1;
+        qq += q2; qq -= q3; qq *= q4; qq *= s; qq /= t;
+        (void)(qq * q1 == -qq); (void)(s * qq != qq / s);
+    }
+#undef ALIAS_CHECK
+
     // ---- classes: constructors, casts, operators ----
     {
         D3DXVECTOR3 v = A;

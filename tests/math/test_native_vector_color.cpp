@@ -211,6 +211,11 @@ TEST(MathClasses, ColorConstructorsCastsOperators)
     EXPECT_EQ(c.g, (1.0f / 255.0f) * 64.0f);
     EXPECT_EQ(c.b, 0.0f);
     EXPECT_EQ((DWORD)c, 0xff804000u);  // round trip (mutation caught: R/B swapped)
+    for (DWORD v = 0; v < 256; ++v) {  // every channel value round-trips through the float colour
+        const DWORD argb = (v << 24) | ((255 - v) << 16) | (v << 8) | (v ^ 0x5a);
+        EXPECT_EQ((DWORD)D3DXCOLOR(argb), argb);
+    }
+    EXPECT_EQ((DWORD)D3DXCOLOR(NAN, 0.5f, 0.5f, 1.0f), 0xff008080u);  // NaN -> 0 (the SDK's cast is undefined)
     // operator DWORD clamps to [0, 1] and rounds half up.
     EXPECT_EQ((DWORD)D3DXCOLOR(2.0f, -1.0f, 0.5f, 0.25f), 0x40ff0080u);
     const D3DCOLORVALUE cv = {0.1f, 0.2f, 0.3f, 0.4f};

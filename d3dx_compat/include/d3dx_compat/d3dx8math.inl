@@ -373,10 +373,11 @@ D3DXINLINE D3DXCOLOR::D3DXCOLOR(CONST D3DCOLORVALUE &c) { r = c.r; g = c.g; b = 
 D3DXINLINE D3DXCOLOR::D3DXCOLOR(FLOAT fr, FLOAT fg, FLOAT fb, FLOAT fa) { r = fr; g = fg; b = fb; a = fa; }
 D3DXINLINE D3DXCOLOR::operator DWORD() const
 {
-    DWORD dwR = r >= 1.0f ? 0xff : r <= 0.0f ? 0x00 : (DWORD)(r * 255.0f + 0.5f);
-    DWORD dwG = g >= 1.0f ? 0xff : g <= 0.0f ? 0x00 : (DWORD)(g * 255.0f + 0.5f);
-    DWORD dwB = b >= 1.0f ? 0xff : b <= 0.0f ? 0x00 : (DWORD)(b * 255.0f + 0.5f);
-    DWORD dwA = a >= 1.0f ? 0xff : a <= 0.0f ? 0x00 : (DWORD)(a * 255.0f + 0.5f);
+    /* As the SDK, except that a NaN channel gives 0 (the SDK converts NaN to an integer: undefined). */
+    DWORD dwR = r >= 1.0f ? 0xff : r > 0.0f ? (DWORD)(r * 255.0f + 0.5f) : 0x00;
+    DWORD dwG = g >= 1.0f ? 0xff : g > 0.0f ? (DWORD)(g * 255.0f + 0.5f) : 0x00;
+    DWORD dwB = b >= 1.0f ? 0xff : b > 0.0f ? (DWORD)(b * 255.0f + 0.5f) : 0x00;
+    DWORD dwA = a >= 1.0f ? 0xff : a > 0.0f ? (DWORD)(a * 255.0f + 0.5f) : 0x00;
     return (dwA << 24) | (dwR << 16) | (dwG << 8) | dwB;
 }
 D3DXINLINE D3DXCOLOR::operator FLOAT *() { return &r; }
