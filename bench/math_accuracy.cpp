@@ -73,6 +73,7 @@ struct Stat {
     uint64_t elem = 0;      // worst elementwise ULP vs double
     uint64_t model = 0;     // worst distance to the native-order float model
     std::string note;
+    double chain_limit = 0;  // > 8: a longer rounding chain than the cofactor inverse's (stated in the note)
 };
 
 // n values in rows of `cols`; `scale_override` > 0 replaces the row scale (scalars).
@@ -924,7 +925,8 @@ void run_dx81(Ctx &c)
     {
         Stat &sa = stat(c, "D3DXColorAdjustSaturation", 16, "channels in [0,1], s in [0,2]; scale = sum of |terms|");
         Stat &ct = stat(c, "D3DXColorAdjustContrast", 0, "channels in [0,1], c in [0,2]; scale = sum of |terms|");
-        Stat &fr = stat(c, "D3DXFresnelTerm", 1, "cos theta in [0.05,1], refraction index in [1.3,2.5]");
+        Stat &fr = stat(c, "D3DXFresnelTerm", 1, "cos theta in [0.05,1], refraction index in [1.3,2.5]; vs-double limit 16 (a 14-operation rounding chain)");
+        fr.chain_limit = 16;  // sqrt, 2 add/sub, 4 products, a division, +1, then 4 products and a division
         Rng rng(kSeed + 65);
         for (long i = 0; i < c.n; ++i) {
             const D3DXCOLOR col(rng.uniform(0, 1), rng.uniform(0, 1), rng.uniform(0, 1), rng.uniform(0, 1));
@@ -1037,7 +1039,7 @@ void run_glm(Ctx &c)
 // ---- report -------------------------------------------------------------------------
 // A function passes when its distance to the native-order model is within its native
 // budget, and its error vs double stays within max(budget, 8) scaled ULPs.
-double accuracy_limit(const Stat &s) { return s.budget < 8 ? 8.0 : (double)s.budget; }
+double accuracy_limit(const Stat &s) { return std::fmax(std::fmax(8.0, (double)s.budget), s.chain_limit); }
 bool passes(const Stat &s) { return s.model <= s.budget && s.scaled <= accuracy_limit(s); }
 
 std::string u64(uint64_t v) { return v == UINT64_MAX ? std::string("inf") : std::to_string(v); }
@@ -1082,8 +1084,8 @@ std::string render(const Ctx &c)
          "between an implementation and native D3DX (Wine's d3dx9 math tests, which pass on Windows; 0 = exact).\n"
          "- **check**: `math_accuracy --check` (ctest `math.accuracy_within_budget`) requires "
          "ULP vs native order <= native budget, and scaled ULP vs double <= max(native budget, 8) (8 ULPs "
-         "covers the longest rounding chain, the cofactor inverse: 2x2 minor, 3-term sum, 4-term determinant, "
-         "reciprocal, product).\n\n";
+         "covers the cofactor inverse's rounding chain: 2x2 minor, 3-term sum, 4-term determinant, "
+         "reciprocal, product); D3DXFresnelTerm, a longer chain, is allowed 16 (stated in its row).\n\n";
     o += "| function | scaled ULP vs double | elementwise ULP vs double | ULP vs native order | native budget | "
          "inputs | check | input ranges |\n";
     o += "|---|---:|---:|---:|---:|---:|:---:|---|\n";
