@@ -17,6 +17,7 @@ namespace vcp {
 namespace {
 
 const DWORD kSceneFvf = D3DFVF_XYZ | D3DFVF_NORMAL | D3DFVF_TEX1; // vcp::Vertex
+const float kRealNear = 0.05f; // the real camera's near plane
 const D3DCOLOR kClearColor = D3DCOLOR_XRGB(16, 16, 24);
 const D3DCOLOR kMirrorBackColor = D3DCOLOR_XRGB(46, 38, 32); // the mirror's dark back / frame
 static_assert(sizeof(Vertex) == 32, "vcp::Vertex must match D3DFVF_XYZ | D3DFVF_NORMAL | D3DFVF_TEX1");
@@ -122,6 +123,27 @@ std::string FrameStats::line() const
 }
 
 PolygonPlane world_mirror_plane(const Scene &scene) { return polygon_plane(scene.mirror); }
+
+MirrorSetupInput mirror_setup_input(const Scene &scene, const ViewSettings &view)
+{
+    MirrorSetupInput in;
+    for (const D3DXVECTOR3 &p : scene.mirror) in.mirror.push_back(to_vec3d(p));
+    in.eye = to_vec3d(view.eye);
+    in.world_up = Vec3d{0, 1, 0};
+    in.far_plane = view.far_plane;
+    in.far_beyond_near = true; // fitted: as deep as the real view reaches beyond the mirror
+    in.rotation = view.rotation;
+    in.precision = view.precision;
+    in.frustum = view.frustum;
+    in.at = to_vec3d(view.at);
+    in.view_up = view.up;
+    in.fov_y_deg = view.fov_y_deg;
+    in.width = view.width;
+    in.height = view.height;
+    in.real_near = kRealNear;
+    in.variation = view.hooks.setup;
+    return in;
+}
 
 ViewSettings fly_through_pose(const Scene &scene, const ViewSettings &base, int i, int n)
 {
@@ -433,12 +455,10 @@ HRESULT MirrorApp::FrameMove(const ViewSettings &view)
     D3DXMATRIX identity;
     D3DXMatrixIdentity(&identity);
     world_ = to_setup_space(identity, origin_);
-    const D3DXVECTOR3 eye = relative ? D3DXVECTOR3(0, 0, 0) : view.eye;
-    const D3DXVECTOR3 at = to_d3dx(Vec3d{double(view.at.x) - origin_.x, double(view.at.y) - origin_.y,
-                                          double(view.at.z) - origin_.z});
-    D3DXMatrixLookAtLH(&real_view_, &eye, &at, &view.up);
-    D3DXMatrixPerspectiveFovLH(&real_projection_, D3DXToRadian(view.fov_y_deg), float(width_) / float(height_), 0.05f,
-                               view.far_plane);
+    const RealCamera real = real_camera(to_vec3d(view.eye), to_vec3d(view.at), view.up, view.fov_y_deg, width_,
+                                        height_, kRealNear, view.far_plane, origin_);
+    real_view_ = real.view;
+    real_projection_ = real.projection;
     // The mirror on screen: culling, --rt-size auto, the per-frame line.
     std::vector<D3DXVECTOR3> mirror;
     for (const D3DXVECTOR3 &p : scene_.mirror)
@@ -663,138 +683,112 @@ HRESULT MirrorApp::RenderNoMirror()
 }
 
 // ---- the VCP mirror: the article's steps 1-11, in order ----
-HRESULT MirrorApp::RenderMirror()
+HRESULT MirrorApp::RenderMirror(IDirect3DTexture8 *given)
 {
     HRESULT hr;
     const auto t_frame = std::chrono::steady_clock::now();
-    const TestHooks &hooks = view_.hooks;
-
-    // The mirror in setup coordinates (world - origin, subtracted in double).
-    std::vector<Vec3d> mirror_rel;
-    std::vector<D3DXVECTOR3> mirror;
-    for (const D3DXVECTOR3 &p : scene_.mirror) {
-        mirror_rel.push_back(Vec3d{p.x - origin_.x, p.y - origin_.y, p.z - origin_.z});
-        mirror.push_back(to_d3dx(mirror_rel.back()));
+    const bool screen = view_.frustum == Frustum::screen;
+    if (screen && view_.rt_size != 0) {
+        error_ = "RenderMirror(): a fixed texture size (rt_size " + std::to_string(view_.rt_size) +
+                 ") needs the fitted frustum; the screen frustum's texture is the mirror's screen rectangle";
+        return D3DERR_INVALIDCALL;
     }
-    const D3DXVECTOR3 eye = to_d3dx(Vec3d{view_.eye.x - origin_.x, view_.eye.y - origin_.y, view_.eye.z - origin_.z});
-    const D3DXVECTOR3 world_up(0, 1, 0);
-    // The plane: camera-relative keeps it in double from the unrounded
-    // relative vertices; float takes it from the float vertices (the article).
-    const PolygonPlane polygon = polygon_plane(mirror_rel);
-    D3DXPLANE plane = view_.precision == Precision::float32
-                          ? mirror_plane(mirror)
-                          : D3DXPLANE(float(polygon.normal.x), float(polygon.normal.y), float(polygon.normal.z),
-                                      float(polygon.d));
-    const D3DXVECTOR3 normal(plane.a, plane.b, plane.c);
 
-    MirrorCamera camera; // the steps' results, for texture_transform()
-    camera.status = polygon.valid && polygon.planar ? MirrorStatus::ok : MirrorStatus::degenerate_polygon;
-    camera.rotation = view_.rotation;
-    camera.precision = view_.precision;
-    camera.origin = origin_;
-    camera.mirror = mirror;
-    camera.plane = plane;
-
+    // Steps 2-10, with their guards (minimum size, planarity, orthonormal
+    // view, float range): compute_mirror_camera, the same code the tests and
+    // the fuzz target run. Fitted: step 2 reflection, 3 VCP, 4 distance
+    // (behind the mirror or in its plane: steps 5-11 skipped, the mirror's
+    // dark back drawn), 5 rotation, 6 rotated VCP, 7 camera-space mirror, 8
+    // min/max, 9 off-centre projection (near = step 4's distance, far = near +
+    // the real view's far), 10 LookAt from the VCP with world up. Screen:
+    // steps 2-4, then the reflected real camera cropped to the mirror's pixels.
+    camera_ = compute_mirror_camera(mirror_setup_input(scene_, view_));
+    const MirrorCamera &camera = camera_;
     bool reflect = camera.status == MirrorStatus::ok && footprint_.visibility != Visibility::off_screen;
-    stats_.mirror = camera.status == MirrorStatus::ok ? "ok" : "skipped: degenerate mirror polygon";
-    if (camera.status == MirrorStatus::ok && footprint_.visibility == Visibility::off_screen)
-        stats_.mirror = "skipped: mirror off screen";
-
-    // Step 1: the render target - a texture of the requested size or, for
-    // --rt-size auto, auto_oversample texels per screen pixel along each of
-    // its axes (the virtual camera's x and y in the mirror plane, step 10's
-    // up), with an ID3DXRenderToSurface.
-    const UINT oversample = std::max(1u, view_.auto_oversample);
-    const TextureFit fit = fit_texture_to_footprint(
-        mirror, normal, choose_view_up(eye, eye - normal, world_up, mirror_up_vector(mirror, normal)).up, real_view_,
-        real_projection_, width_, height_, oversample, 4096);
-    UINT size = view_.rt_size, size_h = view_.rt_size;
-    if (!view_.rt_size && fit.valid) size = fit.width, size_h = fit.height;
-    else if (!view_.rt_size) { // no grid point visible (a sliver on screen): the bounding box's larger side
-        const float side =
-            std::max(1.0f, std::max(footprint_.max_x - footprint_.min_x, footprint_.max_y - footprint_.min_y));
-        size = size_h = std::min(4096u, UINT(std::ceil(oversample * side)));
+    switch (camera.status) {
+    case MirrorStatus::ok: stats_.mirror = reflect ? "ok" : "skipped: mirror off screen"; break;
+    case MirrorStatus::off_screen: stats_.mirror = "skipped: mirror off screen"; break;
+    case MirrorStatus::camera_behind: stats_.mirror = "skipped: camera behind the mirror"; break;
+    case MirrorStatus::camera_in_plane: stats_.mirror = "skipped: camera in the mirror plane"; break;
+    case MirrorStatus::degenerate_polygon:
+    case MirrorStatus::non_planar_polygon: stats_.mirror = "skipped: degenerate mirror polygon"; break;
+    default: stats_.mirror = "skipped: no finite virtual camera"; break;
     }
-    const double texels_per_pixel = fit.valid ? std::sqrt(size / fit.pixels_x * (size_h / fit.pixels_y)) : oversample;
-    if (reflect && FAILED(hr = EnsureReflectionTarget(size, size_h, view_.reflection_mips, view_.reflection_depth,
-                                                      view_.reflection_multisample)))
-        return hr;
 
-    // Step 2: the reflection matrix of the mirror plane.
-    camera.reflection = step2_reflection_matrix(plane);
-    // Step 3: the virtual camera position (VCP).
-    camera.vcp = step3_virtual_camera_position(camera.reflection, eye);
-    camera.vcp_world = Vec3d{camera.vcp.x + origin_.x, camera.vcp.y + origin_.y, camera.vcp.z + origin_.z};
-    // Step 4: the camera's distance to the mirror plane; behind it or in it,
-    // steps 5-11 are skipped.
-    camera.distance = step4_camera_distance(eye, mirror[0], normal, float(polygon.size));
-    if (camera.status == MirrorStatus::ok && camera.distance.side != CameraSide::front) {
-        camera.status =
-            camera.distance.side == CameraSide::behind ? MirrorStatus::camera_behind : MirrorStatus::camera_in_plane;
-        stats_.mirror = camera.distance.side == CameraSide::behind ? "skipped: camera behind the mirror"
-                                                                   : "skipped: camera in the mirror plane";
-        reflect = false;
-    }
-    if (reflect) {
-        // Step 5: rotate the mirror parallel to x-y, the virtual camera facing +z
-        // (world up, or the mirror's own up for a horizontal mirror).
-        camera.up = choose_view_up(eye, camera.vcp, world_up, mirror_up_vector(mirror, normal));
-        camera.rotation_step = step5_rotation(view_.rotation, mirror, normal, eye, camera.vcp, camera.up.up);
-        // Step 6: rotate the VCP the same way.
-        camera.rotated_vcp = step6_rotate_vcp(camera.rotation_step.rotation, camera.vcp);
-        // Step 7: translate the rotated mirror by -(rotated VCP): camera space.
-        camera.camera_space_mirror = step7_translate_mirror(mirror, camera.rotation_step.rotation, camera.rotated_vcp);
-        // Step 8: min/max x and y of the mirror in camera space.
-        camera.box = step8_min_max(camera.camera_space_mirror);
-        // Step 9: the off-centre projection, near = the distance of step 4.
-        camera.near_plane = camera.distance.distance;
-        camera.far_plane = camera.near_plane + view_.far_plane; // as deep as the real view reaches
-        camera.projection = step9_projection(camera.box, camera.near_plane, camera.far_plane);
-        // Step 10: the view from the VCP toward the real camera, WORLD up.
-        camera.view = step10_view(camera.vcp, eye, camera.up.up);
-        if (!(camera.far_plane > camera.near_plane) || !std::isfinite(camera.projection._11) ||
-            !std::isfinite(camera.view._41)) {
-            camera.status = MirrorStatus::numerical_failure;
-            stats_.mirror = "skipped: no finite virtual camera";
-            reflect = false;
+    // Step 1: the render target. Screen: the mirror's screen rectangle, one
+    // texel per pixel. Fitted: the requested size or, for --rt-size auto,
+    // auto_oversample texels per screen pixel along each of its axes (the
+    // virtual camera's x and y in the mirror plane, step 10's up).
+    UINT size = 1, size_h = 1;
+    double texels_per_pixel = 1;
+    if (reflect && screen) {
+        size = camera.rect.width();
+        size_h = camera.rect.height();
+    } else if (reflect) {
+        const D3DXVECTOR3 normal(camera.plane.a, camera.plane.b, camera.plane.c);
+        const D3DXVECTOR3 eye =
+            to_d3dx(Vec3d{view_.eye.x - origin_.x, view_.eye.y - origin_.y, view_.eye.z - origin_.z});
+        const UINT oversample = std::max(1u, view_.auto_oversample);
+        const TextureFit fit = fit_texture_to_footprint(
+            camera.mirror, normal,
+            choose_view_up(eye, eye - normal, D3DXVECTOR3(0, 1, 0), mirror_up_vector(camera.mirror, normal)).up,
+            real_view_, real_projection_, width_, height_, oversample, 4096);
+        size = size_h = view_.rt_size;
+        if (!view_.rt_size && fit.valid) size = fit.width, size_h = fit.height;
+        else if (!view_.rt_size) { // no grid point visible (a sliver on screen): the bounding box's larger side
+            const float side =
+                std::max(1.0f, std::max(footprint_.max_x - footprint_.min_x, footprint_.max_y - footprint_.min_y));
+            size = size_h = std::min(4096u, UINT(std::ceil(oversample * side)));
         }
+        texels_per_pixel = fit.valid ? std::sqrt(size / fit.pixels_x * (size_h / fit.pixels_y)) : oversample;
     }
+    if (given) {
+        D3DSURFACE_DESC desc;
+        if (FAILED(hr = given->GetLevelDesc(0, &desc))) return fail("GetLevelDesc(given texture)", hr), hr;
+        size = desc.Width, size_h = desc.Height;
+    }
+    if (reflect && !given &&
+        FAILED(hr = EnsureReflectionTarget(size, size_h, view_.reflection_mips, view_.reflection_depth,
+                                           view_.reflection_multisample)))
+        return hr;
 
     // Step 11: the scene through the virtual camera into the texture, then
     // the whole scene with the mirror textured by projective texturing.
-    MirrorCamera rendered = camera; // what the reflection pass draws with
-    if (reflect && hooks.shift_projection_centre != 0) { // test-only: the article's Figure 10
-        FrustumBox b = camera.box;
-        const float shift = float(hooks.shift_projection_centre) * (b.max_x - b.min_x);
-        b.min_x += shift;
-        b.max_x += shift;
-        rendered.projection = step9_projection(b, camera.near_plane, camera.far_plane);
-    }
-    if (reflect && hooks.camera_up_in_step10) // test-only: the camera's up instead of world up
-        rendered.view = step10_view(camera.vcp, eye, view_.up);
-
-    if (reflect) {
+    if (reflect && !given) {
         const auto t_reflection = std::chrono::steady_clock::now();
         const UINT draws_before = D3DXCompatGetDrawCallCount(device_);
-        // Reversed-Z: the same fitted frustum, near and far swapped; depth
-        // cleared to 0 (far) and the nearer fragment wins with GREATEREQUAL.
+        // Reversed-Z: the same frustum, near and far swapped; depth cleared
+        // to 0 (far) and the nearer fragment wins with GREATEREQUAL.
         const bool reversed = view_.reflection_depth == DepthFormat::d32f_reversed;
-        if (reversed) rendered.projection = reversed_z_projection(rendered.projection, camera.near_plane, camera.far_plane);
+        D3DXMATRIX projection = camera.draw_projection;
+        if (reversed) projection = reversed_z_projection(projection, camera.near_plane, camera.far_plane);
         // Culling: only the meshes the virtual camera can see through the mirror.
         std::vector<bool> cull;
         if (view_.reflection_culling)
-            cull = CullReflection(plane, rendered.view, rendered.projection, camera.vcp,
-                                  1e-4 * (polygon.size + std::fabs(double(camera.distance.distance))));
+            cull = CullReflection(camera.plane, camera.draw_view, projection, camera.vcp,
+                                  1e-4 * (camera.polygon.size + std::fabs(double(camera.distance.distance))));
         D3DVIEWPORT8 vp = {0, 0, size, size_h, 0.0f, 1.0f};
         if (FAILED(hr = render_to_surface_->BeginScene(reflection_surface_, &vp)))
             return fail("ID3DXRenderToSurface::BeginScene", hr), hr;
         device_->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, kClearColor, reversed ? 0.0f : 1.0f, 0);
         if (reversed)
-            device_->SetRenderState(D3DRS_ZFUNC, hooks.reversed_z_lessequal ? D3DCMP_LESSEQUAL : D3DCMP_GREATEREQUAL);
-        device_->SetTransform(D3DTS_VIEW, &rendered.view);
-        device_->SetTransform(D3DTS_PROJECTION, &rendered.projection);
+            device_->SetRenderState(D3DRS_ZFUNC, view_.hooks.reversed_z_lessequal ? D3DCMP_LESSEQUAL
+                                                                                 : D3DCMP_GREATEREQUAL);
+        device_->SetTransform(D3DTS_VIEW, &camera.draw_view);
+        device_->SetTransform(D3DTS_PROJECTION, &projection);
+        // Screen frustum: the view mirrors (det -1), so front faces wind the
+        // other way; its near plane is not the mirror's, so a user clip plane
+        // (setup space, the space after D3DTS_WORLD) keeps what lies in front
+        // of the mirror. The fitted frustum's near plane is the mirror plane.
+        if (camera.mirrored) device_->SetRenderState(D3DRS_CULLMODE, D3DCULL_CW);
+        if (camera.clip_at_plane) {
+            const float keep_front[4] = {camera.plane.a, camera.plane.b, camera.plane.c, camera.plane.d};
+            device_->SetClipPlane(0, keep_front);
+            device_->SetRenderState(D3DRS_CLIPPLANEENABLE, D3DCLIPPLANE0);
+        }
         // A texel covers 1/texels_per_pixel of a screen pixel: the LOD bias
-        // makes the scene textures take the mip level the real view would.
+        // makes the scene textures take the mip level the real view would
+        // (screen: 1, no bias).
         const float lod_bias = view_.reflection_lod_match && texels_per_pixel > 0
                                    ? float(std::min(16.0, std::max(-16.0, std::log2(texels_per_pixel))))
                                    : 0.0f; // clamped: a degenerate density never gives inf
@@ -802,8 +796,10 @@ HRESULT MirrorApp::RenderMirror()
         std::memcpy(&bias_bits, &lod_bias, sizeof bias_bits);
         device_->SetTextureStageState(0, D3DTSS_MIPMAPLODBIAS, bias_bits);
         in_reflection_ = true;
-        hr = DrawScene(world_, nullptr, cull.empty() ? nullptr : &cull); // no winding flip: a det +1 camera
+        hr = DrawScene(world_, nullptr, cull.empty() ? nullptr : &cull);
         in_reflection_ = false;
+        device_->SetRenderState(D3DRS_CLIPPLANEENABLE, 0);
+        device_->SetRenderState(D3DRS_CULLMODE, D3DCULL_CCW);
         if (reversed) device_->SetRenderState(D3DRS_ZFUNC, D3DCMP_LESSEQUAL);
         device_->SetTextureStageState(0, D3DTSS_MIPMAPLODBIAS, zero_bits);
         const HRESULT end = render_to_surface_->EndScene();
@@ -811,6 +807,8 @@ HRESULT MirrorApp::RenderMirror()
         if (FAILED(end)) return fail("ID3DXRenderToSurface::EndScene", end), end;
         stats_.reflection_ms = ms_since(t_reflection);
         stats_.reflection_draw_calls = D3DXCompatGetDrawCallCount(device_) - draws_before;
+    }
+    if (reflect) {
         stats_.texture_size = size;
         stats_.texture_height = size_h;
         if (footprint_.pixel_area < 1) stats_.mirror = "ok (mirror smaller than a pixel)";
@@ -825,10 +823,10 @@ HRESULT MirrorApp::RenderMirror()
     if (reflect) {
         // The mirror, textured through the virtual camera: camera-space
         // position x D3DTS_TEXTURE0, divided by w (D3D8 projective texturing).
-        const bool bias = !hooks.no_texel_bias; // the device emulates D3D8 pixel centres (docs/fixed-function.md)
+        const bool bias = !view_.hooks.no_texel_bias; // the device emulates D3D8 pixel centres (docs/fixed-function.md)
         const D3DXMATRIX tex = camera_space_texture_transform(camera, real_view_, bias ? size : 0, bias ? size_h : 0);
         device_->SetRenderState(D3DRS_LIGHTING, FALSE);
-        device_->SetTexture(0, reflection_texture_);
+        device_->SetTexture(0, given ? given : reflection_texture_);
         device_->SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_SELECTARG1);
         device_->SetTextureStageState(0, D3DTSS_ADDRESSU, D3DTADDRESS_CLAMP);
         device_->SetTextureStageState(0, D3DTSS_ADDRESSV, D3DTADDRESS_CLAMP);
@@ -849,10 +847,8 @@ HRESULT MirrorApp::RenderMirror()
         device_->SetTextureStageState(0, D3DTSS_MAGFILTER, D3DTEXF_LINEAR);
         device_->SetTexture(0, nullptr);
         device_->SetRenderState(D3DRS_LIGHTING, TRUE);
-    } else if (camera.status == MirrorStatus::camera_behind || camera.status == MirrorStatus::camera_in_plane) {
-        hr = DrawMirrorBack(world_);
     } else {
-        hr = DrawMirrorBack(world_); // degenerate / off screen: a plain frame colour
+        hr = DrawMirrorBack(world_); // behind / in the plane: its back; degenerate / off screen: a plain frame colour
     }
     device_->EndScene();
     if (FAILED(hr)) return hr;
@@ -913,8 +909,25 @@ HRESULT MirrorApp::RenderReference()
         device_->SetClipPlane(0, keep_behind);
         device_->SetRenderState(D3DRS_CLIPPLANEENABLE, D3DCLIPPLANE0);
         device_->SetRenderState(D3DRS_CULLMODE, D3DCULL_CW);
+        // The same reflection-pass culling as the VCP method's default: the
+        // meshes the screen frustum (the reflected camera cropped to the
+        // mirror's pixels, world coordinates here) can see in front of the
+        // mirror; a reflected mesh shows exactly where its original does
+        // through that camera.
+        std::vector<bool> cull;
+        if (view_.reflection_culling) {
+            ViewSettings v = view_;
+            v.frustum = Frustum::screen;
+            v.precision = Precision::float64; // origin 0: the reference's world coordinates
+            v.rt_size = 0;
+            v.hooks = TestHooks{};
+            const MirrorCamera c = compute_mirror_camera(mirror_setup_input(scene_, v));
+            if (c.status == MirrorStatus::ok)
+                cull = CullReflection(c.plane, c.draw_view, c.draw_projection, c.vcp,
+                                      1e-4 * (c.polygon.size + std::fabs(double(c.distance.distance))));
+        }
         in_reflection_ = true;
-        hr = DrawScene(identity, &reflection);
+        hr = DrawScene(identity, &reflection, cull.empty() ? nullptr : &cull);
         in_reflection_ = false;
         device_->SetRenderState(D3DRS_CULLMODE, D3DCULL_CCW);
         device_->SetRenderState(D3DRS_CLIPPLANEENABLE, 0);
@@ -955,6 +968,20 @@ bool MirrorApp::render_view(const ViewSettings &view, FrameStats *stats)
     error_.clear();
     FrameMove(view);
     if (FAILED(Render())) return false;
+    if (stats) *stats = stats_;
+    return true;
+}
+
+bool MirrorApp::render_view_with_texture(const ViewSettings &view, IDirect3DTexture8 *texture, FrameStats *stats)
+{
+    if (!device_ || !texture || view.method != Method::vcp || !view.draw_mirror || view.width != width_ ||
+        view.height != height_) {
+        error_ = "render_view_with_texture(): needs a device, a texture and a VCP view of the device's size";
+        return false;
+    }
+    error_.clear();
+    FrameMove(view);
+    if (FAILED(RenderMirror(texture))) return false;
     if (stats) *stats = stats_;
     return true;
 }

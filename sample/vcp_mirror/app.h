@@ -33,14 +33,13 @@ namespace vcp {
 enum class Method { vcp, reference };
 const char *to_string(Method m);
 
-// Internal, test-only fault injection (never a user flag): the article's own
-// failure modes, so that the verification tests can show they catch them.
-// Both render the reflection with a wrong virtual camera while the mirror's
-// texture coordinates still come from the right one - as the article's
-// fixed-corner texture mapping assumes the fitted frustum.
+// Internal, test-only fault injection (never a user flag), so that the
+// verification tests can show they catch what they guard. `setup` goes into
+// compute_mirror_camera (MirrorVariation: the article's Figure-10 shift and
+// camera-up bug, the screen frustum's crop error and missing clip plane); the
+// renderer draws whatever camera that returns, with no branch of its own.
 struct TestHooks {
-    double shift_projection_centre = 0; // Figure 10: frustum window shifted by this fraction of its width
-    bool camera_up_in_step10 = false;   // step 10 with the camera's up instead of world up
+    MirrorVariation setup;
     bool no_texel_bias = false;         // texture transform without D3D8's half-texel bias
     bool cull_wrong_side = false;       // reflection-pass culling keeps objects BEHIND the mirror plane instead
     bool reversed_z_lessequal = false;  // reversed-Z reflection pass with D3DCMP_LESSEQUAL (nothing passes)
@@ -60,7 +59,11 @@ struct ViewSettings {
     D3DXVECTOR3 eye{0, 1.7f, -3}, at{0, 1.2f, 5}, up{0, 1, 0};
     float fov_y_deg = 60;
     UINT width = 640, height = 480;
-    UINT rt_size = 0; // 0 = auto (the mirror's footprint)
+    // The virtual camera (Frustum in mirror_camera.h): screen (default) = the
+    // reflected real camera cropped to the mirror's pixels, one texel per
+    // pixel; fitted = the article's steps 5-10 with a texture of rt_size.
+    Frustum frustum = Frustum::screen;
+    UINT rt_size = 0; // fitted only: 0 = auto (the mirror's footprint); screen: must be 0
     Method method = Method::vcp;
     Rotation rotation = Rotation::basis;
     Precision precision = Precision::camera_relative;
@@ -116,6 +119,12 @@ public:
     // One frame with these settings (size must match create()); the picture
     // stays in the back buffer. false + error() on a D3D failure.
     bool render_view(const ViewSettings &view, FrameStats *stats);
+    // Test seam for the texel-for-pixel test: the frame as render_view draws
+    // it, but the mirror textured with `texture` (the reflection pass skipped;
+    // its size must be the one the frame would render: mirror_camera().rect
+    // for Frustum::screen).
+    bool render_view_with_texture(const ViewSettings &view, IDirect3DTexture8 *texture, FrameStats *stats);
+    const MirrorCamera &mirror_camera() const { return camera_; } // the last VCP frame's (steps 2-10)
     // A mask of the mirror's visible pixels for the current view (white = mirror).
     bool render_mirror_mask(const ViewSettings &view, Image *mask);
     bool read_back_buffer(Image *out);
@@ -159,7 +168,7 @@ private:
     HRESULT DrawMirror(const D3DXMATRIX &world); // the mirror's mesh with the current states
 
     // The passes.
-    HRESULT RenderMirror();     // the article's steps 1-11 (the VCP method)
+    HRESULT RenderMirror(IDirect3DTexture8 *given = nullptr); // the article's steps 1-11 (the VCP method)
     HRESULT RenderReference();  // reflected world + clip plane + stencil
     HRESULT RenderNoMirror();   // the scene alone (ViewSettings::draw_mirror = false)
     // Reflection-pass culling: which meshes lie wholly behind the mirror
@@ -200,8 +209,15 @@ private:
     D3DXMATRIX world_;          // to_setup_space(identity, origin)
     D3DXMATRIX real_view_, real_projection_;
     MirrorFootprint footprint_;
+    MirrorCamera camera_;       // RenderMirror's steps 2-10
     FrameStats stats_;
 };
+
+// The input of steps 2-10 for a view of the scene (world coordinates in
+// double, the view's camera, precision, rotation, frustum and test
+// variation): what RenderMirror passes to compute_mirror_camera, so that tests
+// and the fuzz target run the renderer's own setup.
+MirrorSetupInput mirror_setup_input(const Scene &scene, const ViewSettings &view);
 
 // The mirror's plane in double, world coordinates (for the reference method
 // and the analytic tests; Newell's method via polygon_plane).

@@ -263,6 +263,7 @@ template <class T> struct Steps {
     T min_x, max_x, min_y, max_y;
     M4<T> projection;
     M4<T> view;
+    T far_plane;
 };
 
 // Step 2.
@@ -337,8 +338,9 @@ template <class T> M4<T> s9_projection(const Steps<T> &s, T zn, T zf)
 template <class T> M4<T> s10_view(V3<T> vcp, V3<T> eye, V3<T> up) { return look_at_lh(vcp, eye, up); }
 
 template <class T>
-MirrorStatus run_steps(const std::vector<V3<T>> &mirror, V3<T> eye, V3<T> world_up, T far_plane, Rotation rotation,
-                       const Plane<T> *given_plane, Plane<T> *plane_out, Steps<T> *s, std::string *message)
+MirrorStatus run_steps(const std::vector<V3<T>> &mirror, V3<T> eye, V3<T> world_up, T far_plane, bool far_beyond_near,
+                       Rotation rotation, const Plane<T> *given_plane, Plane<T> *plane_out, Steps<T> *s,
+                       std::string *message)
 {
     Plane<T> plane = given_plane ? *given_plane : plane_of(mirror);
     *plane_out = plane;
@@ -358,6 +360,8 @@ MirrorStatus run_steps(const std::vector<V3<T>> &mirror, V3<T> eye, V3<T> world_
         *message = "compute_mirror_camera(): the camera is behind the mirror; steps 5-11 skipped";
         return MirrorStatus::camera_behind;
     }
+    if (far_beyond_near) far_plane = s->distance + far_plane; // as deep as the real view reaches
+    s->far_plane = far_plane;
     if (!(far_plane > s->distance)) {
         *message = "compute_mirror_camera(): far plane not beyond the near plane (camera distance)";
         return MirrorStatus::far_not_beyond_near;
@@ -454,10 +458,19 @@ const char *to_string(MirrorStatus s)
     case MirrorStatus::non_planar_polygon: return "non-planar mirror polygon";
     case MirrorStatus::far_not_beyond_near: return "far plane not beyond near plane";
     case MirrorStatus::numerical_failure: return "numerical failure";
+    case MirrorStatus::off_screen: return "mirror off screen";
     }
     return "?";
 }
 const char *to_string(Rotation r) { return r == Rotation::article ? "article" : "basis"; }
+const char *to_string(Frustum f) { return f == Frustum::screen ? "screen" : "fitted"; }
+bool parse_frustum(const std::string &text, Frustum *out)
+{
+    if (text == "screen") *out = Frustum::screen;
+    else if (text == "fitted") *out = Frustum::fitted;
+    else return false;
+    return true;
+}
 const char *to_string(Precision p)
 {
     switch (p) {
@@ -637,6 +650,11 @@ MirrorCamera compute_mirror_camera(const MirrorSetupInput &input)
     identity(&out.projection);
     identity(&out.view);
     identity(&out.rotation_step.rotation);
+    identity(&out.draw_view);
+    identity(&out.draw_projection);
+    identity(&out.real_view);
+    identity(&out.real_projection);
+    out.frustum = input.frustum;
     out.plane = D3DXPLANE(0, 0, 0, 0);
     out.vcp = out.rotated_vcp = D3DXVECTOR3(0, 0, 0);
     out.up.up = D3DXVECTOR3(0, 1, 0);
@@ -676,9 +694,10 @@ MirrorCamera compute_mirror_camera(const MirrorSetupInput &input)
         Plane<double> plane;
         Steps<double> s{};
         status = run_steps<double>(m, v3<double>(rel(input.eye)), v3<double>(input.world_up), input.far_plane,
-                                   input.rotation, nullptr, &plane, &s, &out.message);
+                                   input.far_beyond_near, input.rotation, nullptr, &plane, &s, &out.message);
         fill(&out, status, plane, s);
         out.near_plane = float(s.distance);
+        out.far_plane = float(s.far_plane);
     } else {
         std::vector<V3<float>> m;
         for (const D3DXVECTOR3 &p : out.mirror) m.push_back(fv(p));
@@ -699,12 +718,15 @@ MirrorCamera compute_mirror_camera(const MirrorSetupInput &input)
         Plane<float> plane;
         Steps<float> s{};
         status = run_steps<float>(m, v3<float>(rel(input.eye)), v3<float>(input.world_up), float(input.far_plane),
-                                  input.rotation, input.precision == Precision::camera_relative ? &given : nullptr,
-                                  &plane, &s, &out.message);
+                                  input.far_beyond_near, input.rotation,
+                                  input.precision == Precision::camera_relative ? &given : nullptr, &plane, &s,
+                                  &out.message);
         fill(&out, status, plane, s);
         out.near_plane = s.distance;
+        out.far_plane = s.far_plane;
     }
-    out.far_plane = float(input.far_plane);
+    if (status != MirrorStatus::ok) out.far_plane = float(input.far_beyond_near ? out.near_plane + input.far_plane
+                                                                                : input.far_plane);
     if (status == MirrorStatus::ok && !(out.far_plane > out.near_plane)) {
         // far > near in double, equal once rounded to the float planes the camera reports
         status = out.status = MirrorStatus::far_not_beyond_near;
@@ -714,8 +736,62 @@ MirrorCamera compute_mirror_camera(const MirrorSetupInput &input)
         status = out.status = MirrorStatus::camera_in_plane;
         out.message = "compute_mirror_camera(): the camera is closer than 1e-18 to the mirror plane; steps 5-11 skipped";
     }
+    out.frustum = input.frustum;
+    out.draw_view = out.view;
+    out.draw_projection = out.projection;
+    if (status == MirrorStatus::ok && input.frustum == Frustum::fitted) {
+        // The test-only variations of the article's method (MirrorVariation).
+        const MirrorVariation &var = input.variation;
+        if (var.shift_projection_centre != 0) { // Figure 10: the centre of projection off
+            FrustumBox b = out.box;
+            const float shift = float(var.shift_projection_centre) * (b.max_x - b.min_x);
+            b.min_x += shift;
+            b.max_x += shift;
+            out.draw_projection = step9_projection(b, out.near_plane, out.far_plane);
+        }
+        if (var.camera_up_in_step10) // the camera's up instead of world up
+            out.draw_view = step10_view(out.vcp, to_d3dx(rel(input.eye)), input.view_up);
+    }
+    if (status == MirrorStatus::ok && input.frustum == Frustum::screen) {
+        // The reflected eye with the real camera's image plane reflected, the
+        // real projection cropped to the mirror's pixels.
+        if (!(input.width > 0 && input.height > 0) || !finite(input.at) || !std::isfinite(input.fov_y_deg) ||
+            !(input.fov_y_deg > 0 && input.fov_y_deg < 180) || !(input.real_near > 0) ||
+            !(double(input.real_near) < input.far_plane) || !finite(input.view_up)) {
+            status = out.status = MirrorStatus::degenerate_polygon;
+            out.message = "compute_mirror_camera(): the screen frustum needs a width x height, a field of view in "
+                          "(0, 180) degrees, 0 < near < far and a finite real camera";
+        } else {
+            const RealCamera rc = real_camera(input.eye, input.at, input.view_up, input.fov_y_deg, input.width,
+                                              input.height, input.real_near, float(input.far_plane), out.origin);
+            out.real_view = rc.view;
+            out.real_projection = rc.projection;
+            out.rect = ScreenRect{};
+            if (finite(rc.view) && finite(rc.projection)) {
+                const MirrorFootprint f = mirror_footprint(out.mirror, rc.view, rc.projection, input.width, input.height);
+                out.rect = mirror_screen_rect(f, input.width, input.height);
+            }
+            if (!out.rect.width() || !out.rect.height()) {
+                status = out.status = MirrorStatus::off_screen;
+                out.message = "compute_mirror_camera(): no pixel of the mirror is on screen (or the real camera is "
+                              "degenerate)";
+            } else {
+                D3DXMatrixMultiply(&out.view, &out.reflection, &rc.view);
+                ScreenRect mapped = out.rect;
+                mapped.x0 += input.variation.crop_error_px;
+                mapped.x1 += input.variation.crop_error_px;
+                out.projection = crop_projection(rc.projection, mapped, input.width, input.height);
+                out.draw_view = out.view;
+                out.draw_projection = crop_projection(rc.projection, out.rect, input.width, input.height);
+                out.near_plane = input.real_near;
+                out.far_plane = float(input.far_plane);
+                out.mirrored = true;
+                out.clip_at_plane = !input.variation.no_clip_plane;
+            }
+        }
+    }
     if (status == MirrorStatus::ok &&
-        (!finite(out.view) || !orthonormal_view(out.view) || !finite(out.projection) ||
+        (!finite(out.view) || !orthonormal_view(out.view) || !finite(out.draw_view) || !finite(out.draw_projection) || !finite(out.projection) ||
          !finite(out.rotation_step.rotation) ||
          !finite(out.reflection) || !finite(out.vcp) || !(out.near_plane > 0))) {
         out.status = MirrorStatus::numerical_failure;
@@ -742,6 +818,56 @@ MirrorCamera compute_mirror_camera(const MirrorSetupInput &input)
     if (out.status != MirrorStatus::ok) {
         identity(&out.projection);
         identity(&out.view);
+        out.draw_view = out.view;
+        out.draw_projection = out.projection;
+        out.mirrored = out.clip_at_plane = false;
+    }
+    return out;
+}
+
+RealCamera real_camera(const Vec3d &eye, const Vec3d &at, const D3DXVECTOR3 &up, double fov_y_deg, UINT width,
+                       UINT height, float near_plane, float far_plane, const Vec3d &origin)
+{
+    RealCamera c;
+    const D3DXVECTOR3 e = to_d3dx(Vec3d{eye.x - origin.x, eye.y - origin.y, eye.z - origin.z});
+    const D3DXVECTOR3 a = to_d3dx(Vec3d{at.x - origin.x, at.y - origin.y, at.z - origin.z});
+    D3DXMatrixLookAtLH(&c.view, &e, &a, &up);
+    D3DXMatrixPerspectiveFovLH(&c.projection, D3DXToRadian(float(fov_y_deg)),
+                               float(width) / float(height ? height : 1), near_plane, far_plane);
+    return c;
+}
+
+ScreenRect mirror_screen_rect(const MirrorFootprint &f, UINT width, UINT height)
+{
+    ScreenRect r;
+    if (f.visibility == Visibility::off_screen || !std::isfinite(f.min_x) || !std::isfinite(f.max_x) ||
+        !std::isfinite(f.min_y) || !std::isfinite(f.max_y))
+        return r;
+    auto clampi = [](double v, UINT hi) { return int(std::max(0.0, std::min(double(hi), v))); };
+    // Pixel i is covered when its centre, the integer i, lies on the mirror:
+    // i in [ceil(min), floor(max)]; one more pixel each side for rounding.
+    r.x0 = clampi(std::floor(f.min_x) - 1, width);
+    r.x1 = clampi(std::ceil(f.max_x) + 2, width);
+    r.y0 = clampi(std::floor(f.min_y) - 1, height);
+    r.y1 = clampi(std::ceil(f.max_y) + 2, height);
+    if (r.x1 <= r.x0 || r.y1 <= r.y0) r = ScreenRect{};
+    return r;
+}
+
+D3DXMATRIX crop_projection(const D3DXMATRIX &projection, const ScreenRect &rect, UINT width, UINT height)
+{
+    // clip' = clip x C: x' = sx x + tx w, y' = sy y + ty w (D3D: screen y down,
+    // clip y up), so that [x0, x1) x [y0, y1) fills the crop's clip square.
+    const double w = double(rect.x1 - rect.x0), h = double(rect.y1 - rect.y0);
+    const double sx = double(width) / w, tx = -(double(rect.x0) + double(rect.x1) - double(width)) / w;
+    const double sy = double(height) / h, ty = (double(rect.y0) + double(rect.y1) - double(height)) / h;
+    D3DXMATRIX out;
+    for (int i = 0; i < 4; ++i) {
+        const double x = projection.m[i][0], y = projection.m[i][1], z = projection.m[i][2], q = projection.m[i][3];
+        out.m[i][0] = float(sx * x + tx * q);
+        out.m[i][1] = float(sy * y + ty * q);
+        out.m[i][2] = float(z);
+        out.m[i][3] = float(q);
     }
     return out;
 }
@@ -775,6 +901,13 @@ D3DXMATRIX camera_space_texture_transform(const MirrorCamera &camera, const D3DX
                                           UINT tex_height)
 {
     D3DXMATRIX inverse, out;
+    if (camera.frustum == Frustum::screen) {
+        D3DXMATRIX identity_view;
+        D3DXMatrixIdentity(&identity_view);
+        MirrorCamera c = camera;
+        c.view = identity_view; // camera space = the real camera's; the reflection leaves the mirror's points
+        return texture_transform(c, tex_width, tex_height);
+    }
     if (!D3DXMatrixInverse(&inverse, NULL, &real_view)) {
         D3DXMatrixIdentity(&out);
         return out;

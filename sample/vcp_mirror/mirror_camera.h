@@ -47,6 +47,22 @@ enum class Rotation {
     article, // angles from acos of dot products + the z-sign check, as the article writes it
     basis,   // orthonormal basis from the view direction (mirror normal) and the view's up: same as step 10
 };
+// The virtual camera's frustum (docs/mirror-setup.md, "Two frusta").
+enum class Frustum {
+    // The reflected eye (the VCP) with the real camera's image plane reflected
+    // in the mirror - view = step 2's reflection x the real view (det -1: the
+    // reflection pass culls CW) - and the real projection cropped to the
+    // mirror's screen rectangle (mirror_screen_rect): one texel per screen
+    // pixel, each texel's centre on its pixel's centre; a user clip plane at
+    // the mirror plane keeps what lies in front of it.
+    screen,
+    // The article's steps 5-10: the frustum fitted to the mirror's corners,
+    // near plane = the mirror plane; the texture size is the caller's.
+    fitted,
+};
+const char *to_string(Frustum f);
+bool parse_frustum(const std::string &text, Frustum *out); // "screen" | "fitted"
+
 // Arithmetic of the setup.
 enum class Precision {
     float32,         // D3DX float calls, as the article
@@ -63,6 +79,7 @@ enum class MirrorStatus {
     non_planar_polygon,  // a vertex off the plane by more than the planarity tolerance
     far_not_beyond_near, // far <= near: nothing to draw
     numerical_failure,   // a non-finite result (guard; the study never reaches it)
+    off_screen,          // Frustum::screen: no pixel of the mirror on screen (nothing to render)
 };
 const char *to_string(MirrorStatus s);
 const char *to_string(Rotation r);
@@ -175,6 +192,45 @@ D3DXMATRIX step9_projection(const FrustumBox &box, float near_plane, float far_p
 // choose_view_up (world up; never the camera's up).
 D3DXMATRIX step10_view(const D3DXVECTOR3 &vcp, const D3DXVECTOR3 &eye, const D3DXVECTOR3 &up);
 
+// ---- the real camera and the screen frustum ----
+
+// The main pass's camera in setup coordinates (world - origin, subtracted in
+// double): LookAtLH(eye - origin, at - origin, up), PerspectiveFovLH(fov_y,
+// width / height, near, far). The renderer's real view and the screen
+// frustum's both come from here.
+struct RealCamera {
+    D3DXMATRIX view, projection;
+};
+RealCamera real_camera(const Vec3d &eye, const Vec3d &at, const D3DXVECTOR3 &up, double fov_y_deg, UINT width,
+                       UINT height, float near_plane, float far_plane, const Vec3d &origin);
+
+// A rectangle of whole screen pixels, [x0, x1) x [y0, y1).
+struct ScreenRect {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    UINT width() const { return x1 > x0 ? UINT(x1 - x0) : 0; }
+    UINT height() const { return y1 > y0 ? UINT(y1 - y0) : 0; }
+};
+// The pixels whose D3D centres (integer coordinates) can lie on the mirror:
+// the footprint's clipped bounding box, floor/ceil, one pixel of margin
+// against rounding, clamped to the screen. Empty when the mirror is off screen.
+struct MirrorFootprint;
+ScreenRect mirror_screen_rect(const MirrorFootprint &footprint, UINT width, UINT height);
+// The projection cropped to rect: clip space scaled and shifted in x and y so
+// that rect's pixels fill a rect.width() x rect.height() viewport; pixel
+// (x, y) of the screen lands on pixel (x - x0, y - y0) of the crop.
+D3DXMATRIX crop_projection(const D3DXMATRIX &projection, const ScreenRect &rect, UINT width, UINT height);
+
+// Test-only variations of the setup: the verification tests' mutations, as
+// parameters of compute_mirror_camera (the renderer has no branch for them).
+// Each draws the reflection with a wrong camera (draw_view/draw_projection)
+// or maps the texture with a wrong one (view/projection).
+struct MirrorVariation {
+    double shift_projection_centre = 0; // fitted: the drawn frustum's window shifted by this fraction of its width (Figure 10)
+    bool camera_up_in_step10 = false;   // fitted: step 10 drawn with the camera's up (MirrorSetupInput::view_up)
+    int crop_error_px = 0;              // screen: the texture mapping's crop rectangle this many pixels off in x
+    bool no_clip_plane = false;         // screen: no clip at the mirror plane in the reflection pass
+};
+
 // ---- all steps in order ----
 
 struct MirrorSetupInput {
@@ -184,6 +240,19 @@ struct MirrorSetupInput {
     double far_plane = 1000;    // far clip of the virtual camera (its z, from the VCP)
     Rotation rotation = Rotation::basis;
     Precision precision = Precision::camera_relative;
+    Frustum frustum = Frustum::fitted;
+    // fitted: far = step 4's distance + far_plane (as deep as the real view
+    // reaches beyond the mirror) instead of far_plane.
+    bool far_beyond_near = false;
+    // The real camera (Frustum::screen: its image plane and its pixels;
+    // view_up also for MirrorVariation::camera_up_in_step10). far_plane is
+    // then the real camera's far plane.
+    Vec3d at{0, 0, 1};
+    D3DXVECTOR3 view_up{0, 1, 0};
+    double fov_y_deg = 60;
+    UINT width = 640, height = 480;
+    float real_near = 0.05f;
+    MirrorVariation variation;
 };
 
 // Everything in "setup coordinates" = world - origin. origin is (0,0,0) except
@@ -209,8 +278,16 @@ struct MirrorCamera {
     std::vector<D3DXVECTOR3> camera_space_mirror; // step 7
     FrustumBox box;             // step 8
     float near_plane = 0, far_plane = 0;
-    D3DXMATRIX projection;      // step 9
-    D3DXMATRIX view;            // step 10
+    D3DXMATRIX projection;      // step 9 (screen: the cropped real projection)
+    D3DXMATRIX view;            // step 10 (screen: reflection x real view)
+    // view/projection map the texture onto the mirror; the reflection pass
+    // draws with draw_view/draw_projection (equal but for a MirrorVariation).
+    D3DXMATRIX draw_view, draw_projection;
+    Frustum frustum = Frustum::fitted;
+    bool mirrored = false;      // det(view) < 0 (screen): the reflection pass culls CW, not CCW
+    bool clip_at_plane = false; // the reflection pass clips at `plane`, keeping its front (screen)
+    D3DXMATRIX real_view, real_projection; // screen: the real camera (real_camera())
+    ScreenRect rect;            // screen: the pixels the texture covers (its size: rect.width() x rect.height())
 };
 MirrorCamera compute_mirror_camera(const MirrorSetupInput &input);
 
@@ -230,7 +307,11 @@ D3DXMATRIX to_setup_space(const D3DXMATRIX &world, const Vec3d &origin);
 D3DXMATRIX texture_transform(const MirrorCamera &camera, UINT tex_width, UINT tex_height);
 // The same for D3DTSS_TCI_CAMERASPACEPOSITION: the input is the real camera's
 // camera-space position, so the matrix is inverse(real_view) * texture_transform.
-// Identity if real_view is singular.
+// Identity if real_view is singular. Frustum::screen: the mirror's points are
+// fixed by the reflection, so their camera-space position goes straight
+// through the cropped projection (projection x to-texture; real_view is
+// camera.real_view and not used): the pixel at screen x lands at
+// u = (x - x0 + 0.5) / width, its texel's centre.
 D3DXMATRIX camera_space_texture_transform(const MirrorCamera &camera, const D3DXMATRIX &real_view,
                                           UINT tex_width, UINT tex_height);
 // Per vertex, D3DXVec3Project-style: the texture coordinates of a setup-space

@@ -88,7 +88,11 @@ std::string usage()
            "  --up x,y,z            camera up (default 0,1,0; the reflection always uses world up)\n"
            "  --fov DEG             vertical field of view in degrees, aspect = W/H (default: the scene's)\n"
            "  --size WxH            image size (default 640x480)\n"
-           "  --rt-size N|auto      reflection texture size (default auto: the mirror's footprint)\n"
+           "  --frustum screen|fitted  the virtual camera: the reflected real camera cropped to the mirror's\n"
+           "                        pixels, one texel each (default), or the article's frustum fitted to the\n"
+           "                        mirror's corners (steps 5-10)\n"
+           "  --rt-size N|auto      the fitted frustum's texture size (auto: 4 texels per screen pixel per axis);\n"
+           "                        implies --frustum fitted\n"
            "  --method vcp|reference  VCP (the article) or the classic reflected-world + stencil\n"
            "  --rotation article|basis  step 5 as the article writes it, or an orthonormal basis (default)\n"
            "  --reflection-culling on|off  draw only the meshes in front of the mirror and inside the\n"
@@ -113,7 +117,7 @@ bool parse_options(const std::vector<std::string> &args, Options *o, std::string
         *error = why;
         return false;
     };
-    bool out_given = false;
+    bool out_given = false, frustum_given = false, rt_size_given = false;
     for (size_t i = 0; i < args.size(); ++i) {
         const std::string &a = args[i];
         if (a == "--help" || a == "-h") {
@@ -131,7 +135,7 @@ bool parse_options(const std::vector<std::string> &args, Options *o, std::string
         static const char *const with_value[] = {"--eye", "--at", "--up", "--fov", "--size", "--rt-size",
                                                  "--method", "--rotation", "--out", "--frames", "--out-dir",
                                                  "--compare", "--scene", "--backend", "--reflection-culling",
-                                                 "--reflection-msaa", "--reflection-depth"};
+                                                 "--reflection-msaa", "--reflection-depth", "--frustum"};
         bool known = false;
         for (const char *w : with_value) known = known || a == w;
         if (!known) return bad("unknown option '" + a + "'");
@@ -160,7 +164,11 @@ bool parse_options(const std::vector<std::string> &args, Options *o, std::string
                 return bad("--size wants WxH (1..8192), got '" + v + "'");
             o->view.width = UINT(w);
             o->view.height = UINT(h);
+        } else if (a == "--frustum") {
+            if (!parse_frustum(v, &o->view.frustum)) return bad("--frustum wants screen or fitted, got '" + v + "'");
+            frustum_given = true;
         } else if (a == "--rt-size") {
+            rt_size_given = true;
             unsigned long n = 0;
             if (v == "auto") {
                 o->view.rt_size = 0;
@@ -216,6 +224,12 @@ bool parse_options(const std::vector<std::string> &args, Options *o, std::string
             if (v != "osmesa" && v != "egl") return bad("--backend wants osmesa or egl, got '" + v + "'");
             o->backend = v;
         }
+    }
+    if (rt_size_given) {
+        if (frustum_given && o->view.frustum == Frustum::screen)
+            return bad("--rt-size sizes the fitted frustum's texture; the screen frustum's is the mirror's screen "
+                       "rectangle (drop --rt-size or use --frustum fitted)");
+        o->view.frustum = Frustum::fitted;
     }
     if (o->frames > 0 && o->out_dir.empty()) return bad("--frames needs --out-dir");
     if (!o->out_dir.empty() && o->frames == 0) return bad("--out-dir needs --frames");

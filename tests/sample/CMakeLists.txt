@@ -36,6 +36,13 @@ if(TARGET d3dx_compat_gl)
     SOURCES test_knobs.cpp
     LIBS vcp_mirror_app)
 
+  # The default (screen frustum) against the reference per pixel at three
+  # resolutions, texel-for-pixel sampling, its mutations, equal culling.
+  d3dx_compat_add_gtest(vcp_mirror_exactness_test
+    LABELS sample
+    SOURCES test_exactness.cpp
+    LIBS vcp_mirror_app)
+
   # The command line (exit 2 + usage for bad arguments, exit 1 + no file for scene errors, outputs).
   foreach(case help bad_args missing_scene no_mirror bent_mirror one_frame reference obj_scene frames compare
                floor_mirror egl behind output_fsize output_readonly output_full)

@@ -98,6 +98,7 @@ ViewSettings view(SceneKind kind, D3DXVECTOR3 eye, D3DXVECTOR3 at)
     v.fov_y_deg = make_scene(kind).fov_y_deg;
     v.width = kW;
     v.height = kH;
+    v.frustum = vcp::Frustum::fitted; // the knobs as measured on the article's frustum (docs/tradeoff.md)
     return v;
 }
 

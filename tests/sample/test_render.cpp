@@ -94,6 +94,10 @@ ViewSettings view(SceneKind kind, D3DXVECTOR3 eye, D3DXVECTOR3 at, D3DXVECTOR3 u
     v.fov_y_deg = make_scene(kind).fov_y_deg;
     v.width = kW;
     v.height = kH;
+    // These tests verify the article's fitted frustum (steps 5-10) with
+    // --rt-size auto, as they always have; the default screen frustum's
+    // exactness tests are test_exactness.cpp.
+    v.frustum = vcp::Frustum::fitted;
     v.rt_size = 0; // --rt-size auto
     return v;
 }
@@ -400,8 +404,8 @@ TEST(VcpMirrorVerification, MutationsAreCaught)
         vcp::TestHooks hooks;
     };
     vcp::TestHooks shifted, camera_up;
-    shifted.shift_projection_centre = 0.1; // Figure 10: the centre of projection off
-    camera_up.camera_up_in_step10 = true;  // the camera's up instead of world up
+    shifted.setup.shift_projection_centre = 0.1; // Figure 10: the centre of projection off
+    camera_up.setup.camera_up_in_step10 = true;  // the camera's up instead of world up
     const D3DXVECTOR3 rolled_up(std::sin(0.436f), std::cos(0.436f), 0);
     for (const Mutation &mu : {Mutation{"figure10_shifted_centre", shifted}, Mutation{"camera_up", camera_up}}) {
         // Test 1 at two poses (rolled: the camera's up differs from world up).
@@ -409,7 +413,7 @@ TEST(VcpMirrorVerification, MutationsAreCaught)
             if (std::string(p.name) != "figure11" && std::string(p.name) != "rolled25") continue;
             ViewSettings v = p.v;
             v.hooks = mu.hooks;
-            if (mu.hooks.camera_up_in_step10) v.up = rolled_up;
+            if (mu.hooks.setup.camera_up_in_step10) v.up = rolled_up;
             PoseResult r;
             ASSERT_TRUE(run_pose(app, v, &r)) << app->error();
             std::printf("[mutation %s] %s\n", mu.name, describe(p.name, r).c_str());
@@ -418,7 +422,7 @@ TEST(VcpMirrorVerification, MutationsAreCaught)
         // Test 2.
         ViewSettings v = kMarkerView;
         v.hooks = mu.hooks;
-        if (mu.hooks.camera_up_in_step10) v.up = rolled_up;
+        if (mu.hooks.setup.camera_up_in_step10) v.up = rolled_up;
         MarkerCheck m;
         ASSERT_TRUE(check_marker(app, v, &m)) << app->error();
         if (m.pixels)
