@@ -1,4 +1,4 @@
-// mirror_tradeoff - issue 6's speed/accuracy trade of the VCP mirror, measured
+// mirror_tradeoff - the speed/accuracy trade of the VCP mirror, measured
 // through vcp_mirror_app's public API only (MirrorApp::render_view, FrameStats,
 // render_mirror_mask, read_back_buffer, the image helpers).
 //
@@ -98,6 +98,7 @@ int samples_of(D3DMULTISAMPLE_TYPE t) { return t == D3DMULTISAMPLE_NONE ? 0 : in
 struct Config {
     std::string group; // size_filter | precision | rotation | culling | depth | msaa | baseline
     Kind kind = Kind::vcp;
+    vcp::Frustum frustum = vcp::Frustum::fitted; // screen: the default (one texel per pixel, no rt_size)
     UINT rt_size = 0;
     Filter filter = Filter::bilinear;
     Precision precision = Precision::camera_relative;
@@ -126,7 +127,8 @@ struct Config {
         case Kind::vcp: break;
         }
         char size[16] = "auto";
-        if (rt_size) std::snprintf(size, sizeof size, "%u", rt_size);
+        if (frustum == vcp::Frustum::screen) std::snprintf(size, sizeof size, "screen");
+        else if (rt_size) std::snprintf(size, sizeof size, "%u", rt_size);
         std::snprintf(b, sizeof b, "vcp %s %s %s %s", size, filter_name(filter), precision_name(precision),
                       rotation_name(rotation));
         std::string n = b;
@@ -269,7 +271,8 @@ void usage(FILE *f)
 {
     std::fprintf(f,
                  "usage: mirror_tradeoff [--quick] [--out-dir DIR] [--size WxH] [--help]\n"
-                 "  Sweeps the VCP mirror's reflection texture size (64..2048, auto), filtering\n"
+                 "  Measures the default VCP camera (the screen frustum: one texel per pixel) and its\n"
+                 "  knobs, and sweeps the article's fitted frustum: texture size (64..2048, auto), filtering\n"
                  "  (point, bilinear, trilinear, anisotropic 16x), setup precision (float, double,\n"
                  "  camera-relative) and step-5 rotation (article, basis) on a path through the\n"
                  "  default room and on a path where the mirror fills most of the screen; times\n"
@@ -414,6 +417,19 @@ std::vector<Config> configs(const Options &o)
                 : std::vector<Filter>{Filter::point, Filter::bilinear, Filter::trilinear, Filter::aniso16};
     for (Filter f : filters)
         for (UINT s : sizes) add_vcp("size_filter", s, f, Precision::camera_relative, Rotation::basis);
+    // The default: the screen frustum (one texel per screen pixel), point
+    // sampled, and the knobs one at a time around it.
+    auto screen = [&](const std::string &group, Filter f) -> Config & {
+        add_vcp(group, 0, f, Precision::camera_relative, Rotation::basis);
+        c.back().frustum = vcp::Frustum::screen;
+        return c.back();
+    };
+    screen("screen", Filter::point);
+    screen("screen", Filter::bilinear);
+    screen("screen_culling", Filter::point).culling = !ViewSettings{}.reflection_culling;
+    screen("screen_precision", Filter::point).precision = Precision::float32;
+    screen("screen_depth", Filter::point).depth = vcp::DepthFormat::d32f_reversed;
+    if (!o.quick) screen("screen_msaa", Filter::point).msaa = D3DMULTISAMPLE_4_SAMPLES;
     // The previous auto default, for the trade of the new one (accuracy vs time).
     add_vcp("old_auto", 0, Filter::bilinear, Precision::camera_relative, Rotation::basis);
     c.back().old_auto = true;
@@ -554,6 +570,7 @@ ViewSettings configure(const Config &k, ViewSettings v, UINT old_size = 0)
     // (reflection_lod_match) and the scene filter inside the mirror
     // (reflection_anisotropy, both methods), except the old-auto rows.
     if (k.kind == Kind::vcp) {
+        v.frustum = k.frustum;
         v.rt_size = k.rt_size;
         apply_filter(k.filter, &v);
         v.precision = k.precision;
@@ -815,28 +832,53 @@ std::string md_table(const PathData &p)
     return s.str();
 }
 
-// Where we stand against issue 6's goals.
+// Where we stand against the goals.
 std::string goals_text(const std::vector<PathData> &paths)
 {
     std::ostringstream s;
+    // The default (screen frustum): MAE <= 0.25/255 against the reference, <= 1.10x its frame time with equal
+    // culling, <= 1.3x the no-mirror frame where the mirror covers <= 25 % of the screen.
+    for (const PathData &p : paths) {
+        const Result *def = find(p, "vcp screen point camera_relative basis");
+        const Result *ref = find(p, "reference");
+        if (!def || !ref || !def->has_error) continue;
+        const bool acc = def->mae <= 0.25, fast = def->vs_reference <= 1.10, cheap = def->vs_no_mirror <= 1.3;
+        s << "- **Default, " << p.spec.name << "** (`screen`: the reflected real camera cropped to the mirror's "
+          << "pixels, one texel per pixel, point): MAE " << fmt(def->mae, 3) << "/255 against the reference ("
+          << (acc ? "≤" : ">") << " 0.25: " << (acc ? "met" : "**not met**") << "), " << fmt(def->pct_off16, 3)
+          << " % of the mirror's pixels off by > 16/255; frame " << fmt(def->frame_ms) << " ms = "
+          << fmt(def->vs_reference) << "× the reference's " << fmt(ref->frame_ms) << " ms with equal culling ("
+          << (fast ? "≤" : ">") << " 1.10: " << (fast ? "met" : "**not met**") << "; reflection draws "
+          << draws_cell(*def) << " vs the reference's " << draws_cell(*ref) << "), " << fmt(def->vs_no_mirror)
+          << "× the no-mirror frame (";
+        if (p.coverage > 0.25) s << "the 1.3× goal applies only where the mirror covers ≤ 25 % of the screen)";
+        else s << (cheap ? "≤" : ">") << " 1.3: " << (cheap ? "met" : "**not met**") << ")";
+        if (const Result *autor = find(p, "vcp auto point camera_relative basis"))
+            s << ". The article's fitted frustum at its best default (`auto`, 4 texels per pixel per axis) costs "
+              << fmt(autor->frame_ms / def->frame_ms) << "× the default's frame time (" << fmt(autor->frame_ms)
+              << " ms) for MAE " << fmt(autor->mae) << "/255";
+        s << ".\n";
+    }
     for (const PathData &p : paths) {
         const Result *autor = find(p, "vcp auto point camera_relative basis");
+        s << "- *The fitted frustum*: ";
         // Noise: rows that differ only in the setup arithmetic draw the same pixels.
         std::vector<double> same;
         for (const Result &r : p.results)
-            if (r.config.kind == Kind::vcp && r.config.rt_size == 0 && r.config.filter == Filter::point &&
-                !r.config.old_auto && r.config.msaa == D3DMULTISAMPLE_NONE && r.status == "ok" && r.config.culling)
+            if (r.config.kind == Kind::vcp && r.config.frustum == vcp::Frustum::fitted && r.config.rt_size == 0 &&
+                r.config.filter == Filter::point && !r.config.old_auto && r.config.msaa == D3DMULTISAMPLE_NONE &&
+                r.status == "ok" && r.config.culling)
                 same.push_back(r.frame_ms);
         // Their spread, relative to their median: a time ratio closer to 1 than this is within the noise.
         const double noise = same.size() > 1 ? (*std::max_element(same.begin(), same.end()) -
                                                 *std::min_element(same.begin(), same.end())) /
                                                    median(same)
                                              : 0;
-        s << "- **" << p.spec.name << "** (mirror " << fmt(100 * p.coverage, 1) << " % of the screen on average, "
+        s << "**" << p.spec.name << "** (mirror " << fmt(100 * p.coverage, 1) << " % of the screen on average, "
           << fmt(100 * p.coverage_min, 1) << "–" << fmt(100 * p.coverage_max, 1) << " %): ";
         if (autor) {
             const bool acc = autor->mae <= 2.0, fast = autor->vs_no_mirror <= 1.3;
-            s << "`auto` (the default: fitted per axis, 4 texels per pixel, point, LOD bias, trilinear inside) MAE " << fmt(autor->mae) << "/255 (" << (acc ? "≤" : ">")
+            s << "`auto` (fitted per axis, 4 texels per pixel, point, LOD bias, trilinear inside) MAE " << fmt(autor->mae) << "/255 (" << (acc ? "≤" : ">")
               << " 2: " << (acc ? "met" : "**not met**") << "), frame " << fmt(autor->vs_no_mirror)
               << "× the no-mirror frame (";
             if (p.coverage > 0.25) s << "the 1.3× goal applies only where the mirror covers ≤ 25 % of the screen)";
@@ -891,8 +933,9 @@ std::string goals_text(const std::vector<PathData> &paths)
     for (const PathData &p : paths) {
         const Result *on = nullptr, *off = nullptr;
         for (const Result &r : p.results)
-            if (r.config.kind == Kind::vcp && r.config.rt_size == 0 && r.config.filter == Filter::point &&
-                !r.config.old_auto && r.config.precision == Precision::camera_relative && r.config.rotation == Rotation::basis &&
+            if (r.config.kind == Kind::vcp && r.config.frustum == ViewSettings{}.frustum && r.config.rt_size == 0 &&
+                r.config.filter == Filter::point && !r.config.old_auto &&
+                r.config.precision == Precision::camera_relative && r.config.rotation == Rotation::basis &&
                 r.config.depth == ViewSettings{}.reflection_depth && r.config.msaa == ViewSettings{}.reflection_multisample) {
                 if (r.config.culling) on = &r;
                 else off = &r;
@@ -920,13 +963,14 @@ std::string goals_text(const std::vector<PathData> &paths)
                      "polygon)";
         }
         s << ". Frame " << fmt(on->frame_ms) << " ms with culling, " << fmt(off->frame_ms) << " ms without; MAE "
-          << fmt(on->mae) << " / " << fmt(off->mae) << " (the same pixels: tests/sample/test_knobs.cpp).\n";
+          << fmt(on->mae) << " / " << fmt(off->mae)
+          << " (the same pixels: tests/sample/test_exactness.cpp, test_knobs.cpp for the fitted frustum).\n";
     }
     // The other knobs against the default row, per path.
     for (const PathData &p : paths) {
         const Result *def = find(p, "vcp auto point camera_relative basis");
         if (!def) continue;
-        s << "- **Depth format and MSAA, " << p.spec.name << "** (against the default `auto` row: "
+        s << "- **Depth format and MSAA, " << p.spec.name << "** (fitted frustum, against its `auto` row: "
           << vcp::to_string(ViewSettings{}.reflection_depth) << ", MSAA "
           << (ViewSettings{}.reflection_multisample ? "on" : "off") << ", MAE " << fmt(def->mae) << ", "
           << fmt(def->frame_ms) << " ms):";
@@ -956,7 +1000,7 @@ std::string md_text(const std::vector<PathData> &paths, const Options &o, const 
                     const std::string &msaa, double seconds, bool plotted, const std::string &load)
 {
     std::ostringstream s;
-    s << "# The VCP mirror's speed/accuracy trade (issue 6)\n\n"
+    s << "# The VCP mirror's speed/accuracy trade\n\n"
       << "Written by `bench/mirror_tradeoff" << (o.quick ? " --quick" : "") << "` (" << fmt(seconds, 0)
       << " s); do not edit by hand. Renderer: " << renderer << ", " << o.width << "×" << o.height
       << ". Raw numbers: `tradeoff.csv`; plot: `tradeoff.png`.\n\n"
@@ -982,7 +1026,21 @@ std::string md_text(const std::vector<PathData> &paths, const Options &o, const 
          "row **no mirror, matte wall in its place** (the mirror moved 1000 m below the floor, a plain lit grey "
          "quad of its polygon in its place) is what a wall there would cost, for comparison only. Neither is a pose "
          "looking away from the mirror.\n"
-      << "- **Reflection-pass knobs**, one at a time around the default `auto` point row: culling "
+      << "- **Two virtual cameras** (`ViewSettings::frustum`): **screen** (the default, `vcp screen …` rows) — "
+         "the reflected eye with the real camera's image plane reflected in the mirror (view = reflection × real "
+         "view, det −1, so the pass culls CW), the real projection cropped to the mirror's screen rectangle (one "
+         "texel per screen pixel, each texel's centre on its pixel's centre), a user clip plane at the mirror, "
+         "the texture point-sampled through the projective texture transform; and **fitted** (every other `vcp` "
+         "row) — the article's steps 5–10, the frustum fitted to the mirror's corners with a texture of "
+         "`--rt-size` texels (`auto`: 4 per screen pixel per axis, with a LOD bias of log2 4). The screen rows "
+         "sweep the knobs around the default one at a time too (bilinear, culling off, float setup, reversed-Z, "
+         "4x MSAA).\n"
+      << "- **Equal culling**: the reference method's reflected-scene pass skips the same meshes as the default "
+         "VCP pass (`MirrorApp::CullReflection` against the screen frustum: boxes wholly behind the mirror plane "
+         "or outside the cropped frustum, one-sided planar meshes facing away from the reflected eye), so its "
+         "row's **refl. draws** is the default's + 2 (its stencil and mirror-depth draws) and **× reference** "
+         "compares the methods, not the culling.\n"
+      << "- **Reflection-pass knobs**, one at a time around the fitted `auto` point row: culling "
          "(`reflection_culling`, default on: world-space boxes of the meshes against the mirror plane and the "
          "virtual camera's frustum), the depth format (`reflection_depth`: D16, D24S8, D32F = "
          "D3DFMT_D32F_LOCKABLE, reversed-Z D32F = near/far swapped in the fitted projection, depth cleared to 0, "

@@ -846,10 +846,15 @@ ScreenRect mirror_screen_rect(const MirrorFootprint &f, UINT width, UINT height)
     auto clampi = [](double v, UINT hi) { return int(std::max(0.0, std::min(double(hi), v))); };
     // Pixel i is covered when its centre, the integer i, lies on the mirror:
     // i in [ceil(min), floor(max)]; one more pixel each side for rounding.
-    r.x0 = clampi(std::floor(f.min_x) - 1, width);
-    r.x1 = clampi(std::ceil(f.max_x) + 2, width);
-    r.y0 = clampi(std::floor(f.min_y) - 1, height);
-    r.y1 = clampi(std::ceil(f.max_y) + 2, height);
+    // The edges are rounded outward to even coordinates, so that the
+    // texture's 2x2 pixel quads (where the rasterizer takes the derivatives
+    // that pick the scene textures' mip level) are the screen's quads.
+    auto even_down = [](double v) { return 2 * std::floor(v / 2); };
+    auto even_up = [](double v) { return 2 * std::ceil(v / 2); };
+    r.x0 = clampi(even_down(std::floor(f.min_x) - 1), width);
+    r.x1 = clampi(even_up(std::ceil(f.max_x) + 2), width);
+    r.y0 = clampi(even_down(std::floor(f.min_y) - 1), height);
+    r.y1 = clampi(even_up(std::ceil(f.max_y) + 2), height);
     if (r.x1 <= r.x0 || r.y1 <= r.y0) r = ScreenRect{};
     return r;
 }

@@ -8,7 +8,14 @@
 //    view's 3x3 is orthonormal within 1e-3 and its last column is (0,0,0,1);
 //    project_to_texture is finite for vertices in front of the VCP;
 //    mirror_footprint of the setup never yields NaN and a texture size in [1, max];
-//    fit_texture_to_footprint: valid only with finite positive extents, sizes in [1, max].
+//    fit_texture_to_footprint: valid only with finite positive extents, sizes in [1, max];
+//  - the screen frustum (the renderer's default, from a trailing mode byte;
+//    inputs without it are the fitted frustum as before): ok means a non-empty
+//    crop rectangle inside the screen, a mirrored view (CW culling), the clip
+//    plane unless the variation drops it, finite draw and texture matrices;
+//  - the test-only variations (Figure-10 shift, camera up, crop error, no clip
+//    plane) never give a non-finite camera. vcp_mirror's renderer calls this
+//    same compute_mirror_camera (mirror_setup_input in app.h).
 #include "mirror_camera.h"
 
 #include <cmath>
@@ -108,6 +115,23 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (flags & 16) in.world_up = r.vec(wide);
     if (flags & 32) in.far_plane = r.num(wide);
     const uint32_t tex = 1u << (r.byte() % 13); // 1..4096
+    // Trailing mode byte (absent in older inputs: 0, the fitted frustum).
+    const uint8_t mode = r.byte();
+    if (mode & 1) {
+        in.frustum = vcp::Frustum::screen;
+        in.at = r.vec(wide);
+        const vcp::Vec3d up = r.vec(wide);
+        in.view_up = D3DXVECTOR3(float(up.x), float(up.y), float(up.z));
+        in.fov_y_deg = r.num(wide);
+        in.width = 1u + r.byte() * 8u;
+        in.height = 1u + r.byte() * 8u;
+        in.real_near = float(r.num(wide));
+    }
+    in.far_beyond_near = mode & 2;
+    if (mode & 4) in.variation.shift_projection_centre = 0.1;
+    if (mode & 8) in.variation.camera_up_in_step10 = true;
+    if (mode & 16) in.variation.crop_error_px = 1;
+    if (mode & 32) in.variation.no_clip_plane = true;
 
     g_input = &in;
     const vcp::MirrorCamera cam = vcp::compute_mirror_camera(in);
@@ -120,6 +144,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     case vcp::MirrorStatus::non_planar_polygon:
     case vcp::MirrorStatus::far_not_beyond_near:
     case vcp::MirrorStatus::numerical_failure:
+    case vcp::MirrorStatus::off_screen:
         break;
     default:
         fail("status outside MirrorStatus");
@@ -154,6 +179,19 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     }
     CHECK(cam.view.m[3][3] == 1.0f);
 
+    CHECK(finite(cam.draw_view));
+    CHECK(finite(cam.draw_projection));
+    CHECK(cam.frustum == in.frustum);
+    if (in.frustum == vcp::Frustum::screen) {
+        CHECK(cam.rect.x0 >= 0 && cam.rect.y0 >= 0 && cam.rect.x1 <= int(in.width) && cam.rect.y1 <= int(in.height));
+        CHECK(cam.rect.width() >= 1 && cam.rect.height() >= 1);
+        CHECK(cam.mirrored);
+        CHECK(cam.clip_at_plane == !in.variation.no_clip_plane);
+        CHECK(finite(cam.real_view) && finite(cam.real_projection));
+        CHECK(finite(vcp::camera_space_texture_transform(cam, cam.real_view, cam.rect.width(), cam.rect.height())));
+    } else {
+        CHECK(!cam.mirrored && !cam.clip_at_plane);
+    }
     CHECK(finite(vcp::texture_transform(cam, 0, 0)));
     CHECK(finite(vcp::texture_transform(cam, tex, tex)));
     // The real camera's view in setup coordinates: looking at the mirror's first vertex.
