@@ -46,13 +46,15 @@ mount_tmpfs() {
 case $case in
 help)
   "$exe" --help >"$d/out" 2>"$d/err" || fail "--help exit $?"
-  grep -q -e "--rt-size N|auto" "$d/out" || fail "usage text" ;;
+  grep -q -e "--rt-size N|auto" "$d/out" || fail "usage text"
+  grep -q -e "--frustum screen|fitted" "$d/out" || fail "usage text (--frustum)" ;;
 bad_args)
   for a in "--bogus" "--size 0x10" "--size 64" "--fov abc" "--fov 0" "--rt-size 0" "--rt-size big" \
            "--method foo" "--rotation sideways" "--eye 1,2" "--eye 1,2,3,4" "--up 0,0,0" "--backend dx" \
            "--frames 3" "--out-dir x" "--eye" "--eye 0,1,2 --at 0,1,2" "--reflection-culling yes" \
            "--reflection-culling" "--reflection-msaa 4" "--reflection-msaa 3x" "--reflection-depth d24" \
-           "--reflection-depth" "--no-mirror --metrics"; do
+           "--reflection-depth" "--no-mirror --metrics" "--frustum" "--frustum fit" \
+           "--frustum screen --rt-size 256" "--rt-size 256 --frustum screen"; do
     # shellcheck disable=SC2086
     "$exe" $a --out "$d/x.png" >"$d/out" 2>"$d/err"; rc=$?
     [ $rc -eq 2 ] || fail "'$a' exit $rc (want 2)"
