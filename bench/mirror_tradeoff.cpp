@@ -658,24 +658,23 @@ bool error_pass(MirrorApp *app, const Config &k, PathData *path, Result *r, std:
 }
 
 // One timing round of a configuration: every pose once, each frame started
-// with the device idle and ended when its rendering is finished. A pose whose
-// texture size differs from the one the app last drew gets an untimed frame
-// first, so that re-creating the render target is not timed.
+// with the device idle and ended when its rendering is finished, after an
+// untimed frame of the same pose and configuration (every row alike).
 struct Timer {
     MirrorApp *app = nullptr;
     IDirect3DSurface8 *pixel = nullptr;
-    UINT last_size = 0;
 };
 bool timing_round(Timer *t, const Config &k, const PathData &path, Result *r, std::string *error)
 {
     for (size_t i = 0; i < path.spec.poses.size(); ++i) {
         const ViewSettings v = configure(k, path.spec.poses[i], path.old_auto_size[i]);
         FrameStats st;
-        const UINT size = r->pose_texture[i];
-        if (size && size != t->last_size) {
-            if (!t->app->render_view(v, &st)) return *error = t->app->error(), false;
-            t->last_size = size;
-        }
+        // Every row alike: an untimed frame of the same pose and configuration
+        // first, so that render-target re-creation is never timed and every
+        // timed frame follows the same frame (before, only rows whose texture
+        // width changed got one: those were timed warm, the reference and
+        // no-mirror rows cold, and a height-only change was timed).
+        if (!t->app->render_view(v, &st)) return *error = t->app->error(), false;
         if (!finish_frame(t->app, t->pixel)) return *error = "the 1x1 read-back failed", false; // start idle
         const auto t0 = std::chrono::steady_clock::now();
         if (!t->app->render_view(v, &st)) return *error = t->app->error(), false;
@@ -683,7 +682,6 @@ bool timing_round(Timer *t, const Config &k, const PathData &path, Result *r, st
         r->wall.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
         r->stats_frame.push_back(st.frame_ms);
         r->stats_reflection.push_back(st.reflection_ms);
-        if (st.texture_size) t->last_size = st.texture_size;
     }
     r->frames = r->wall.size();
     r->frame_ms = median(r->wall);
@@ -1002,7 +1000,10 @@ std::string md_text(const std::vector<PathData> &paths, const Options &o, const 
     std::ostringstream s;
     s << "# The VCP mirror's speed/accuracy trade\n\n"
       << "Written by `bench/mirror_tradeoff" << (o.quick ? " --quick" : "") << "` (" << fmt(seconds, 0)
-      << " s); do not edit by hand. Renderer: " << renderer << ", " << o.width << "×" << o.height
+      << " s); do not edit by hand. Renderer: " << renderer
+      << (std::getenv("LP_NUM_THREADS") ? std::string(" with LP_NUM_THREADS=") + std::getenv("LP_NUM_THREADS")
+                                          : std::string())
+      << ", " << o.width << "×" << o.height
       << ". Raw numbers: `tradeoff.csv`; plot: `tradeoff.png`.\n\n"
       << "## Method\n\n"
       << "- Paths: ";
@@ -1013,8 +1014,9 @@ std::string md_text(const std::vector<PathData> &paths, const Options &o, const 
       << "- Per configuration: an error pass (each pose once, read back), then " << o.repeats
       << " timing rounds interleaved over all configurations (order reversed every other round, so that load on "
          "the shared cores spreads evenly); in each round every pose is drawn once, started with the device idle "
-         "and ended when the frame is finished (a 1×1 read-back of the back buffer); a pose whose texture size "
-         "differs from the last one gets an untimed frame first (render-target re-creation is not timed). "
+         "and ended when the frame is finished (a 1×1 read-back of the back buffer); each pose "
+         "and configuration is drawn twice, untimed then timed (render-target re-creation is never timed, and "
+         "every row's timed frame follows the same frame). "
          "**frame ms** is the median of those wall times over the path and rounds; **FrameStats frame / "
          "reflection ms** the medians of the app's own `FrameStats::frame_ms` and `reflection_ms` for the same "
          "frames. **overhead ms** = frame ms − the no-mirror frame ms; **× no mirror** and **× reference** are "
@@ -1301,7 +1303,6 @@ int main(int argc, char **argv)
                              error.c_str());
                 return 1;
             }
-            for (Timer &t : timers) t.last_size = 0;
             p.results.push_back(r);
             progress.step(p.spec.name + ": error of " + k.name());
         }
