@@ -544,9 +544,16 @@ TEST(VcpMirrorVerification, GoldenImages)
     const std::string dir = VCP_GOLDEN_DIR;
     struct Golden {
         const char *file, *pose;
+        vcp::Frustum frustum;
     };
-    const Golden goldens[] = {{"room_figure11.png", "figure11"}, {"floor_mirror.png", "floor_mirror"},
-                              {"grazing80.png", "grazing80"}};
+    // The fitted frustum's three views (as before the screen frustum became
+    // the default) and the same three views with the default.
+    const Golden goldens[] = {{"room_figure11.png", "figure11", vcp::Frustum::fitted},
+                              {"floor_mirror.png", "floor_mirror", vcp::Frustum::fitted},
+                              {"grazing80.png", "grazing80", vcp::Frustum::fitted},
+                              {"default_room_figure11.png", "figure11", vcp::Frustum::screen},
+                              {"default_floor_mirror.png", "floor_mirror", vcp::Frustum::screen},
+                              {"default_grazing80.png", "grazing80", vcp::Frustum::screen}};
     std::string renderer;
     for (const Golden &g : goldens) {
         for (const Pose &p : poses()) {
@@ -559,6 +566,7 @@ TEST(VcpMirrorVerification, GoldenImages)
             ViewSettings v = p.v;
             v.width = kGoldenW;
             v.height = kGoldenH;
+            v.frustum = g.frustum;
             ASSERT_TRUE(app->render_view(v, &stats)) << app->error();
             const std::string path = dir + "/" + g.file;
             if (update) {
