@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -397,5 +398,31 @@ TEST(VcpMirrorExactness, CullingKeepsTheDefaultsPixelsAndMatchesTheReferences)
         EXPECT_EQ(differ, 0u) << p.name;
         EXPECT_LE(sa.reflection_draw_calls, sb.reflection_draw_calls) << p.name;
         EXPECT_EQ(sr.reflection_draw_calls, sa.reflection_draw_calls + 2) << p.name;
+    }
+}
+
+// One orchestration: the frame's steps 2-10 are compute_mirror_camera of
+// mirror_setup_input(scene, view), bit for bit (screen and fitted, with a
+// variation too). Mutation caught: a renderer that computes or adjusts the
+// camera on its own (the inline steps it used to have).
+TEST(VcpMirrorExactness, TheRendererRunsComputeMirrorCamera)
+{
+    std::string why;
+    MirrorApp *app = app_for(SceneKind::room, 640, 480, &why);
+    if (!app) GTEST_SKIP() << why;
+    for (int k = 0; k < 3; ++k) {
+        ViewSettings v = view_of(poses()[6], 640, 480); // rolled25
+        if (k > 0) v.frustum = vcp::Frustum::fitted;
+        if (k == 2) v.hooks.setup.shift_projection_centre = 0.1;
+        ASSERT_TRUE(app->render_view(v, nullptr)) << app->error();
+        const vcp::MirrorCamera &a = app->mirror_camera();
+        const vcp::MirrorCamera b = vcp::compute_mirror_camera(vcp::mirror_setup_input(app->scene(), v));
+        ASSERT_EQ(a.status, vcp::MirrorStatus::ok);
+        EXPECT_EQ(a.frustum, v.frustum);
+        EXPECT_EQ(std::memcmp(&a.view, &b.view, sizeof a.view), 0) << k;
+        EXPECT_EQ(std::memcmp(&a.projection, &b.projection, sizeof a.projection), 0) << k;
+        EXPECT_EQ(std::memcmp(&a.draw_view, &b.draw_view, sizeof a.view), 0) << k;
+        EXPECT_EQ(std::memcmp(&a.draw_projection, &b.draw_projection, sizeof a.projection), 0) << k;
+        EXPECT_EQ(k == 2, std::memcmp(&a.draw_projection, &a.projection, sizeof a.projection) != 0) << k;
     }
 }

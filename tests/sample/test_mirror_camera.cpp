@@ -582,3 +582,123 @@ TEST(MirrorFootprint, TextureFitFollowsThePixelDensityAlongTheMirrorsAxes)
 }
 
 } // namespace
+
+// ---- the screen frustum (the renderer's default) ----
+namespace {
+vcp::MirrorSetupInput screen_input(vcp::Precision p = vcp::Precision::camera_relative)
+{
+    vcp::MirrorSetupInput in = input(wall_mirror(), Vec3d{0.8, 1.7, -2.5}, vcp::Rotation::basis, p);
+    in.frustum = vcp::Frustum::screen;
+    in.at = Vec3d{0, 1.2, 5};
+    in.fov_y_deg = 60;
+    in.width = 640;
+    in.height = 480;
+    return in;
+}
+// D3D screen position (pixel centres at integers) of a setup-space point through view x projection.
+void screen_of(const D3DXMATRIX &view, const D3DXMATRIX &proj, const D3DXVECTOR3 &p, double w, double h, double *x,
+               double *y)
+{
+    D3DXMATRIX vp;
+    D3DXMatrixMultiply(&vp, &view, &proj);
+    D3DXVECTOR3 n;
+    D3DXVec3TransformCoord(&n, &p, &vp);
+    *x = (n.x + 1) * 0.5 * w;
+    *y = (1 - n.y) * 0.5 * h;
+}
+} // namespace
+
+// The crop maps screen pixel (x, y) to texture pixel (x - x0, y - y0) exactly:
+// a point's texture position through the mirrored camera equals its screen
+// position through the real camera minus the rectangle's corner (the point is
+// on the mirror, so the reflection leaves it). The rectangle holds the whole
+// mirror with a margin and has even edges. Mutations caught: crop scale or
+// offset wrong (positions off by pixels), the reflection missing from the
+// view (det +1), the clip plane not requested.
+TEST(MirrorScreenFrustum, CropMapsScreenPixelsOntoTexels)
+{
+    const vcp::MirrorCamera c = vcp::compute_mirror_camera(screen_input());
+    ASSERT_EQ(c.status, vcp::MirrorStatus::ok) << c.message;
+    EXPECT_EQ(c.frustum, vcp::Frustum::screen);
+    EXPECT_TRUE(c.mirrored);
+    EXPECT_TRUE(c.clip_at_plane);
+    const D3DXMATRIX &m = c.view; // the 3x3's determinant: -1 (a reflection)
+    const double det = m._11 * (double(m._22) * m._33 - double(m._23) * m._32) -
+                       m._12 * (double(m._21) * m._33 - double(m._23) * m._31) +
+                       m._13 * (double(m._21) * m._32 - double(m._22) * m._31);
+    EXPECT_NEAR(det, -1.0, 1e-5);
+    const vcp::ScreenRect &r = c.rect;
+    EXPECT_EQ(r.x0 % 2, 0);
+    EXPECT_EQ(r.y0 % 2, 0);
+    EXPECT_EQ(r.x1 % 2, 0);
+    EXPECT_EQ(r.y1 % 2, 0);
+    for (const D3DXVECTOR3 &p : c.mirror) {
+        double sx, sy, tx, ty;
+        screen_of(c.real_view, c.real_projection, p, 640, 480, &sx, &sy);
+        screen_of(c.view, c.projection, p, r.width(), r.height(), &tx, &ty);
+        EXPECT_NEAR(tx, sx - r.x0, 2e-3) << "vertex " << p.x << "," << p.y << "," << p.z;
+        EXPECT_NEAR(ty, sy - r.y0, 2e-3);
+        EXPECT_GE(sx, r.x0 + 1.0); // the margin
+        EXPECT_LE(sx, r.x1 - 2.0);
+        EXPECT_GE(sy, r.y0 + 1.0);
+        EXPECT_LE(sy, r.y1 - 2.0);
+    }
+    // The draw camera is the mapping camera unless a variation says otherwise.
+    for (int i = 0; i < 16; ++i) {
+        EXPECT_EQ(c.draw_view.m[i / 4][i % 4], c.view.m[i / 4][i % 4]);
+        EXPECT_EQ(c.draw_projection.m[i / 4][i % 4], c.projection.m[i / 4][i % 4]);
+    }
+}
+
+// The camera-space texture transform sends a mirror point (real camera space)
+// to u = (x - x0 + 0.5) / width: its texel's centre. Mutation caught: the
+// half-texel bias dropped or doubled, the crop offset wrong.
+TEST(MirrorScreenFrustum, TextureTransformHitsTexelCentres)
+{
+    const vcp::MirrorCamera c = vcp::compute_mirror_camera(screen_input());
+    ASSERT_EQ(c.status, vcp::MirrorStatus::ok);
+    const UINT w = c.rect.width(), h = c.rect.height();
+    const D3DXMATRIX t = vcp::camera_space_texture_transform(c, c.real_view, w, h);
+    for (const D3DXVECTOR3 &p : c.mirror) {
+        D3DXVECTOR3 cam;
+        D3DXVec3TransformCoord(&cam, &p, &c.real_view);
+        D3DXVECTOR4 q;
+        D3DXVec3Transform(&q, &cam, &t);
+        double sx, sy;
+        screen_of(c.real_view, c.real_projection, p, 640, 480, &sx, &sy);
+        EXPECT_NEAR(q.x / q.w * w, sx - c.rect.x0 + 0.5, 2e-3);
+        EXPECT_NEAR(q.y / q.w * h, sy - c.rect.y0 + 0.5, 2e-3);
+    }
+}
+
+// The variations are parameters: the crop error moves the mapping (not the
+// drawing) by exactly one pixel, no_clip_plane drops the clip, and a mirror
+// off screen is its own status. Precisions agree on the rectangle.
+TEST(MirrorScreenFrustum, VariationsOffScreenAndPrecisions)
+{
+    vcp::MirrorSetupInput in = screen_input();
+    in.variation.crop_error_px = 1;
+    in.variation.no_clip_plane = true;
+    const vcp::MirrorCamera c = vcp::compute_mirror_camera(in), ok = vcp::compute_mirror_camera(screen_input());
+    ASSERT_EQ(c.status, vcp::MirrorStatus::ok);
+    EXPECT_FALSE(c.clip_at_plane);
+    double x0, y0, x1, y1;
+    screen_of(c.view, c.projection, c.mirror[0], c.rect.width(), c.rect.height(), &x1, &y1);
+    screen_of(c.draw_view, c.draw_projection, c.mirror[0], c.rect.width(), c.rect.height(), &x0, &y0);
+    EXPECT_NEAR(x0 - x1, 1.0, 1e-3);
+    EXPECT_NEAR(y0 - y1, 0.0, 1e-3);
+    EXPECT_EQ(c.rect.x0, ok.rect.x0);
+    vcp::MirrorSetupInput away = screen_input();
+    away.at = Vec3d{0.8, 1.7, -10}; // looking away from the mirror
+    const vcp::MirrorCamera a = vcp::compute_mirror_camera(away);
+    EXPECT_EQ(a.status, vcp::MirrorStatus::off_screen);
+    EXPECT_FALSE(a.message.empty());
+    for (vcp::Precision p : {vcp::Precision::float32, vcp::Precision::float64}) {
+        const vcp::MirrorCamera q = vcp::compute_mirror_camera(screen_input(p));
+        ASSERT_EQ(q.status, vcp::MirrorStatus::ok);
+        EXPECT_EQ(q.rect.x0, ok.rect.x0);
+        EXPECT_EQ(q.rect.x1, ok.rect.x1);
+        EXPECT_EQ(q.rect.y0, ok.rect.y0);
+        EXPECT_EQ(q.rect.y1, ok.rect.y1);
+    }
+}
