@@ -107,7 +107,7 @@ struct Config {
     bool culling = ViewSettings{}.reflection_culling;
     vcp::DepthFormat depth = ViewSettings{}.reflection_depth;
     D3DMULTISAMPLE_TYPE msaa = ViewSettings{}.reflection_multisample;
-    // The previous --rt-size auto default (before issue 5's per-pixel fit): the
+    // The previous --rt-size auto default (before the per-pixel fit): the
     // power of two >= the mirror's on-screen box (MirrorFootprint's
     // suggested_texture_size), bilinear, no LOD bias, the scene's anisotropic
     // filter inside the mirror too - for a vcp row; for a reference row, the
