@@ -1,4 +1,4 @@
-// vcp_mirror's reflection-pass knobs (issue 6's trade-off sweep): culling,
+// vcp_mirror's reflection-pass knobs (the trade-off sweep's): culling,
 // depth format / reversed-Z, multisampling of the reflection target, the
 // frame without a mirror, and their command-line flags. On the real device;
 // skipped with the reason when it cannot draw.
@@ -98,6 +98,7 @@ ViewSettings view(SceneKind kind, D3DXVECTOR3 eye, D3DXVECTOR3 at)
     v.fov_y_deg = make_scene(kind).fov_y_deg;
     v.width = kW;
     v.height = kH;
+    v.frustum = vcp::Frustum::fitted; // the knobs as measured on the article's frustum (docs/tradeoff.md)
     return v;
 }
 

@@ -1,4 +1,4 @@
-// vcp_mirror's verification tests (issue 5), on the real device: the VCP
+// vcp_mirror's verification tests, on the real device: the VCP
 // mirror against the independent reference method, an analytic marker, the
 // article's own failure modes (mutations), the floor tiles across the mirror's
 // bottom edge, golden images, and the edge cases. Skipped with the reason when
@@ -94,6 +94,10 @@ ViewSettings view(SceneKind kind, D3DXVECTOR3 eye, D3DXVECTOR3 at, D3DXVECTOR3 u
     v.fov_y_deg = make_scene(kind).fov_y_deg;
     v.width = kW;
     v.height = kH;
+    // These tests verify the article's fitted frustum (steps 5-10) with
+    // --rt-size auto, as they always have; the default screen frustum's
+    // exactness tests are test_exactness.cpp.
+    v.frustum = vcp::Frustum::fitted;
     v.rt_size = 0; // --rt-size auto
     return v;
 }
@@ -319,7 +323,7 @@ void check_all_poses(const char *config, void (*configure)(ViewSettings *), bool
 // The default (--rt-size auto: 4 texels per screen pixel along each texture
 // axis, the scene textures' LOD biased by log2 4 in the reflection pass,
 // trilinear scene textures inside the mirror, the reflection point-sampled):
-// issue 5's bound per pixel at all nine poses (docs/sample.md, "Results").
+// the fitted bound per pixel at all nine poses (docs/sample.md, "Results").
 // Measured mutations it catches (worst pose): the previous default (the power
 // of two >= the on-screen box, bilinear, anisotropic reflections: MAE 3.19,
 // 90.7 % at rolled25), no LOD bias (11.5, 69 % at elevated), anisotropic
@@ -400,8 +404,8 @@ TEST(VcpMirrorVerification, MutationsAreCaught)
         vcp::TestHooks hooks;
     };
     vcp::TestHooks shifted, camera_up;
-    shifted.shift_projection_centre = 0.1; // Figure 10: the centre of projection off
-    camera_up.camera_up_in_step10 = true;  // the camera's up instead of world up
+    shifted.setup.shift_projection_centre = 0.1; // Figure 10: the centre of projection off
+    camera_up.setup.camera_up_in_step10 = true;  // the camera's up instead of world up
     const D3DXVECTOR3 rolled_up(std::sin(0.436f), std::cos(0.436f), 0);
     for (const Mutation &mu : {Mutation{"figure10_shifted_centre", shifted}, Mutation{"camera_up", camera_up}}) {
         // Test 1 at two poses (rolled: the camera's up differs from world up).
@@ -409,7 +413,7 @@ TEST(VcpMirrorVerification, MutationsAreCaught)
             if (std::string(p.name) != "figure11" && std::string(p.name) != "rolled25") continue;
             ViewSettings v = p.v;
             v.hooks = mu.hooks;
-            if (mu.hooks.camera_up_in_step10) v.up = rolled_up;
+            if (mu.hooks.setup.camera_up_in_step10) v.up = rolled_up;
             PoseResult r;
             ASSERT_TRUE(run_pose(app, v, &r)) << app->error();
             std::printf("[mutation %s] %s\n", mu.name, describe(p.name, r).c_str());
@@ -418,7 +422,7 @@ TEST(VcpMirrorVerification, MutationsAreCaught)
         // Test 2.
         ViewSettings v = kMarkerView;
         v.hooks = mu.hooks;
-        if (mu.hooks.camera_up_in_step10) v.up = rolled_up;
+        if (mu.hooks.setup.camera_up_in_step10) v.up = rolled_up;
         MarkerCheck m;
         ASSERT_TRUE(check_marker(app, v, &m)) << app->error();
         if (m.pixels)
@@ -540,9 +544,16 @@ TEST(VcpMirrorVerification, GoldenImages)
     const std::string dir = VCP_GOLDEN_DIR;
     struct Golden {
         const char *file, *pose;
+        vcp::Frustum frustum;
     };
-    const Golden goldens[] = {{"room_figure11.png", "figure11"}, {"floor_mirror.png", "floor_mirror"},
-                              {"grazing80.png", "grazing80"}};
+    // The fitted frustum's three views (as before the screen frustum became
+    // the default) and the same three views with the default.
+    const Golden goldens[] = {{"room_figure11.png", "figure11", vcp::Frustum::fitted},
+                              {"floor_mirror.png", "floor_mirror", vcp::Frustum::fitted},
+                              {"grazing80.png", "grazing80", vcp::Frustum::fitted},
+                              {"default_room_figure11.png", "figure11", vcp::Frustum::screen},
+                              {"default_floor_mirror.png", "floor_mirror", vcp::Frustum::screen},
+                              {"default_grazing80.png", "grazing80", vcp::Frustum::screen}};
     std::string renderer;
     for (const Golden &g : goldens) {
         for (const Pose &p : poses()) {
@@ -555,6 +566,7 @@ TEST(VcpMirrorVerification, GoldenImages)
             ViewSettings v = p.v;
             v.width = kGoldenW;
             v.height = kGoldenH;
+            v.frustum = g.frustum;
             ASSERT_TRUE(app->render_view(v, &stats)) << app->error();
             const std::string path = dir + "/" + g.file;
             if (update) {
