@@ -3,7 +3,7 @@
 # (EGL cases skip with the reason where EGL gives no context).
 file(GLOB D3DX_COMPAT_GL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 list(FILTER D3DX_COMPAT_GL_TEST_SOURCES EXCLUDE REGEX "/draw_[^/]*_test\\.cpp$")  # d3dx_compat_draw_tests below
-list(FILTER D3DX_COMPAT_GL_TEST_SOURCES EXCLUDE REGEX "/conformance_render_test\\.cpp$")  # draw tests too (draw_fixture)
+list(FILTER D3DX_COMPAT_GL_TEST_SOURCES EXCLUDE REGEX "/conformance_[^/]*_test\\.cpp$")  # draw tests too (draw_fixture)
 d3dx_compat_add_gtest(d3dx_compat_gl_tests LABELS gl
   SOURCES ${D3DX_COMPAT_GL_TEST_SOURCES}
   LIBS d3dx_compat::d3dx_compat)
@@ -14,7 +14,8 @@ target_include_directories(d3dx_compat_gl_tests PRIVATE ${PROJECT_SOURCE_DIR}/te
 # buffers, raster state, lighting, texture stages, golden composite scenes.
 file(GLOB D3DX_COMPAT_DRAW_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/draw_*_test.cpp)
 # Native D3D8 rendering rules from Wine's d3d8 visual tests, on the draw fixture.
-list(APPEND D3DX_COMPAT_DRAW_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/conformance_render_test.cpp)
+file(GLOB D3DX_COMPAT_CONFORMANCE_DRAW_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/conformance_*_test.cpp)
+list(APPEND D3DX_COMPAT_DRAW_TEST_SOURCES ${D3DX_COMPAT_CONFORMANCE_DRAW_SOURCES})
 d3dx_compat_add_gtest(d3dx_compat_draw_tests LABELS gl
   SOURCES ${D3DX_COMPAT_DRAW_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/draw_fixture.cpp
   LIBS d3dx_compat::d3dx_compat)
