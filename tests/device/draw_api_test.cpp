@@ -117,7 +117,9 @@ TEST_F(DeviceTest, RenderStatesRoundTripAndRefusalsNameTheState)
     EXPECT_EQ(device_->SetRenderState(D3DRS_FOGTABLEMODE, D3DFOG_EXP), D3DERR_INVALIDCALL);
     EXPECT_TRUE(reported("D3DRS_FOGTABLEMODE"));
     EXPECT_EQ(device_->SetRenderState(D3DRS_FOGTABLEMODE, D3DFOG_NONE), D3D_OK); // the default is fine
-    EXPECT_EQ(device_->SetRenderState(D3DRS_CLIPPLANEENABLE, 1u << 6), D3DERR_INVALIDCALL);
+    // CLIPPLANEENABLE stores any value, as D3D8 (bits above plane 5 are ignored when drawing).
+    EXPECT_EQ(device_->SetRenderState(D3DRS_CLIPPLANEENABLE, 1u << 6), D3D_OK);
+    EXPECT_EQ(device_->SetRenderState(D3DRS_CLIPPLANEENABLE, 0), D3D_OK);
     EXPECT_EQ(device_->SetRenderState(D3DRS_CULLMODE, 0), D3DERR_INVALIDCALL);
     EXPECT_EQ(device_->SetRenderState(static_cast<D3DRENDERSTATETYPE>(1), 0), D3DERR_INVALIDCALL);
     // A refused value leaves the stored one.

@@ -130,8 +130,6 @@ TEST(FfpState, RefusesOutsideTheSubsetNamingTheState) {
        "D3DRS_RANGEFOGENABLE = TRUE is not supported"},
       {[](DeviceState& d) { d.rs[D3DRS_DIFFUSEMATERIALSOURCE] = 3; },
        "D3DRS_DIFFUSEMATERIALSOURCE = 3 is not a D3DMATERIALCOLORSOURCE"},
-      {[](DeviceState& d) { d.rs[D3DRS_CLIPPLANEENABLE] = 0x40; },
-       "D3DRS_CLIPPLANEENABLE = 0x40: only planes 0..5 are supported"},
       {[](DeviceState& d) { d.lights.assign(9, D3DLIGHT_POINT); }, "9 lights enabled: at most 8 are supported"},
       {[](DeviceState& d) { d.ts[0][D3DTSS_COLOROP] = D3DTOP_BLENDTEXTUREALPHA; },
        "D3DTSS_COLOROP[0] = 13 is not supported"},

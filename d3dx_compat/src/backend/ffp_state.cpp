@@ -79,10 +79,10 @@ std::string build_key(const FfpStateView& st, FfpKey* out) {
   if (!byte_value(rs(D3DRS_ALPHAFUNC), &k.alpha_func) || k.alpha_func < kCmpNever || k.alpha_func > kCmpAlways)
     return msg("D3DRS_ALPHAFUNC = %u is not a D3DCMPFUNC", rs(D3DRS_ALPHAFUNC));
 
-  // D3DRS_CLIPPING FALSE turns user clip planes off too.
-  const uint32_t planes = rs(D3DRS_CLIPPING) ? rs(D3DRS_CLIPPLANEENABLE) : 0u;
-  if (planes & ~((1u << kMaxClipPlanes) - 1u))
-    return msg("D3DRS_CLIPPLANEENABLE = 0x%x: only planes 0..5 are supported", planes);
+  // D3DRS_CLIPPING FALSE turns user clip planes off too. Bits above plane 5
+  // name planes the device does not have (MaxUserClipPlanes 6; SetClipPlane
+  // refuses them, so they would stay (0, 0, 0, 0), which clips nothing): ignored.
+  const uint32_t planes = (rs(D3DRS_CLIPPING) ? rs(D3DRS_CLIPPLANEENABLE) : 0u) & ((1u << kMaxClipPlanes) - 1u);
   k.clip_plane_mask = static_cast<uint8_t>(planes);
 
   if (k.lighting) {

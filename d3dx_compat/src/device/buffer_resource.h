@@ -61,11 +61,11 @@ public:
         const char *fn = name("Lock");
         if (!ppbData) return report_invalid_call(fn, "NULL ppbData");
         *ppbData = nullptr;
-        const DWORD known = D3DLOCK_READONLY | D3DLOCK_DISCARD | D3DLOCK_NOOVERWRITE | D3DLOCK_NOSYSLOCK |
-                            D3DLOCK_NO_DIRTY_UPDATE;
-        if (Flags & ~known) return report_invalid_call(fn, "unknown Flags");
+        // D3D8 (Wine's d3d8 test_vb_lock_flags, which passes on Windows): no
+        // flag combination is an error. Unknown bits are ignored; READONLY wins
+        // over DISCARD / NOOVERWRITE (nothing is uploaded or orphaned).
         if ((Flags & D3DLOCK_READONLY) && (Flags & (D3DLOCK_DISCARD | D3DLOCK_NOOVERWRITE)))
-            return report_invalid_call(fn, "D3DLOCK_READONLY with DISCARD or NOOVERWRITE");
+            Flags &= ~DWORD(D3DLOCK_DISCARD | D3DLOCK_NOOVERWRITE);
         const UINT size = static_cast<UINT>(shadow_.size());
         // D3D8: SizeToLock 0 locks from OffsetToLock to the end.
         if (OffsetToLock > size || static_cast<uint64_t>(OffsetToLock) + SizeToLock > size)

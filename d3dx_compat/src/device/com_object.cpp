@@ -19,7 +19,12 @@ HRESULT PrivateData::get(REFGUID guid, void *data, DWORD *size) const
     auto it = entries_.find(guid);
     if (it == entries_.end()) return D3DERR_NOTFOUND;
     const DWORD needed = static_cast<DWORD>(it->second.size());
-    if (!data || *size < needed) {
+    // D3D8 (Wine's d3d8 test_private_data): NULL pData asks for the size: D3D_OK.
+    if (!data) {
+        *size = needed;
+        return D3D_OK;
+    }
+    if (*size < needed) {
         *size = needed;
         return D3DERR_MOREDATA;
     }

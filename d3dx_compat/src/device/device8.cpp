@@ -650,10 +650,10 @@ HRESULT STDMETHODCALLTYPE Device8::SetRenderTarget(IDirect3DSurface8 *pRenderTar
         return report_invalid_call(fn, "pNewZStencil was not created with D3DUSAGE_DEPTHSTENCIL");
     if (ds && (ds->desc().Width < rt->desc().Width || ds->desc().Height < rt->desc().Height))
         return report_invalid_call(fn, "the depth-stencil surface is smaller than the render target");
-    const bool rt_changed = rt != state_.render_target;
     bind_surfaces(rt, ds);
-    // D3D8: changing the render target resets the viewport to the whole target.
-    if (rt_changed) full_viewport();
+    // D3D8: every call with a render target (the current one too) resets the
+    // viewport to the whole target (Wine's d3d8 test_set_rt_vp_scissor).
+    if (pRenderTarget) full_viewport();
     return D3D_OK;
 }
 

@@ -52,7 +52,7 @@ enum class Rs {
     zenable,      // FALSE, TRUE (not USEW)
     mcs,          // D3DMATERIALCOLORSOURCE
     fog_vertex,   // NONE, LINEAR
-    clip_planes,  // bits 0..5
+    clip_planes,  // any value stored; bits 0..5 drawn
     color_write,  // bits 0..3
     only_default, // unsupported feature: only its default value (or an equivalent) is accepted
 };
@@ -456,8 +456,9 @@ HRESULT Device8::set_render_state_checked(const char *fn, D3DRENDERSTATETYPE Sta
         allowed = "is not supported (NONE, LINEAR)";
         break;
     case Rs::clip_planes:
-        ok = (Value & ~((1u << kClipPlanes) - 1u)) == 0;
-        allowed = "is not supported (clip planes 0..5)";
+        // D3D8 stores any value (Wine's d3d8 test_clip_planes_limits); bits
+        // above plane 5 (MaxUserClipPlanes 6) are ignored when drawing.
+        ok = true;
         break;
     case Rs::color_write: ok = (Value & ~0xfu) == 0; allowed = "has bits other than RED|GREEN|BLUE|ALPHA"; break;
     case Rs::only_default: ok = is_default_value(index, Value); allowed = "is not supported (only the default)"; break;
