@@ -35,4 +35,14 @@ if(TARGET d3dx_compat_gl)
     set_tests_properties(conformance.device_${backend} conformance.draw_${backend}
                          PROPERTIES LABELS conformance ENVIRONMENT D3DX_COMPAT_BACKEND=${backend})
   endforeach()
+  # docs/coverage.md's conformance table (scripts/conformance_table.sh) lists
+  # exactly these tests and README's count matches: compares the test list
+  # (--gtest_list_tests), renders nothing.
+  add_test(NAME conformance.table_up_to_date
+           COMMAND ${CMAKE_COMMAND} -DMODE=check
+                   -DDEVICE_TESTS=$<TARGET_FILE:d3dx_compat_device_tests>
+                   -DDRAW_TESTS=$<TARGET_FILE:d3dx_compat_draw_tests>
+                   -DDOC=${PROJECT_SOURCE_DIR}/docs/coverage.md -DREADME=${PROJECT_SOURCE_DIR}/README.md
+                   -P ${PROJECT_SOURCE_DIR}/cmake/conformance_table.cmake)
+  set_tests_properties(conformance.table_up_to_date PROPERTIES LABELS conformance)
 endif()

@@ -3,6 +3,7 @@
 // Each test is named after the Wine test function it follows, says which
 // expectation it takes, and names the mutation of the implementation it
 // catches (checked once by reverting the fix).
+#include "conformance_util.h"
 #include "test_device.h"
 
 #include <cstring>
@@ -11,6 +12,7 @@ namespace {
 
 using d3dx_compat_test::default_present_parameters;
 using d3dx_compat_test::DeviceTest;
+using d3dx_compat_test::wine_origin;
 
 void *const kSentinel = reinterpret_cast<void *>(static_cast<uintptr_t>(0xdeadbeef));
 
@@ -41,6 +43,7 @@ protected:
 // call returned D3D_OK and bound the other context's texture).
 TEST_F(ConformanceTest, Wine_d3d8_device_test_render_target_device_mismatch)
 {
+    wine_origin("device.c", "test_render_target_device_mismatch");
     IDirect3DSurface8 *rt = nullptr;
     ASSERT_EQ(device_->GetRenderTarget(&rt), D3D_OK);
     IDirect3DDevice8 *device2 = second_device();
@@ -79,6 +82,7 @@ TEST_F(ConformanceTest, Wine_d3d8_device_test_render_target_device_mismatch)
 // removed (both returned D3D_OK and copied between contexts).
 TEST_F(ConformanceTest, Wine_d3d8_device_test_render_target_device_mismatch_other_calls)
 {
+    wine_origin("device.c", "test_render_target_device_mismatch");
     IDirect3DDevice8 *device2 = second_device();
     ASSERT_NE(device2, nullptr);
 
@@ -124,6 +128,7 @@ TEST_F(ConformanceTest, Wine_d3d8_device_test_render_target_device_mismatch_othe
 // (the old rule): the centre turned red.
 TEST_F(ConformanceTest, Wine_d3d8_visual_clear_test_count_and_rects)
 {
+    wine_origin("visual.c", "clear_test");
     fill_back_buffer_via_clear(0xffffffff);
     const D3DRECT whole = {0, 0, 64, 64};
     EXPECT_EQ(device_->Clear(0, &whole, D3DCLEAR_TARGET, 0xffff0000, 1.0f, 0), D3D_OK);
@@ -150,6 +155,7 @@ TEST_F(ConformanceTest, Wine_d3d8_visual_clear_test_count_and_rects)
 // Mutation caught: storing the NULL call's stride (GetStreamSource reported 0).
 TEST_F(ConformanceTest, Wine_d3d8_device_test_set_stream_source_null_keeps_stride)
 {
+    wine_origin("device.c", "test_set_stream_source");
     IDirect3DVertexBuffer8 *vb = nullptr;
     ASSERT_EQ(device_->CreateVertexBuffer(512, 0, 0, D3DPOOL_DEFAULT, &vb), D3D_OK);
     ASSERT_EQ(device_->SetStreamSource(0, vb, 32), D3D_OK);
@@ -168,6 +174,7 @@ TEST_F(ConformanceTest, Wine_d3d8_device_test_set_stream_source_null_keeps_strid
 // Mutation caught: the old D3DERR_INVALIDCALL returns for a missing buffer.
 TEST_F(ConformanceTest, Wine_d3d8_device_test_draw_primitive_without_buffers)
 {
+    wine_origin("device.c", "test_draw_primitive");
     struct V {
         float x, y, z;
         DWORD c;
@@ -228,6 +235,7 @@ TEST_F(ConformanceTest, Wine_d3d8_device_test_draw_primitive_without_buffers)
 // Mutation caught: not clearing *pLockedRect on failure (pBits stayed 0xdeadbeef).
 TEST_F(ConformanceTest, Wine_d3d8_device_test_lockrect_invalid_surface_clears_on_failure)
 {
+    wine_origin("device.c", "test_lockrect_invalid");
     IDirect3DSurface8 *surface = nullptr;
     ASSERT_EQ(device_->CreateImageSurface(128, 128, D3DFMT_A8R8G8B8, &surface), D3D_OK);
     const RECT invalid[] = {{60, 60, 60, 68}, {60, 60, 68, 60}, {68, 60, 60, 68}, {60, 68, 68, 60},
@@ -263,6 +271,7 @@ TEST_F(ConformanceTest, Wine_d3d8_device_test_lockrect_invalid_surface_clears_on
 // (the old rule); clearing *pLockedRect for texture levels too.
 TEST_F(ConformanceTest, Wine_d3d8_device_test_lockrect_invalid_texture_double_unlock)
 {
+    wine_origin("device.c", "test_lockrect_invalid");
     for (D3DPOOL pool : {D3DPOOL_MANAGED, D3DPOOL_SYSTEMMEM}) {
         IDirect3DTexture8 *texture = nullptr;
         ASSERT_EQ(device_->CreateTexture(128, 128, 1, 0, D3DFMT_A8R8G8B8, pool, &texture), D3D_OK);
@@ -297,6 +306,7 @@ TEST_F(ConformanceTest, Wine_d3d8_device_test_lockrect_invalid_texture_double_un
 // Mutation caught: writing NULL before the D3DFMT_UNKNOWN check (the old order).
 TEST_F(ConformanceTest, Wine_d3d8_device_test_format_unknown)
 {
+    wine_origin("device.c", "test_format_unknown");
     void *iface = kSentinel;
     EXPECT_EQ(device_->CreateRenderTarget(64, 64, D3DFMT_UNKNOWN, D3DMULTISAMPLE_NONE, FALSE,
                                           reinterpret_cast<IDirect3DSurface8 **>(&iface)),

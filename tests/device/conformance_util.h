@@ -18,7 +18,7 @@ inline void wine_origin(const char *file, const char *function)
     ::testing::Test::RecordProperty("wine", std::string(file) + " " + function);
 }
 
-// Appends `what` to the test's property `key` (entries joined with "; ").
+// Appends `what` to the test's property `key` (entries joined with " + ").
 inline void wine_note(const char *key, const std::string &what)
 {
     struct Note {
@@ -32,8 +32,11 @@ inline void wine_note(const char *key, const std::string &what)
         n.joined.clear();
         n.owner = now;
     }
-    if (n.joined.find(what) != std::string::npos) return;
-    n.joined += (n.joined.empty() ? "" : "; ") + what;
+    std::string w = what;  // ASCII without ';' (the table generator splits on it)
+    for (char &c : w)
+        if (c == ';') c = ',';
+    if (n.joined.find(w) != std::string::npos) return;
+    n.joined += (n.joined.empty() ? "" : " + ") + w;
     ::testing::Test::RecordProperty(key, n.joined);
 }
 

@@ -2,6 +2,7 @@
 // Windows) pin down, re-expressed on the draw fixture. Each test names the Wine
 // test it follows, the expectation it takes, and the mutation it catches
 // (checked once by reverting the fix).
+#include "conformance_util.h"
 #include "draw_fixture.h"
 
 #include <cstring>
@@ -33,6 +34,7 @@ protected:
 // the ambient from COLOR2 came out as the material's blue instead of red.
 TEST_F(ConformanceRenderTest, Wine_d3d8_visual_test_color_vertex_per_colour_fallback)
 {
+    wine_origin("visual.c", "test_color_vertex");
     struct V {
         float x, y, z, nx, ny, nz;
         DWORD specular;
@@ -88,6 +90,7 @@ TEST_F(ConformanceRenderTest, Wine_d3d8_visual_test_color_vertex_per_colour_fall
 // Mutation caught: the 3x3 inverse transpose (the old rule): 102 instead of 204.
 TEST_F(ConformanceRenderTest, Wine_d3d8_visual_lighting_test_nonaffine_world_normals)
 {
+    wine_origin("visual.c", "lighting_test");
     struct V {
         float x, y, z, nx, ny, nz;
     };
@@ -136,6 +139,7 @@ using namespace d3dx_compat_test;
 // Mutation caught: no GL_DEPTH_CLAMP for XYZRHW draws (both quads clipped away).
 TEST_F(DrawTest, Wine_d3d8_visual_depth_clamp_test_xyzrhw_depth_clamped)
 {
+    wine_origin("visual.c", "depth_clamp_test");
     D3DCAPS8 caps = {};
     ASSERT_EQ(device_->GetDeviceCaps(&caps), D3D_OK);
     ASSERT_EQ(caps.PrimitiveMiscCaps & D3DPMISCCAPS_CLIPTLVERTS, 0u) << "the test assumes no CLIPTLVERTS";
@@ -156,6 +160,7 @@ TEST_F(DrawTest, Wine_d3d8_visual_depth_clamp_test_xyzrhw_depth_clamped)
 // Mutation caught: depth clamp only for XYZRHW (the transformed quad clipped).
 TEST_F(DrawTest, Wine_d3d8_visual_zenable_test_no_depth_clipping_when_zenable_false)
 {
+    wine_origin("visual.c", "zenable_test");
     rs(D3DRS_ZENABLE, D3DZB_FALSE);
     rs(D3DRS_CULLMODE, D3DCULL_NONE);
     const ColorVertex q[4] = {{-1, -1, 2.0f, kGreen}, {-1, 1, 2.0f, kGreen}, {1, -1, 2.0f, kGreen},

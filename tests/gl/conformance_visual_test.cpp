@@ -347,7 +347,7 @@ TEST_F(WineVisualTest, Wine_d3d8_visual_offscreen_test)
 TEST_F(WineVisualTest, Wine_d3d8_visual_test_max_index16_partial_lock_upload)
 {
     wine_origin("visual.c", "test_max_index16");
-    wine_deviation("Unlock uploads only the locked range (a documented choice; Wine accepts both outcomes)");
+    wine_deviation("Unlock uploads only the locked range (a documented choice, Wine accepts both outcomes)");
     const RhwColorVertex strip[4] = {{0, 0, 0.5f, 1, kGreen}, {64, 0, 0.5f, 1, kGreen}, {0, 64, 0.5f, 1, kGreen},
                                      {64, 64, 0.5f, 1, kGreen}};
     IDirect3DVertexBuffer8 *vb = nullptr;
