@@ -909,4 +909,94 @@ TEST_F(WineDeviceTest, Wine_d3d8_device_test_reset)
     managed->Release();
 }
 
+// Wine d3d8 device.c test_shader_versions: the caps' shader versions are at
+// most vs 1.1 / ps 1.4 (this device: none).
+TEST_F(WineDeviceTest, Wine_d3d8_device_test_shader_versions)
+{
+    wine_origin("device.c", "test_shader_versions");
+    D3DCAPS8 caps = {};
+    ASSERT_EQ(d3d_->GetDeviceCaps(D3DADAPTER_DEFAULT, D3DDEVTYPE_HAL, &caps), D3D_OK);
+    EXPECT_LE(caps.VertexShaderVersion, 0xfffe0101u);  // D3DVS_VERSION(1, 1)
+    EXPECT_LE(caps.PixelShaderVersion, 0xffff0104u);   // D3DPS_VERSION(1, 4)
+}
+
+// Wine d3d8 device.c test_display_modes: at least one mode, each X8R8G8B8 or
+// R5G6B5.
+TEST_F(WineDeviceTest, Wine_d3d8_device_test_display_modes)
+{
+    wine_origin("device.c", "test_display_modes");
+    const UINT count = d3d_->GetAdapterModeCount(D3DADAPTER_DEFAULT);
+    EXPECT_GT(count, 0u);
+    for (UINT i = 0; i < count; ++i) {
+        D3DDISPLAYMODE m = {};
+        EXPECT_EQ(d3d_->EnumAdapterModes(D3DADAPTER_DEFAULT, i, &m), D3D_OK);
+        EXPECT_TRUE(m.Format == D3DFMT_X8R8G8B8 || m.Format == D3DFMT_R5G6B5) << m.Format;
+    }
+}
+
+// Wine d3d8 device.c test_display_formats: CheckDeviceType succeeds exactly
+// when the display format has a mode (or the device is windowed), the
+// back-buffer format is a render-target format of that display format
+// (CheckDeviceFormat) and equals it or is its alpha variant; D3DFMT_UNKNOWN,
+// A1R5G5B5 and A8R8G8B8 are never display formats.
+TEST_F(WineDeviceTest, Wine_d3d8_device_test_display_formats)
+{
+    wine_origin("device.c", "test_display_formats");
+    const struct {
+        D3DFORMAT format, alpha_format;
+        bool display, windowed;
+    } formats[] = {{D3DFMT_R5G6B5, D3DFMT_UNKNOWN, true, true},
+                   {D3DFMT_X1R5G5B5, D3DFMT_A1R5G5B5, true, true},
+                   {D3DFMT_A1R5G5B5, D3DFMT_A1R5G5B5, false, false},
+                   {D3DFMT_X8R8G8B8, D3DFMT_A8R8G8B8, true, true},
+                   {D3DFMT_A8R8G8B8, D3DFMT_A8R8G8B8, false, false},
+                   {D3DFMT_UNKNOWN, D3DFMT_UNKNOWN, false, false}};
+    for (const auto &d : formats) {
+        bool has_modes = false;
+        D3DDISPLAYMODE m;
+        for (UINT i = 0; d3d_->EnumAdapterModes(D3DADAPTER_DEFAULT, i, &m) == D3D_OK; ++i)
+            if (m.Format == d.format) has_modes = true;
+        for (BOOL windowed = FALSE; windowed <= TRUE; ++windowed) {
+            for (const auto &b : formats) {
+                bool should_pass = false;
+                if (d.display && (d.windowed || !windowed) && (has_modes || windowed)) {
+                    const D3DFORMAT bb = windowed && b.format == D3DFMT_UNKNOWN ? d.format : b.format;
+                    const HRESULT hr = d3d_->CheckDeviceFormat(D3DADAPTER_DEFAULT, D3DDEVTYPE_HAL, d.format,
+                                                               D3DUSAGE_RENDERTARGET, D3DRTYPE_SURFACE, bb);
+                    should_pass = hr == D3D_OK && (d.format == b.format ||
+                                                   (d.alpha_format && d.alpha_format == b.alpha_format));
+                }
+                const HRESULT hr = d3d_->CheckDeviceType(D3DADAPTER_DEFAULT, D3DDEVTYPE_HAL, d.format, b.format,
+                                                         windowed);
+                EXPECT_EQ(SUCCEEDED(hr), should_pass) << "display " << d.format << " back buffer " << b.format
+                                                      << " windowed " << windowed;
+            }
+        }
+    }
+}
+
+// Wine d3d8 device.c test_checkdevicemultisampletype / test_invalid_multisample:
+// MULTISAMPLE_NONE is available; a type above 16 is D3DERR_INVALIDCALL.
+// Multisampled swap chains and render targets are refused by design
+// (NOTAVAILABLE; the only multisampled path is ID3DXRenderToSurface's
+// extension).
+TEST_F(WineDeviceTest, Wine_d3d8_device_test_checkdevicemultisampletype)
+{
+    wine_origin("device.c", "test_checkdevicemultisampletype");
+    EXPECT_EQ(d3d_->CheckDeviceMultiSampleType(D3DADAPTER_DEFAULT, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, TRUE,
+                                               D3DMULTISAMPLE_NONE),
+              D3D_OK);
+    EXPECT_EQ(d3d_->CheckDeviceMultiSampleType(D3DADAPTER_DEFAULT, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, TRUE,
+                                               static_cast<D3DMULTISAMPLE_TYPE>(65536)),
+              D3DERR_INVALIDCALL);
+    EXPECT_EQ(d3d_->CheckDeviceMultiSampleType(D3DADAPTER_DEFAULT, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, TRUE,
+                                               D3DMULTISAMPLE_2_SAMPLES),
+              D3DERR_NOTAVAILABLE);
+    IDirect3DSurface8 *rt = nullptr;
+    d3dx_compat::clear_reported_messages();
+    expect_refused(device_->CreateRenderTarget(64, 64, D3DFMT_X8R8G8B8, D3DMULTISAMPLE_2_SAMPLES, FALSE, &rt),
+                   "CreateRenderTarget", "multisampled swap chains and render targets (NOTAVAILABLE)",
+                   D3DERR_NOTAVAILABLE);
+}
+
 } // namespace

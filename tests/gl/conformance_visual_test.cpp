@@ -565,4 +565,201 @@ TEST_F(WineVisualTest, Wine_extra_render_to_texture_mirror_round_trip)
     t->Release();
 }
 
+// Wine d3d8 visual.c test_sanity: a Clear reads back exactly, at a corner
+// pixel too (0xffff0000 at (1, 1); 0xff00ddee at the last pixel).
+TEST_F(WineVisualTest, Wine_d3d8_visual_test_sanity)
+{
+    wine_origin("visual.c", "test_sanity");
+    clear(0xffff0000);
+    EXPECT_PIXEL(1, 1, kRed, 0);
+    EXPECT_EQ(device_->Present(nullptr, nullptr, nullptr, nullptr), D3D_OK);
+    clear(0xff00ddee);
+    EXPECT_PIXEL(63, 63, 0xff00ddee, 0);
+}
+
+// Wine d3d8 visual.c test_texcoordindex: stage 0 samples texture 1 with
+// coordinate set 1, stage 1 adds texture 2 with set 0; then a COUNT2 texture
+// matrix on stage 1 (only _11 = 1) zeroes its v. Wine's FVF has three sets
+// (TEX3); the first two rows need only two, drawn here with TEX2; the third
+// row (TEXCOORDINDEX 2) needs TEX3, refused by design.
+// Mutation caught: TEXCOORDINDEX ignored (each stage its own set: the upper
+// quadrants swap).
+TEST_F(WineVisualTest, Wine_d3d8_visual_test_texcoordindex)
+{
+    wine_origin("visual.c", "test_texcoordindex");
+    IDirect3DTexture8 *t1 = make_texture(2, 2, {0xff000000, 0xff00ff00, 0xff0000ff, 0xff00ffff});
+    IDirect3DTexture8 *t2 = make_texture(2, 2, {0xff000000, 0xff0000ff, 0xffff0000, 0xffff00ff});
+    ASSERT_TRUE(t1 && t2);
+    struct V {
+        float x, y, z, u0, v0, u1, v1;
+    };
+    const V quad[4] = {{-1, -1, 0, 0, 1, 0, 0}, {-1, 1, 0, 0, 0, 0, 1}, {1, -1, 0, 1, 1, 1, 0}, {1, 1, 0, 1, 0, 1, 1}};
+    ASSERT_EQ(device_->SetTexture(0, t1), D3D_OK);
+    ASSERT_EQ(device_->SetTexture(1, t2), D3D_OK);
+    tss(0, D3DTSS_COLOROP, D3DTOP_SELECTARG1);
+    tss(0, D3DTSS_COLORARG1, D3DTA_TEXTURE);
+    tss(1, D3DTSS_COLOROP, D3DTOP_ADD);
+    tss(1, D3DTSS_COLORARG1, D3DTA_TEXTURE);
+    tss(1, D3DTSS_COLORARG2, D3DTA_CURRENT);
+    tss(2, D3DTSS_COLOROP, D3DTOP_DISABLE);
+    tss(0, D3DTSS_TEXCOORDINDEX, 1);
+    tss(1, D3DTSS_TEXCOORDINDEX, 0);
+    rs(D3DRS_CULLMODE, D3DCULL_NONE);
+    ASSERT_EQ(device_->SetVertexShader(D3DFVF_XYZ | D3DFVF_TEX2), D3D_OK);
+    clear(0xffffff00);
+    ASSERT_EQ(device_->DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 2, quad, sizeof quad[0]), D3D_OK);
+    EXPECT_COLOR_NEAR(wine_pixel(160, 120), kBlue, 2);
+    EXPECT_COLOR_NEAR(wine_pixel(480, 120), kCyan, 2);
+    EXPECT_COLOR_NEAR(wine_pixel(160, 360), kRed, 2);
+    EXPECT_COLOR_NEAR(wine_pixel(480, 360), kWhite, 2);
+
+    const D3DXMATRIX mat(1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0);
+    tss(1, D3DTSS_TEXTURETRANSFORMFLAGS, D3DTTFF_COUNT2);
+    transform(D3DTS_TEXTURE1, mat);
+    clear(0xffffff00);
+    ASSERT_EQ(device_->DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 2, quad, sizeof quad[0]), D3D_OK);
+    EXPECT_COLOR_NEAR(wine_pixel(160, 120), kBlue, 2);
+    EXPECT_COLOR_NEAR(wine_pixel(480, 120), kCyan, 2);
+    EXPECT_COLOR_NEAR(wine_pixel(160, 360), kBlack, 2);
+    EXPECT_COLOR_NEAR(wine_pixel(480, 360), kCyan, 2);
+
+    tss(1, D3DTSS_TEXTURETRANSFORMFLAGS, D3DTTFF_DISABLE);
+    EXPECT_EQ(device_->SetVertexShader(D3DFVF_XYZ | D3DFVF_TEX3), D3DERR_INVALIDCALL);
+    wine_refused("FVF with 3+ texture coordinate sets (TEX3..TEX8)");
+    tss(0, D3DTSS_TEXCOORDINDEX, 0);
+    tss(1, D3DTSS_TEXCOORDINDEX, 1);
+    tss(1, D3DTSS_COLOROP, D3DTOP_DISABLE);
+    tss(0, D3DTSS_COLOROP, D3DTOP_MODULATE);
+    ASSERT_EQ(device_->SetTexture(0, nullptr), D3D_OK);
+    ASSERT_EQ(device_->SetTexture(1, nullptr), D3D_OK);
+    t1->Release();
+    t2->Release();
+}
+
+// Wine d3d8 visual.c test_pointsize: point sizes other than 1 and point
+// sprites are refused by design (POINTSIZE, POINTSPRITEENABLE,
+// POINTSCALEENABLE accept only their defaults); a default-size point list
+// draws.
+TEST_F(WineVisualTest, Wine_d3d8_visual_test_pointsize)
+{
+    wine_origin("visual.c", "test_pointsize");
+    const float two = 2.0f;
+    DWORD bits;
+    std::memcpy(&bits, &two, 4);
+    EXPECT_EQ(device_->SetRenderState(D3DRS_POINTSIZE, bits), D3DERR_INVALIDCALL);
+    EXPECT_EQ(device_->SetRenderState(D3DRS_POINTSPRITEENABLE, TRUE), D3DERR_INVALIDCALL);
+    EXPECT_EQ(device_->SetRenderState(D3DRS_POINTSCALEENABLE, TRUE), D3DERR_INVALIDCALL);
+    wine_refused("POINTSIZE other than 1, point sprites, point scaling");
+    const RhwColorVertex p = {32.5f, 32.5f, 0.5f, 1, kGreen};
+    ASSERT_EQ(device_->SetVertexShader(kFvfRhwColor), D3D_OK);
+    ASSERT_EQ(device_->DrawPrimitiveUP(D3DPT_POINTLIST, 1, &p, sizeof p), D3D_OK);
+    EXPECT_PIXEL(32, 32, kGreen, 0);
+    EXPECT_PIXEL(34, 32, kBlack, 0) << " (size 1)";
+}
+
+// Wine d3d8 visual.c add_dirty_rect_test, its rows that hold on Windows and in
+// Wine (UpdateTexture from a SYSTEMMEM texture, AddDirtyRect, partial locks,
+// CopyRects, MANAGED uploads, ResourceManagerDiscardBytes). Deviation, as
+// Wine: UpdateTexture copies whole levels (Windows copies only the dirty
+// regions) and a D3DLOCK_NO_DIRTY_UPDATE lock of a MANAGED texture uploads
+// at once (Windows waits for AddDirtyRect): Wine's todo_wine rows.
+// Mutation caught: UpdateTexture copying only level 0's first rows, or a
+// partial LockRect of a SYSTEMMEM texture writing at the wrong offset.
+TEST_F(WineVisualTest, Wine_d3d8_visual_add_dirty_rect_test)
+{
+    wine_origin("visual.c", "add_dirty_rect_test");
+    wine_deviation("UpdateTexture copies whole levels, NO_DIRTY_UPDATE does not delay a MANAGED upload (as Wine)");
+    IDirect3DTexture8 *src_red = nullptr, *src_green = nullptr, *dst1 = nullptr, *dst2 = nullptr, *managed = nullptr;
+    ASSERT_EQ(device_->CreateTexture(64, 64, 1, 0, D3DFMT_X8R8G8B8, D3DPOOL_SYSTEMMEM, &src_red), D3D_OK);
+    ASSERT_EQ(device_->CreateTexture(64, 64, 1, 0, D3DFMT_X8R8G8B8, D3DPOOL_SYSTEMMEM, &src_green), D3D_OK);
+    ASSERT_EQ(device_->CreateTexture(64, 64, 1, 0, D3DFMT_X8R8G8B8, D3DPOOL_DEFAULT, &dst1), D3D_OK);
+    ASSERT_EQ(device_->CreateTexture(64, 64, 1, 0, D3DFMT_X8R8G8B8, D3DPOOL_DEFAULT, &dst2), D3D_OK);
+    ASSERT_EQ(device_->CreateTexture(64, 64, 1, 0, D3DFMT_X8R8G8B8, D3DPOOL_MANAGED, &managed), D3D_OK);
+    auto fill = [](IDirect3DTexture8 *t, DWORD color, DWORD flags) {
+        D3DLOCKED_RECT lr;
+        ASSERT_EQ(t->LockRect(0, &lr, nullptr, flags), D3D_OK);
+        for (int y = 0; y < 64; ++y)
+            for (int x = 0; x < 64; ++x)
+                reinterpret_cast<DWORD *>(static_cast<BYTE *>(lr.pBits) + y * lr.Pitch)[x] = color;
+        ASSERT_EQ(t->UnlockRect(0), D3D_OK);
+    };
+    auto draw = [&](IDirect3DTexture8 *t) {
+        ASSERT_EQ(device_->SetTexture(0, t), D3D_OK);
+        rhw_tex_quad(0, 0, 64, 64, 0, 0, 1, 1);
+    };
+    tss(0, D3DTSS_COLOROP, D3DTOP_SELECTARG1);
+    const RECT part = {16, 16, 48, 48};
+    fill(src_red, 0x00ff0000, 0);
+    fill(src_green, 0x0000ff00, 0);
+    ASSERT_EQ(device_->UpdateTexture(src_red, dst2), D3D_OK);
+    draw(dst2);
+    EXPECT_PIXEL(32, 32, kRed, 1);
+
+    ASSERT_EQ(src_green->AddDirtyRect(&part), D3D_OK);
+    ASSERT_EQ(device_->UpdateTexture(src_green, dst2), D3D_OK);
+    draw(dst2);
+    EXPECT_PIXEL(32, 32, kGreen, 1) << " (dirty part)";
+    ASSERT_EQ(src_green->AddDirtyRect(nullptr), D3D_OK);
+    ASSERT_EQ(device_->UpdateTexture(src_green, dst2), D3D_OK);
+    draw(dst2);
+    EXPECT_PIXEL(1, 1, kGreen, 1) << " (whole texture dirty)";
+
+    fill(src_green, 0x000000ff, D3DLOCK_READONLY);  // a READONLY lock still writes system memory
+    ASSERT_EQ(src_green->AddDirtyRect(nullptr), D3D_OK);
+    ASSERT_EQ(device_->UpdateTexture(src_green, dst2), D3D_OK);
+    draw(dst2);
+    EXPECT_PIXEL(32, 32, kBlue, 1);
+    fill(src_green, 0x00ffffff, 0);
+    ASSERT_EQ(device_->UpdateTexture(src_green, dst2), D3D_OK);
+    draw(dst2);
+    EXPECT_PIXEL(32, 32, kWhite, 1) << " (a lock marks the texture dirty)";
+
+    D3DLOCKED_RECT lr;
+    ASSERT_EQ(src_green->LockRect(0, &lr, &part, 0), D3D_OK);
+    for (int y = 0; y < 32; ++y)
+        for (int x = 0; x < 32; ++x) reinterpret_cast<DWORD *>(static_cast<BYTE *>(lr.pBits) + y * lr.Pitch)[x] = 0x00ff00ff;
+    ASSERT_EQ(src_green->UnlockRect(0), D3D_OK);
+    ASSERT_EQ(device_->UpdateTexture(src_green, dst2), D3D_OK);
+    draw(dst2);
+    EXPECT_PIXEL(32, 32, kMagenta, 1) << " (partial lock)";
+    EXPECT_PIXEL(1, 1, kWhite, 1);
+
+    fill(src_red, 0x00ff0000, 0);
+    fill(src_green, 0x0000ff00, 0);
+    ASSERT_EQ(device_->UpdateTexture(src_green, dst1), D3D_OK);
+    draw(dst1);
+    EXPECT_PIXEL(32, 32, kGreen, 1);
+    ASSERT_EQ(device_->UpdateTexture(src_red, dst2), D3D_OK);
+    IDirect3DSurface8 *sg = nullptr, *sd2 = nullptr;
+    ASSERT_EQ(src_green->GetSurfaceLevel(0, &sg), D3D_OK);
+    ASSERT_EQ(dst2->GetSurfaceLevel(0, &sd2), D3D_OK);
+    ASSERT_EQ(device_->CopyRects(sg, nullptr, 0, sd2, nullptr), D3D_OK);
+    draw(dst2);
+    EXPECT_PIXEL(32, 32, kGreen, 1) << " (CopyRects ignores dirty regions)";
+    sg->Release();
+    sd2->Release();
+
+    fill(managed, 0x00ff0000, 0);
+    draw(managed);
+    EXPECT_PIXEL(32, 32, kRed, 1);
+    fill(managed, 0x0000ff00, D3DLOCK_NO_DIRTY_UPDATE);
+    ASSERT_EQ(managed->AddDirtyRect(nullptr), D3D_OK);
+    draw(managed);
+    EXPECT_PIXEL(32, 32, kGreen, 1) << " (AddDirtyRect uploads)";
+    fill(managed, 0x000000ff, D3DLOCK_NO_DIRTY_UPDATE);
+    ASSERT_EQ(device_->ResourceManagerDiscardBytes(0), D3D_OK);
+    draw(managed);
+    EXPECT_PIXEL(32, 32, kBlue, 1) << " (ResourceManagerDiscardBytes)";
+
+    ASSERT_EQ(src_red->LockRect(0, &lr, nullptr, 0), D3D_OK);
+    EXPECT_EQ(src_red->AddDirtyRect(nullptr), D3D_OK) << "AddDirtyRect on a locked texture";
+    ASSERT_EQ(src_red->UnlockRect(0), D3D_OK);
+    EXPECT_EQ(managed->AddDirtyRect(nullptr), D3D_OK);
+    EXPECT_EQ(managed->AddDirtyRect(nullptr), D3D_OK) << "redundant AddDirtyRect";
+
+    ASSERT_EQ(device_->SetTexture(0, nullptr), D3D_OK);
+    tss(0, D3DTSS_COLOROP, D3DTOP_MODULATE);
+    for (IDirect3DTexture8 *t : {src_red, src_green, dst1, dst2, managed}) t->Release();
+}
+
 } // namespace

@@ -80,11 +80,15 @@ HRESULT STDMETHODCALLTYPE Direct3D8::CheckDeviceType(UINT Adapter, D3DDEVTYPE Ch
     return D3D_OK;
 }
 
-HRESULT STDMETHODCALLTYPE Direct3D8::CheckDeviceFormat(UINT Adapter, D3DDEVTYPE DeviceType, D3DFORMAT, DWORD Usage,
-                                                       D3DRESOURCETYPE RType, D3DFORMAT CheckFormat)
+HRESULT STDMETHODCALLTYPE Direct3D8::CheckDeviceFormat(UINT Adapter, D3DDEVTYPE DeviceType, D3DFORMAT AdapterFormat,
+                                                       DWORD Usage, D3DRESOURCETYPE RType, D3DFORMAT CheckFormat)
 {
     if (Adapter != D3DADAPTER_DEFAULT) return D3DERR_INVALIDCALL;
     if (DeviceType != D3DDEVTYPE_HAL) return D3DERR_NOTAVAILABLE;
+    // The adapter's only display format (as CheckDeviceType): a format checked
+    // against another display mode is not available (Wine's d3d8
+    // test_display_formats ties the two answers together).
+    if (AdapterFormat != D3DFMT_X8R8G8B8) return D3DERR_NOTAVAILABLE;
     if (d3d_format_is_supported_color(CheckFormat)) {
         if (Usage & ~static_cast<DWORD>(D3DUSAGE_RENDERTARGET)) return D3DERR_NOTAVAILABLE;
         return (RType == D3DRTYPE_TEXTURE || RType == D3DRTYPE_SURFACE) ? D3D_OK : D3DERR_NOTAVAILABLE;
