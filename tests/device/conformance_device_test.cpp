@@ -11,7 +11,9 @@
 #include <device/diagnostics.h>
 
 #include <cstring>
+#include <iterator>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -997,6 +999,335 @@ TEST_F(WineDeviceTest, Wine_d3d8_device_test_checkdevicemultisampletype)
     expect_refused(device_->CreateRenderTarget(64, 64, D3DFMT_X8R8G8B8, D3DMULTISAMPLE_2_SAMPLES, FALSE, &rt),
                    "CreateRenderTarget", "multisampled swap chains and render targets (NOTAVAILABLE)",
                    D3DERR_NOTAVAILABLE);
+}
+
+// ------------------------------------------------------------ stateblock.c
+
+// Wine d3d8 stateblock.c, its light state test run through the event chains:
+// a light never set reads D3DERR_INVALIDCALL from GetLight and GetLightEnable
+// with the outputs untouched; set + enabled reads back with enabled 128; a
+// recording that is deleted leaves the default; an applied recording, an ALL
+// and a VERTEXSTATE block restore the test light; a PIXELSTATE block leaves
+// the light alone.
+TEST_F(WineDeviceTest, Wine_d3d8_stateblock_light_state_chains)
+{
+    wine_origin("stateblock.c", "light_test (execute_test_chain_all)");
+    D3DLIGHT8 poison;
+    std::memset(&poison, 0x5a, sizeof poison);
+    D3DLIGHT8 got = poison;
+    BOOL enabled = 0x1337c0de;
+    EXPECT_EQ(device_->GetLightEnable(0, &enabled), D3DERR_INVALIDCALL);
+    EXPECT_EQ(device_->GetLight(0, &got), D3DERR_INVALIDCALL);
+    EXPECT_EQ(enabled, 0x1337c0de);
+    EXPECT_EQ(std::memcmp(&got, &poison, sizeof got), 0) << "GetLight wrote on failure";
+
+    D3DLIGHT8 def = {};
+    def.Type = D3DLIGHT_DIRECTIONAL;
+    def.Diffuse = {1, 1, 1, 0};
+    def.Direction = {0, 0, 1};
+    D3DLIGHT8 test = {};
+    test.Type = D3DLIGHT_POINT;
+    test.Diffuse = {2, 2, 2, 2};
+    test.Specular = {3, 3, 3, 3};
+    test.Ambient = {4, 4, 4, 4};
+    test.Position = {5, 5, 5};
+    test.Direction = {6, 6, 6};
+    test.Range = 7;
+    test.Falloff = 8;
+    test.Attenuation0 = 9;
+    test.Attenuation1 = 10;
+    test.Attenuation2 = 11;
+    test.Theta = 12;
+    test.Phi = 13;
+    auto apply = [&](const D3DLIGHT8 &l, BOOL on) {
+        EXPECT_EQ(device_->SetLight(0, &l), D3D_OK);
+        EXPECT_EQ(device_->LightEnable(0, on), D3D_OK);
+    };
+    auto check = [&](const D3DLIGHT8 &l, BOOL on, const char *stage) {
+        D3DLIGHT8 v = poison;
+        BOOL e = 0x1337c0de;
+        EXPECT_EQ(device_->GetLightEnable(0, &e), D3D_OK) << stage;
+        EXPECT_EQ(device_->GetLight(0, &v), D3D_OK) << stage;
+        EXPECT_EQ(e, on) << stage;
+        EXPECT_EQ(std::memcmp(&v, &l, sizeof v), 0) << stage;
+    };
+    apply(test, TRUE);
+    check(test, 128, "write-read");
+    apply(def, FALSE);
+
+    DWORD sb = 0;
+    ASSERT_EQ(device_->BeginStateBlock(), D3D_OK);
+    apply(test, TRUE);
+    ASSERT_EQ(device_->EndStateBlock(&sb), D3D_OK);
+    ASSERT_EQ(device_->DeleteStateBlock(sb), D3D_OK);
+    check(def, FALSE, "recording deleted");
+
+    ASSERT_EQ(device_->BeginStateBlock(), D3D_OK);
+    apply(test, TRUE);
+    ASSERT_EQ(device_->EndStateBlock(&sb), D3D_OK);
+    ASSERT_EQ(device_->ApplyStateBlock(sb), D3D_OK);
+    ASSERT_EQ(device_->DeleteStateBlock(sb), D3D_OK);
+    check(test, 128, "recording applied");
+    apply(def, FALSE);
+
+    for (D3DSTATEBLOCKTYPE type : {D3DSBT_ALL, D3DSBT_VERTEXSTATE, D3DSBT_PIXELSTATE}) {
+        apply(test, TRUE);
+        ASSERT_EQ(device_->CreateStateBlock(type, &sb), D3D_OK);
+        apply(def, FALSE);
+        ASSERT_EQ(device_->ApplyStateBlock(sb), D3D_OK);
+        ASSERT_EQ(device_->DeleteStateBlock(sb), D3D_OK);
+        if (type == D3DSBT_PIXELSTATE)
+            check(def, FALSE, "pixel block");
+        else
+            check(test, 128, type == D3DSBT_ALL ? "all block" : "vertex block");
+        apply(def, FALSE);
+    }
+}
+
+// Wine d3d8 stateblock.c, its transform state test: VIEW, PROJECTION,
+// TEXTURE0 and WORLD(0) start as identity, read back what is set, and an ALL
+// or VERTEXSTATE... block restores them (transforms belong to ALL only:
+// Wine's out_vertex / out_pixel data keep the defaults for both partial
+// types). TEXTURE7 and WORLDMATRIX(255) are refused by design.
+TEST_F(WineDeviceTest, Wine_d3d8_stateblock_transform_state_chains)
+{
+    wine_origin("stateblock.c", "transform_test (execute_test_chain_all)");
+    const D3DTRANSFORMSTATETYPE types[] = {D3DTS_VIEW, D3DTS_PROJECTION, D3DTS_TEXTURE0, D3DTS_WORLD};
+    D3DMATRIX identity = {};
+    identity._11 = identity._22 = identity._33 = identity._44 = 1;
+    D3DMATRIX test = {};
+    for (int i = 0; i < 16; ++i) (&test._11)[i] = 1.25f * float(i) - 3.0f;
+    for (D3DTRANSFORMSTATETYPE t : types) {
+        D3DMATRIX m;
+        ASSERT_EQ(device_->GetTransform(t, &m), D3D_OK);
+        EXPECT_EQ(std::memcmp(&m, &identity, sizeof m), 0) << "initial " << t;
+    }
+    for (D3DSTATEBLOCKTYPE type : {D3DSBT_ALL, D3DSBT_VERTEXSTATE, D3DSBT_PIXELSTATE}) {
+        for (D3DTRANSFORMSTATETYPE t : types) ASSERT_EQ(device_->SetTransform(t, &test), D3D_OK);
+        DWORD sb = 0;
+        ASSERT_EQ(device_->CreateStateBlock(type, &sb), D3D_OK);
+        for (D3DTRANSFORMSTATETYPE t : types) ASSERT_EQ(device_->SetTransform(t, &identity), D3D_OK);
+        ASSERT_EQ(device_->ApplyStateBlock(sb), D3D_OK);
+        ASSERT_EQ(device_->DeleteStateBlock(sb), D3D_OK);
+        for (D3DTRANSFORMSTATETYPE t : types) {
+            D3DMATRIX m;
+            ASSERT_EQ(device_->GetTransform(t, &m), D3D_OK);
+            EXPECT_EQ(std::memcmp(&m, type == D3DSBT_ALL ? &test : &identity, sizeof m), 0)
+                << "block type " << type << " transform " << t;
+        }
+        for (D3DTRANSFORMSTATETYPE t : types) ASSERT_EQ(device_->SetTransform(t, &identity), D3D_OK);
+    }
+    expect_refused(device_->SetTransform(D3DTS_TEXTURE7, &test), "SetTransform", "TEXTURE2..7 transforms (two stages)");
+    expect_refused(device_->SetTransform(static_cast<D3DTRANSFORMSTATETYPE>(256 + 255), &test), "SetTransform",
+                   "WORLDMATRIX(1..255) (no vertex blending)");
+}
+
+DWORD fbits(float f)
+{
+    DWORD d;
+    std::memcpy(&d, &f, 4);
+    return d;
+}
+
+// Wine d3d8 stateblock.c test_state_management, its render-state test: every
+// state of Wine's list starts at D3D8's default (POINTSIZE_MAX = the caps'
+// MaxPointSize, ZENABLE TRUE with an auto depth-stencil); Wine's test values
+// read back; a VERTEXSTATE block restores exactly the vertex states, a
+// PIXELSTATE block the pixel states (FOGSTART/END/DENSITY and SHADEMODE are
+// both), ALL every one. The values this device refuses (w-buffer, PHONG, table
+// and EXP fog, range fog, WRAPn, vertex blending, point sprites and scaling,
+// continuous N-patches) are refused with their message and stay at the
+// default.
+// Mutation caught: POINTSIZE_MAX defaulting to 64 while the caps say 1 (the
+// old default); a state missing from a block type's list.
+TEST_F(WineDeviceTest, Wine_d3d8_stateblock_test_state_management_render_states)
+{
+    wine_origin("stateblock.c", "test_state_management (render states)");
+    D3DCAPS8 caps = {};
+    ASSERT_EQ(device_->GetDeviceCaps(&caps), D3D_OK);
+    enum Kind { vertex = 1, pixel = 2, both = 3, none = 0 };
+    const struct {
+        D3DRENDERSTATETYPE state;
+        DWORD def, test;
+        int kind;
+    } rows[] = {
+        {D3DRS_ZENABLE, D3DZB_TRUE, D3DZB_USEW, pixel},
+        {D3DRS_FILLMODE, D3DFILL_SOLID, D3DFILL_WIREFRAME, pixel},
+        {D3DRS_SHADEMODE, D3DSHADE_GOURAUD, D3DSHADE_PHONG, both},
+        {D3DRS_ZWRITEENABLE, TRUE, FALSE, pixel},
+        {D3DRS_ALPHATESTENABLE, FALSE, TRUE, pixel},
+        {D3DRS_LASTPIXEL, TRUE, FALSE, pixel},
+        {D3DRS_SRCBLEND, D3DBLEND_ONE, D3DBLEND_SRCALPHASAT, pixel},
+        {D3DRS_DESTBLEND, D3DBLEND_ZERO, D3DBLEND_INVDESTALPHA, pixel},
+        {D3DRS_CULLMODE, D3DCULL_CCW, D3DCULL_CW, vertex},
+        {D3DRS_ZFUNC, D3DCMP_LESSEQUAL, D3DCMP_NOTEQUAL, pixel},
+        {D3DRS_ALPHAREF, 0, 10, pixel},
+        {D3DRS_ALPHAFUNC, D3DCMP_ALWAYS, D3DCMP_GREATER, pixel},
+        {D3DRS_DITHERENABLE, FALSE, TRUE, pixel},
+        {D3DRS_ALPHABLENDENABLE, FALSE, TRUE, pixel},
+        {D3DRS_FOGENABLE, FALSE, TRUE, vertex},
+        {D3DRS_SPECULARENABLE, FALSE, TRUE, vertex},
+        {D3DRS_FOGCOLOR, 0, 1u << 31, vertex},
+        {D3DRS_FOGTABLEMODE, D3DFOG_NONE, D3DFOG_EXP, vertex},
+        {D3DRS_FOGSTART, fbits(0.0f), fbits(0.1f), both},
+        {D3DRS_FOGEND, fbits(1.0f), fbits(0.8f), both},
+        {D3DRS_FOGDENSITY, fbits(1.0f), fbits(0.5f), both},
+        {D3DRS_RANGEFOGENABLE, FALSE, TRUE, vertex},
+        {D3DRS_STENCILENABLE, FALSE, TRUE, pixel},
+        {D3DRS_STENCILFAIL, D3DSTENCILOP_KEEP, D3DSTENCILOP_INCRSAT, pixel},
+        {D3DRS_STENCILZFAIL, D3DSTENCILOP_KEEP, D3DSTENCILOP_REPLACE, pixel},
+        {D3DRS_STENCILPASS, D3DSTENCILOP_KEEP, D3DSTENCILOP_INVERT, pixel},
+        {D3DRS_STENCILFUNC, D3DCMP_ALWAYS, D3DCMP_LESS, pixel},
+        {D3DRS_STENCILREF, 0, 10, pixel},
+        {D3DRS_STENCILMASK, 0xffffffff, 0xff00ff00, pixel},
+        {D3DRS_STENCILWRITEMASK, 0xffffffff, 0x00ff00ff, pixel},
+        {D3DRS_TEXTUREFACTOR, 0xffffffff, 0xf0f0f0f0, pixel},
+        {D3DRS_WRAP0, 0, D3DWRAPCOORD_0 | D3DWRAPCOORD_2, pixel},
+        {D3DRS_WRAP1, 0, D3DWRAPCOORD_1 | D3DWRAPCOORD_3, pixel},
+        {D3DRS_WRAP2, 0, D3DWRAPCOORD_2 | D3DWRAPCOORD_3, pixel},
+        {D3DRS_WRAP3, 0, D3DWRAPCOORD_3 | D3DWRAPCOORD_0, pixel},
+        {D3DRS_WRAP4, 0, D3DWRAPCOORD_0 | D3DWRAPCOORD_1 | D3DWRAPCOORD_2, pixel},
+        {D3DRS_WRAP5, 0, D3DWRAPCOORD_1 | D3DWRAPCOORD_3 | D3DWRAPCOORD_2, pixel},
+        {D3DRS_WRAP6, 0, D3DWRAPCOORD_2 | D3DWRAPCOORD_1 | D3DWRAPCOORD_0, pixel},
+        {D3DRS_WRAP7, 0, D3DWRAPCOORD_1 | D3DWRAPCOORD_0 | D3DWRAPCOORD_2 | D3DWRAPCOORD_3, pixel},
+        {D3DRS_CLIPPING, TRUE, FALSE, vertex},
+        {D3DRS_LIGHTING, TRUE, FALSE, vertex},
+        {D3DRS_AMBIENT, 0, 255u << 16, vertex},
+        {D3DRS_FOGVERTEXMODE, D3DFOG_NONE, D3DFOG_EXP2, vertex},
+        {D3DRS_COLORVERTEX, TRUE, FALSE, vertex},
+        {D3DRS_LOCALVIEWER, TRUE, FALSE, vertex},
+        {D3DRS_NORMALIZENORMALS, FALSE, TRUE, vertex},
+        {D3DRS_DIFFUSEMATERIALSOURCE, D3DMCS_COLOR1, D3DMCS_COLOR2, vertex},
+        {D3DRS_SPECULARMATERIALSOURCE, D3DMCS_COLOR2, D3DMCS_MATERIAL, vertex},
+        {D3DRS_AMBIENTMATERIALSOURCE, D3DMCS_MATERIAL, D3DMCS_COLOR1, vertex},
+        {D3DRS_EMISSIVEMATERIALSOURCE, D3DMCS_MATERIAL, D3DMCS_COLOR2, vertex},
+        {D3DRS_VERTEXBLEND, D3DVBF_DISABLE, D3DVBF_3WEIGHTS, vertex},
+        {D3DRS_CLIPPLANEENABLE, 0, 0xf1f1f1f1, vertex},
+        {D3DRS_POINTSIZE_MIN, fbits(0.0f), fbits(0.7f), vertex},
+        {D3DRS_POINTSPRITEENABLE, FALSE, TRUE, vertex},
+        {D3DRS_POINTSCALEENABLE, FALSE, TRUE, vertex},
+        {D3DRS_POINTSCALE_A, fbits(1.0f), fbits(0.7f), vertex},
+        {D3DRS_POINTSCALE_B, fbits(0.0f), fbits(0.5f), vertex},
+        {D3DRS_POINTSCALE_C, fbits(0.0f), fbits(0.4f), vertex},
+        {D3DRS_MULTISAMPLEANTIALIAS, TRUE, FALSE, vertex},
+        {D3DRS_MULTISAMPLEMASK, 0xffffffff, 0xabcddbca, vertex},
+        {D3DRS_PATCHEDGESTYLE, D3DPATCHEDGE_DISCRETE, D3DPATCHEDGE_CONTINUOUS, vertex},
+        {D3DRS_POINTSIZE_MAX, fbits(caps.MaxPointSize), fbits(77.0f), vertex},
+        {D3DRS_INDEXEDVERTEXBLENDENABLE, FALSE, TRUE, vertex},
+        {D3DRS_COLORWRITEENABLE, 0xf, 0x9, pixel},
+        {D3DRS_TWEENFACTOR, fbits(0.0f), fbits(0.2f), vertex},
+        {D3DRS_BLENDOP, D3DBLENDOP_ADD, D3DBLENDOP_REVSUBTRACT, pixel},
+    };
+    std::vector<bool> accepted;
+    for (const auto &r : rows) {
+        DWORD v = 0x1337c0de;
+        EXPECT_EQ(device_->GetRenderState(r.state, &v), D3D_OK);
+        EXPECT_EQ(v, r.def) << "default of state " << r.state;
+    }
+    for (const auto &r : rows) {
+        const HRESULT hr = device_->SetRenderState(r.state, r.test);
+        accepted.push_back(hr == D3D_OK);
+        if (hr != D3D_OK) {
+            expect_refused(hr, "SetRenderState", "render-state values: w-buffer, PHONG, table/EXP fog, range fog, "
+                                                 "WRAPn, vertex blending, point sprites/scale, continuous N-patches");
+        }
+    }
+    auto check = [&](int block_kind, const char *stage) {
+        for (size_t i = 0; i < std::size(rows); ++i) {
+            DWORD v = 0x1337c0de;
+            EXPECT_EQ(device_->GetRenderState(rows[i].state, &v), D3D_OK);
+            const bool restored = accepted[i] && (rows[i].kind & block_kind) != 0;
+            EXPECT_EQ(v, restored ? rows[i].test : rows[i].def) << stage << ": state " << rows[i].state;
+        }
+    };
+    check(both, "write-read");
+    auto apply_defaults = [&] {
+        for (const auto &r : rows) EXPECT_EQ(device_->SetRenderState(r.state, r.def), D3D_OK) << r.state;
+    };
+    auto apply_tests = [&] {
+        for (size_t i = 0; i < std::size(rows); ++i) {
+            if (accepted[i]) {
+                EXPECT_EQ(device_->SetRenderState(rows[i].state, rows[i].test), D3D_OK);
+            }
+        }
+    };
+    for (D3DSTATEBLOCKTYPE type : {D3DSBT_ALL, D3DSBT_VERTEXSTATE, D3DSBT_PIXELSTATE}) {
+        apply_tests();
+        DWORD sb = 0;
+        ASSERT_EQ(device_->CreateStateBlock(type, &sb), D3D_OK);
+        apply_defaults();
+        ASSERT_EQ(device_->ApplyStateBlock(sb), D3D_OK);
+        ASSERT_EQ(device_->DeleteStateBlock(sb), D3D_OK);
+        check(type == D3DSBT_ALL ? both : type == D3DSBT_VERTEXSTATE ? vertex : pixel,
+              type == D3DSBT_ALL ? "ALL block" : type == D3DSBT_VERTEXSTATE ? "VERTEXSTATE block" : "PIXELSTATE block");
+        apply_defaults();
+    }
+}
+
+// Wine d3d8 stateblock.c test_state_management, its resource test: index
+// buffer, stream 0 (stride 64), the textures of every stage, the FVF. An ALL
+// block restores them; VERTEXSTATE and PIXELSTATE blocks leave the buffers and
+// textures (a VERTEXSTATE block restores the vertex shader, here the FVF).
+// SetVertexShader(0), Wine's default, is accepted.
+// Mutation caught: SetVertexShader(0) refused (the old rule: the FVF stayed).
+TEST_F(WineDeviceTest, Wine_d3d8_stateblock_test_state_management_resources)
+{
+    wine_origin("stateblock.c", "test_state_management (resources)");
+    D3DCAPS8 caps = {};
+    ASSERT_EQ(device_->GetDeviceCaps(&caps), D3D_OK);
+    IDirect3DIndexBuffer8 *ib = nullptr;
+    IDirect3DVertexBuffer8 *vb = nullptr;
+    ASSERT_EQ(device_->CreateIndexBuffer(64, D3DUSAGE_DYNAMIC, D3DFMT_INDEX32, D3DPOOL_DEFAULT, &ib), D3D_OK);
+    ASSERT_EQ(device_->CreateVertexBuffer(64, D3DUSAGE_DYNAMIC, 0, D3DPOOL_DEFAULT, &vb), D3D_OK);
+    std::vector<IDirect3DTexture8 *> tex(caps.MaxTextureBlendStages, nullptr);
+    for (auto &t : tex) ASSERT_EQ(device_->CreateTexture(64, 64, 0, 0, D3DFMT_A8R8G8B8, D3DPOOL_DEFAULT, &t), D3D_OK);
+    const DWORD fvf = D3DFVF_XYZ | D3DFVF_DIFFUSE;
+    auto apply = [&](bool test) {
+        EXPECT_EQ(device_->SetVertexShader(test ? fvf : 0), D3D_OK);
+        EXPECT_EQ(device_->SetIndices(test ? ib : nullptr, 0), D3D_OK);
+        EXPECT_EQ(device_->SetStreamSource(0, test ? vb : nullptr, 64), D3D_OK);
+        for (DWORD i = 0; i < tex.size(); ++i) EXPECT_EQ(device_->SetTexture(i, test ? tex[i] : nullptr), D3D_OK);
+    };
+    auto check = [&](bool buffers, DWORD want_fvf, const char *stage) {
+        IDirect3DIndexBuffer8 *gi = reinterpret_cast<IDirect3DIndexBuffer8 *>(kSentinel);
+        UINT base = 0;
+        EXPECT_EQ(device_->GetIndices(&gi, &base), D3D_OK);
+        EXPECT_EQ(gi, buffers ? ib : nullptr) << stage;
+        if (gi) gi->Release();
+        IDirect3DVertexBuffer8 *gv = reinterpret_cast<IDirect3DVertexBuffer8 *>(kSentinel);
+        UINT stride = 0;
+        EXPECT_EQ(device_->GetStreamSource(0, &gv, &stride), D3D_OK);
+        EXPECT_EQ(gv, buffers ? vb : nullptr) << stage;
+        if (gv) gv->Release();
+        for (DWORD i = 0; i < tex.size(); ++i) {
+            IDirect3DBaseTexture8 *gt = reinterpret_cast<IDirect3DBaseTexture8 *>(kSentinel);
+            EXPECT_EQ(device_->GetTexture(i, &gt), D3D_OK);
+            EXPECT_EQ(gt, buffers ? static_cast<IDirect3DBaseTexture8 *>(tex[i]) : nullptr) << stage << " stage " << i;
+            if (gt) gt->Release();
+        }
+        DWORD v = 0xdeadbeef;
+        EXPECT_EQ(device_->GetVertexShader(&v), D3D_OK);
+        EXPECT_EQ(v, want_fvf) << stage;
+    };
+    check(false, 0, "initial");
+    apply(true);
+    check(true, fvf, "write-read");
+    for (D3DSTATEBLOCKTYPE type : {D3DSBT_ALL, D3DSBT_VERTEXSTATE, D3DSBT_PIXELSTATE}) {
+        apply(true);
+        DWORD sb = 0;
+        ASSERT_EQ(device_->CreateStateBlock(type, &sb), D3D_OK);
+        apply(false);
+        d3dx_compat::clear_reported_messages();
+        ASSERT_EQ(device_->ApplyStateBlock(sb), D3D_OK);
+        ASSERT_EQ(device_->DeleteStateBlock(sb), D3D_OK);
+        check(type == D3DSBT_ALL, type == D3DSBT_PIXELSTATE ? 0 : fvf,
+              type == D3DSBT_ALL ? "ALL block" : type == D3DSBT_VERTEXSTATE ? "VERTEXSTATE block" : "PIXELSTATE block");
+    }
+    d3dx_compat::clear_reported_messages();
+    apply(false);
+    for (auto *t : tex) t->Release();
+    vb->Release();
+    ib->Release();
 }
 
 } // namespace

@@ -194,7 +194,7 @@ void default_render_states(DWORD rs[Device8::kRenderStateCount], bool auto_depth
     rs[D3DRS_PATCHEDGESTYLE] = D3DPATCHEDGE_DISCRETE;
     rs[D3DRS_PATCHSEGMENTS] = float_bits(1.0f);
     rs[D3DRS_DEBUGMONITORTOKEN] = 0xbaadcafe; // as Wine's state init
-    rs[D3DRS_POINTSIZE_MAX] = float_bits(64.0f);
+    rs[D3DRS_POINTSIZE_MAX] = float_bits(1.0f); // = D3DCAPS8::MaxPointSize (Wine's d3d8 stateblock test)
     rs[D3DRS_COLORWRITEENABLE] = 0xf;
     rs[D3DRS_TWEENFACTOR] = float_bits(0.0f);
     rs[D3DRS_BLENDOP] = D3DBLENDOP_ADD;
@@ -794,9 +794,11 @@ HRESULT STDMETHODCALLTYPE Device8::SetVertexShader(DWORD Handle)
 {
     static const char *const fn = "IDirect3DDevice8::SetVertexShader";
     // D3D8: values above 0xF0000000... are CreateVertexShader handles; none exist here.
-    if (Handle == 0 || Handle > 0xffffu)
+    if (Handle > 0xffffu)
         return report_invalid_call(fn, "not an FVF (programmable vertex shaders are not supported)");
-    const std::string err = ffp::validate_fvf(Handle);
+    // 0 (the default: no vertex shader) is accepted, as D3D8 (Wine's d3d8
+    // stateblock test sets it back); a draw with it is refused (no FVF).
+    const std::string err = Handle == 0 ? std::string() : ffp::validate_fvf(Handle);
     if (!err.empty()) return report_unsupported(fn, err.c_str());
     if (recording_) {
         recording_->contained_fvf = true;
