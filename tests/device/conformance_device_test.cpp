@@ -1330,4 +1330,71 @@ TEST_F(WineDeviceTest, Wine_d3d8_stateblock_test_state_management_resources)
     ib->Release();
 }
 
+// Wine d3d8 device.c test_resource_priority: a resource starts at priority 0;
+// SetPriority returns the previous priority; only MANAGED resources keep one
+// (the others read 0).
+TEST_F(WineDeviceTest, Wine_d3d8_device_test_resource_priority)
+{
+    wine_origin("device.c", "test_resource_priority");
+    for (D3DPOOL pool : {D3DPOOL_DEFAULT, D3DPOOL_SYSTEMMEM, D3DPOOL_MANAGED}) {
+        const DWORD expected = pool == D3DPOOL_MANAGED ? 1 : 0;
+        IDirect3DTexture8 *t = nullptr;
+        ASSERT_EQ(device_->CreateTexture(16, 16, 0, 0, D3DFMT_X8R8G8B8, pool, &t), D3D_OK);
+        EXPECT_EQ(t->GetPriority(), 0u) << "pool " << pool;
+        EXPECT_EQ(t->SetPriority(1), 0u);
+        EXPECT_EQ(t->GetPriority(), expected) << "pool " << pool;
+        EXPECT_EQ(t->SetPriority(2), expected);
+        t->Release();
+        IDirect3DVertexBuffer8 *vb = nullptr;
+        ASSERT_EQ(device_->CreateVertexBuffer(256, 0, 0, pool, &vb), D3D_OK);
+        EXPECT_EQ(vb->GetPriority(), 0u);
+        EXPECT_EQ(vb->SetPriority(1), 0u);
+        EXPECT_EQ(vb->GetPriority(), expected) << "buffer pool " << pool;
+        vb->Release();
+    }
+}
+
+// Wine d3d8 device.c test_get_display_mode: a windowed device's GetDisplayMode
+// is the adapter's display mode.
+TEST_F(WineDeviceTest, Wine_d3d8_device_test_get_display_mode)
+{
+    wine_origin("device.c", "test_get_display_mode");
+    D3DDISPLAYMODE a = {}, d = {};
+    ASSERT_EQ(d3d_->GetAdapterDisplayMode(D3DADAPTER_DEFAULT, &a), D3D_OK);
+    ASSERT_EQ(device_->GetDisplayMode(&d), D3D_OK);
+    EXPECT_EQ(d.Width, a.Width);
+    EXPECT_EQ(d.Height, a.Height);
+    EXPECT_EQ(d.Format, a.Format);
+    EXPECT_EQ(d.Format, D3DFMT_X8R8G8B8);
+}
+
+// Wine d3d8 device.c test_ApplyStateBlock: SetIndices inside a recording is
+// not applied (GetIndices stays NULL) until ApplyStateBlock; the block holds
+// no public reference; ApplyStateBlock(0) is D3D_OK; CaptureStateBlock(0) is
+// D3DERR_INVALIDCALL.
+TEST_F(WineDeviceTest, Wine_d3d8_device_test_ApplyStateBlock)
+{
+    wine_origin("device.c", "test_ApplyStateBlock");
+    IDirect3DIndexBuffer8 *ib = nullptr;
+    ASSERT_EQ(device_->CreateIndexBuffer(64, 0, D3DFMT_INDEX16, D3DPOOL_DEFAULT, &ib), D3D_OK);
+    ASSERT_EQ(device_->BeginStateBlock(), D3D_OK);
+    ASSERT_EQ(device_->SetIndices(ib, 0), D3D_OK);
+    DWORD sb = 0;
+    ASSERT_EQ(device_->EndStateBlock(&sb), D3D_OK);
+    IDirect3DIndexBuffer8 *got = reinterpret_cast<IDirect3DIndexBuffer8 *>(kSentinel);
+    UINT base = 0;
+    ASSERT_EQ(device_->GetIndices(&got, &base), D3D_OK);
+    EXPECT_EQ(got, nullptr) << "recorded, not applied";
+    EXPECT_EQ(refcount(ib), 1u) << "the block holds no public reference";
+    ASSERT_EQ(device_->ApplyStateBlock(sb), D3D_OK);
+    ASSERT_EQ(device_->GetIndices(&got, &base), D3D_OK);
+    EXPECT_EQ(got, ib);
+    if (got) got->Release();
+    EXPECT_EQ(device_->CaptureStateBlock(0), D3DERR_INVALIDCALL);
+    EXPECT_EQ(device_->ApplyStateBlock(0), D3D_OK);
+    ASSERT_EQ(device_->DeleteStateBlock(sb), D3D_OK);
+    ASSERT_EQ(device_->SetIndices(nullptr, 0), D3D_OK);
+    ib->Release();
+}
+
 } // namespace
