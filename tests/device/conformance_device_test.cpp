@@ -73,10 +73,9 @@ TEST_F(WineDeviceTest, Wine_d3d8_device_test_swapchain)
     EXPECT_EQ(device_->GetBackBuffer(1, D3DBACKBUFFER_TYPE_MONO, &bb), D3DERR_INVALIDCALL);
     EXPECT_EQ(bb, nullptr);
     ASSERT_EQ(device_->GetBackBuffer(0, D3DBACKBUFFER_TYPE_MONO, &bb), D3D_OK);
-    for (D3DBACKBUFFER_TYPE type : {D3DBACKBUFFER_TYPE_LEFT, D3DBACKBUFFER_TYPE_RIGHT,
-                                    static_cast<D3DBACKBUFFER_TYPE>(0xdeadbeef)}) {
+    for (DWORD type : {DWORD(D3DBACKBUFFER_TYPE_LEFT), DWORD(D3DBACKBUFFER_TYPE_RIGHT), DWORD(0xdeadbeef)}) {
         IDirect3DSurface8 *other = nullptr;
-        EXPECT_EQ(device_->GetBackBuffer(0, type, &other), D3D_OK);
+        EXPECT_EQ(device_->GetBackBuffer(0, static_cast<D3DBACKBUFFER_TYPE>(type), &other), D3D_OK);
         EXPECT_EQ(other, bb);
         if (other) other->Release();
     }
