@@ -52,7 +52,7 @@ enum class Rs {
     zenable,      // FALSE, TRUE (not USEW)
     mcs,          // D3DMATERIALCOLORSOURCE
     fog_vertex,   // NONE, LINEAR
-    clip_planes,  // bits 0..5
+    clip_planes,  // any value stored; bits 0..5 drawn
     color_write,  // bits 0..3
     only_default, // unsupported feature: only its default value (or an equivalent) is accepted
 };
@@ -194,7 +194,7 @@ void default_render_states(DWORD rs[Device8::kRenderStateCount], bool auto_depth
     rs[D3DRS_PATCHEDGESTYLE] = D3DPATCHEDGE_DISCRETE;
     rs[D3DRS_PATCHSEGMENTS] = float_bits(1.0f);
     rs[D3DRS_DEBUGMONITORTOKEN] = 0xbaadcafe; // as Wine's state init
-    rs[D3DRS_POINTSIZE_MAX] = float_bits(64.0f);
+    rs[D3DRS_POINTSIZE_MAX] = float_bits(1.0f); // = D3DCAPS8::MaxPointSize (Wine's d3d8 stateblock test)
     rs[D3DRS_COLORWRITEENABLE] = 0xf;
     rs[D3DRS_TWEENFACTOR] = float_bits(0.0f);
     rs[D3DRS_BLENDOP] = D3DBLENDOP_ADD;
@@ -456,8 +456,9 @@ HRESULT Device8::set_render_state_checked(const char *fn, D3DRENDERSTATETYPE Sta
         allowed = "is not supported (NONE, LINEAR)";
         break;
     case Rs::clip_planes:
-        ok = (Value & ~((1u << kClipPlanes) - 1u)) == 0;
-        allowed = "is not supported (clip planes 0..5)";
+        // D3D8 stores any value (Wine's d3d8 test_clip_planes_limits); bits
+        // above plane 5 (MaxUserClipPlanes 6) are ignored when drawing.
+        ok = true;
         break;
     case Rs::color_write: ok = (Value & ~0xfu) == 0; allowed = "has bits other than RED|GREEN|BLUE|ALPHA"; break;
     case Rs::only_default: ok = is_default_value(index, Value); allowed = "is not supported (only the default)"; break;
@@ -793,9 +794,11 @@ HRESULT STDMETHODCALLTYPE Device8::SetVertexShader(DWORD Handle)
 {
     static const char *const fn = "IDirect3DDevice8::SetVertexShader";
     // D3D8: values above 0xF0000000... are CreateVertexShader handles; none exist here.
-    if (Handle == 0 || Handle > 0xffffu)
+    if (Handle > 0xffffu)
         return report_invalid_call(fn, "not an FVF (programmable vertex shaders are not supported)");
-    const std::string err = ffp::validate_fvf(Handle);
+    // 0 (the default: no vertex shader) is accepted, as D3D8 (Wine's d3d8
+    // stateblock test sets it back); a draw with it is refused (no FVF).
+    const std::string err = Handle == 0 ? std::string() : ffp::validate_fvf(Handle);
     if (!err.empty()) return report_unsupported(fn, err.c_str());
     if (recording_) {
         recording_->contained_fvf = true;
