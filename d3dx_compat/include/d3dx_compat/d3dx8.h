@@ -1,4 +1,5 @@
-/* d3dx8.h - the D3DX8 umbrella header: D3D8, D3DX math, core and texture files. */
+/* d3dx8.h - the D3DX8 umbrella header: D3D8, D3DX math, core, texture files,
+ * meshes and shapes. */
 #ifndef D3DX_COMPAT_D3DX8_H
 #define D3DX_COMPAT_D3DX8_H
 
@@ -6,5 +7,7 @@
 #include "d3dx8math.h"
 #include "d3dx8core.h"
 #include "d3dx8tex.h"
+#include "d3dx8mesh.h"
+#include "d3dx8shape.h"
 
 #endif /* D3DX_COMPAT_D3DX8_H */
