@@ -15,7 +15,9 @@ file(GLOB D3DX_COMPAT_GL_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_LIST_DIR}/backend/*.cpp
   ${CMAKE_CURRENT_LIST_DIR}/device/*.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bridge/*.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/d3dx/render_to_surface*.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/d3dx/render_to_surface*.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/d3dx/mesh*.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/d3dx/shape*.cpp)
 # ffp_reference.cpp is test-only (the CPU reference of the lighting/texgen
 # equations): tests compile it from ${D3DX_COMPAT_GL_PRIVATE_INCLUDE_DIR}/backend.
 list(FILTER D3DX_COMPAT_GL_SOURCES EXCLUDE REGEX "/backend/ffp_reference\\.cpp$")
