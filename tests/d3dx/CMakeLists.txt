@@ -41,3 +41,14 @@ if(TARGET d3dx_compat_gl AND EXISTS ${PROJECT_SOURCE_DIR}/d3dx_compat/src/d3dx/t
     SOURCES output_safety_test.cpp
     LIBS d3dx_compat::d3dx_compat d3dx_compat_image)
 endif()
+
+# ID3DXMesh, the d3dx8mesh.h functions and the D3DX shapes, through the public
+# API on the GL device (label gl): native values from Wine's d3dx9 mesh tests,
+# error codes, refcounts, clone / optimize / normals / adjacency, and a
+# DrawSubset pixel test.
+if(TARGET d3dx_compat_gl AND EXISTS ${PROJECT_SOURCE_DIR}/d3dx_compat/src/d3dx/mesh.cpp)
+  d3dx_compat_add_gtest(d3dx_mesh_test LABELS gl
+    SOURCES mesh_test.cpp mesh_shapes_test.cpp
+    LIBS d3dx_compat::d3dx_compat)
+  target_include_directories(d3dx_mesh_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/device)
+endif()
