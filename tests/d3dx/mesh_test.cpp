@@ -734,7 +734,11 @@ TEST_F(D3dxMesh, OptimizeVertexCacheAndStripReorder)
     // Deterministic shuffle of the faces.
     std::vector<DWORD> order(quads.size() / 3);
     std::iota(order.begin(), order.end(), 0u);
-    for (size_t k = order.size(); k > 1; --k) std::swap(order[k - 1], order[(k * 2654435761u) % k]);
+    uint32_t state = 12345u;
+    for (size_t k = order.size(); k > 1; --k) {
+        state = state * 1664525u + 1013904223u;
+        std::swap(order[k - 1], order[(state >> 8) % k]);
+    }
     std::vector<DWORD> shuffled;
     for (DWORD f : order) shuffled.insert(shuffled.end(), quads.begin() + f * 3, quads.begin() + f * 3 + 3);
 

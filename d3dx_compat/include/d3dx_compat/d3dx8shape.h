@@ -3,10 +3,13 @@
  * D3DXCreateTorus, D3DXCreateTeapot.
  *
  * WHAT IT DOES: builds a D3DFVF_XYZ | D3DFVF_NORMAL ID3DXMesh (managed pool,
- * 16-bit indices, attribute id 0 everywhere) with native D3DX's vertex count,
- * vertex order, positions, normals, index order and adjacency (*ppAdjacency:
- * 3 DWORDs per face, 0xffffffff for an open edge, when ppAdjacency is not
- * NULL).
+ * 16-bit indices, attribute id 0 everywhere); box, polygon, sphere, cylinder
+ * and torus with native D3DX's vertex count, vertex order, positions, normals
+ * and index order; *ppAdjacency (when not NULL): 3 DWORDs per face,
+ * 0xffffffff for an open edge, faces meeting where edge positions are equal
+ * (native's box and polygon tables). The teapot is Newell's 32 Bezier patches
+ * on a 7 x 7 grid each (1568 vertices, 2304 faces, y up): a real teapot, but
+ * not native's tessellation (see docs/coverage.md).
  *
  * DOES NOT: D3DXCreateTextA / D3DXCreateTextW (they outline a GDI font on an
  * HDC, which does not exist here): they return E_NOTIMPL with a message and

@@ -1,6 +1,7 @@
 // A legacy-style D3DX program: includes the Microsoft header names unchanged.
 // It proves the installed package links (math, and the static GL device with
-// its OSMesa/EGL dependencies) and renders: Clear, then read a pixel back.
+// its OSMesa/EGL dependencies) and renders: Clear, then read a pixel back;
+// a D3DX shape is created and drawn.
 #include <d3d8.h>
 #include <d3dx8.h>
 #include <d3dx8math.h>
@@ -41,6 +42,14 @@ static int check_device()
             image->UnlockRect();
         }
     }
+    // d3dx8mesh.h / d3dx8shape.h: a D3DX sphere has native's 2 + slices * (stacks - 1) vertices.
+    ID3DXMesh *sphere = nullptr;
+    if (result == 0 && (FAILED(D3DXCreateSphere(device, 1.0f, 8, 8, &sphere, nullptr)) ||
+                        sphere->GetNumVertices() != 58 || FAILED(sphere->DrawSubset(0))))
+        result = 7;
+    if (sphere) sphere->Release();
+    device->SetStreamSource(0, nullptr, 0);
+    device->SetIndices(nullptr, 0);
     if (image) image->Release();
     if (bb) bb->Release();
     device->Release();
