@@ -577,6 +577,10 @@ TEST_F(D3dxMesh, CloneKeepsPositionsAcrossFormats)
     EXPECT_EQ(a, b);
     a->Release();
     b->Release();
+    // A sharing clone may reorder its faces but not the shared vertices.
+    EXPECT_EQ(s->OptimizeInplace(D3DXMESHOPT_ATTRSORT, nullptr, nullptr, nullptr, nullptr), D3DERR_INVALIDCALL);
+    EXPECT_EQ(s->OptimizeInplace(D3DXMESHOPT_ATTRSORT | D3DXMESHOPT_IGNOREVERTS, nullptr, nullptr, nullptr, nullptr),
+              D3D_OK);
     s->Release();
     EXPECT_EQ(m->CloneMeshFVF(0, fvf, nullptr, &s), D3DERR_INVALIDCALL);
     EXPECT_EQ(s, nullptr);

@@ -75,9 +75,14 @@ std::vector<DWORD> point_reps_from_positions(const MeshData &m, float epsilon)
         }
         return reps;
     }
-    // epsilon > 0: the lowest index closer than epsilon, found in a window of x.
-    std::vector<DWORD> by_x(m.num_vertices);
-    std::iota(by_x.begin(), by_x.end(), 0u);
+    // epsilon > 0: the lowest index closer than epsilon, found in a window of x
+    // (vertices with a NaN coordinate stand alone).
+    std::vector<DWORD> by_x;
+    by_x.reserve(m.num_vertices);
+    for (DWORD v = 0; v < m.num_vertices; ++v) {
+        const float *p = vertex_position(m, v);
+        if (!std::isnan(p[0]) && !std::isnan(p[1]) && !std::isnan(p[2])) by_x.push_back(v);
+    }
     std::stable_sort(by_x.begin(), by_x.end(),
                      [&](DWORD a, DWORD b) { return vertex_position(m, a)[0] < vertex_position(m, b)[0]; });
     const float eps2 = epsilon * epsilon;
@@ -151,7 +156,6 @@ HRESULT Mesh::ConvertPointRepsToAdjacency(CONST DWORD *pPRep, DWORD *pAdjacency)
     MeshData m;
     HRESULT hr = read_mesh(fn, this, false, &m);
     if (FAILED(hr)) return hr;
-    m.num_vertices = GetNumVertices();
     hr = check_indices(fn, m);
     if (FAILED(hr)) return hr;
     if (pPRep)

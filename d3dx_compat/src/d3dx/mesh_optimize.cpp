@@ -166,6 +166,8 @@ HRESULT Mesh::OptimizeInplace(DWORD Flags, CONST DWORD *pAdjacencyIn, DWORD *pAd
     if ((Flags & D3DXMESHOPT_VERTEXCACHE) && (Flags & D3DXMESHOPT_STRIPREORDER))
         return report_invalid_call(fn, "D3DXMESHOPT_VERTEXCACHE and D3DXMESHOPT_STRIPREORDER are exclusive");
     if (attrib_locks_) return report_invalid_call(fn, "the attribute buffer is locked");
+    if ((options_ & D3DXMESH_VB_SHARE) && !(Flags & D3DXMESHOPT_IGNOREVERTS))
+        return report_invalid_call(fn, "the vertex buffer is shared (D3DXMESH_VB_SHARE): only IGNOREVERTS");
     if (ppVertexRemap) *ppVertexRemap = nullptr;
 
     MeshData m;
