@@ -45,7 +45,8 @@ static int check_device()
     // d3dx8mesh.h / d3dx8shape.h: a D3DX sphere has native's 2 + slices * (stacks - 1) vertices.
     ID3DXMesh *sphere = nullptr;
     if (result == 0 && (FAILED(D3DXCreateSphere(device, 1.0f, 8, 8, &sphere, nullptr)) ||
-                        sphere->GetNumVertices() != 58 || FAILED(sphere->DrawSubset(0))))
+                        sphere->GetNumVertices() != 58 || FAILED(device->BeginScene()) ||
+                        FAILED(sphere->DrawSubset(0)) || FAILED(device->EndScene())))
         result = 7;
     if (sphere) sphere->Release();
     device->SetStreamSource(0, nullptr, 0);
