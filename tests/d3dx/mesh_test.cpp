@@ -686,7 +686,13 @@ TEST_F(D3dxMesh, OptimizeIgnoreVertsCompactAndOptimize)
 
     ID3DXMesh *o = nullptr;
     DWORD adj_out[6];
-    ASSERT_EQ(m->Optimize(D3DXMESHOPT_COMPACT | D3DXMESH_32BIT, nullptr, adj_out, nullptr, nullptr, &o), D3D_OK);
+    ID3DXBuffer *vremap = nullptr;
+    ASSERT_EQ(m->Optimize(D3DXMESHOPT_COMPACT | D3DXMESH_32BIT, nullptr, adj_out, nullptr, &vremap, &o), D3D_OK);
+    // One entry per old vertex; the removed one leaves 0xffffffff at the end.
+    ASSERT_EQ(vremap->GetBufferSize(), 5u * 4u);
+    const DWORD *vr = static_cast<const DWORD *>(vremap->GetBufferPointer());
+    EXPECT_EQ(std::vector<DWORD>(vr, vr + 5), (std::vector<DWORD>{0, 2, 3, 4, kNo}));
+    vremap->Release();
     EXPECT_EQ(o->GetOptions(), DWORD(D3DXMESH_32BIT));
     EXPECT_EQ(o->GetNumVertices(), 4u);  // vertex 1 was unused
     const std::vector<PNC> v = vertices(o);

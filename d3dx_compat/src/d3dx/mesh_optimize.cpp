@@ -21,7 +21,8 @@
 // - D3DXMESHOPT_IGNOREVERTS: faces only; the vertex buffer is not touched and
 //   the vertex remap is the identity.
 // pFaceRemap[new face] = old face; *ppVertexRemap holds, per new vertex, its
-// old index. pAdjacencyOut is pAdjacencyIn renumbered (generated from exactly
+// old index (max(new, old) entries, 0xffffffff past the new count, as
+// native's D3DXWeldVertices remap). pAdjacencyOut is pAdjacencyIn renumbered (generated from exactly
 // equal positions when pAdjacencyIn is NULL); it may be the same array.
 #include <algorithm>
 #include <cmath>
@@ -265,9 +266,14 @@ HRESULT Mesh::OptimizeInplace(DWORD Flags, CONST DWORD *pAdjacencyIn, DWORD *pAd
     // Outputs that can fail before the mesh changes.
     ID3DXBuffer *remap_buffer = nullptr;
     if (ppVertexRemap) {
-        hr = create_buffer(DWORD(vremap.size() * 4), &remap_buffer);
+        // As native's vertex remaps (D3DXWeldVertices): at least one entry per
+        // old vertex, 0xffffffff past the new count.
+        const size_t entries = std::max<size_t>(vremap.size(), nv);
+        hr = create_buffer(DWORD(entries * 4), &remap_buffer);
         if (FAILED(hr)) return hr;
-        std::memcpy(remap_buffer->GetBufferPointer(), vremap.data(), vremap.size() * 4);
+        DWORD *out = static_cast<DWORD *>(remap_buffer->GetBufferPointer());
+        std::fill(out, out + entries, kNone);
+        std::memcpy(out, vremap.data(), vremap.size() * 4);
     }
 
     // Write the mesh.
