@@ -19,7 +19,6 @@
 #include <cmath>
 #include <cstring>
 #include <numeric>
-#include <unordered_map>
 
 #include "d3dx/mesh.h"
 #include "device/diagnostics.h"
@@ -40,15 +39,6 @@ struct PosKey {
     uint32_t x, y, z;
     bool operator==(const PosKey &o) const { return x == o.x && y == o.y && z == o.z; }
 };
-struct PosKeyHash {
-    size_t operator()(const PosKey &k) const
-    {
-        uint64_t h = k.x;
-        h = h * 0x9E3779B97F4A7C15ull ^ k.y;
-        h = h * 0x9E3779B97F4A7C15ull ^ k.z;
-        return size_t(h ^ (h >> 29));
-    }
-};
 
 HRESULT check_indices(const char *fn, const MeshData &m)
 {
@@ -65,13 +55,27 @@ std::vector<DWORD> point_reps_from_positions(const MeshData &m, float epsilon)
     std::iota(reps.begin(), reps.end(), 0u);
     if (epsilon < 0.0f || std::isnan(epsilon)) return reps;
     if (epsilon == 0.0f) {
-        std::unordered_map<PosKey, DWORD, PosKeyHash> first;
-        first.reserve(m.num_vertices);
+        // Sort by exact position (then index); each run's first index represents it.
+        std::vector<DWORD> order;
+        order.reserve(m.num_vertices);
+        std::vector<PosKey> keys(m.num_vertices);
         for (DWORD v = 0; v < m.num_vertices; ++v) {
             const float *p = vertex_position(m, v);
             if (std::isnan(p[0]) || std::isnan(p[1]) || std::isnan(p[2])) continue;
-            const PosKey k{float_key(p[0]), float_key(p[1]), float_key(p[2])};
-            reps[v] = first.emplace(k, v).first->second;
+            keys[v] = PosKey{float_key(p[0]), float_key(p[1]), float_key(p[2])};
+            order.push_back(v);
+        }
+        std::sort(order.begin(), order.end(), [&](DWORD a, DWORD b) {
+            const PosKey &ka = keys[a], &kb = keys[b];
+            if (ka.x != kb.x) return ka.x < kb.x;
+            if (ka.y != kb.y) return ka.y < kb.y;
+            if (ka.z != kb.z) return ka.z < kb.z;
+            return a < b;
+        });
+        for (size_t i = 0; i < order.size();) {
+            size_t j = i + 1;
+            while (j < order.size() && keys[order[j]] == keys[order[i]]) reps[order[j++]] = order[i];
+            i = j;
         }
         return reps;
     }
@@ -111,25 +115,33 @@ void adjacency_from_point_reps(const std::vector<DWORD> &indices, DWORD num_face
                                DWORD *adjacency)
 {
     auto rep = [&](DWORD corner) { return point_reps ? point_reps[indices[corner]] : indices[corner]; };
-    // Directed edge (a, b) -> the faces that have it, in face order.
-    std::unordered_map<uint64_t, std::vector<DWORD>> edges;
+    // Every directed edge (a, b) with its face, sorted by (edge, face): 16
+    // bytes per edge, no hash map of lists (meshes of millions of faces).
+    struct Edge {
+        uint64_t key;
+        DWORD face;
+    };
+    std::vector<Edge> edges;
     edges.reserve(static_cast<size_t>(num_faces) * 3);
     for (DWORD f = 0; f < num_faces; ++f)
         for (DWORD e = 0; e < 3; ++e) {
             const DWORD a = rep(f * 3 + e), b = rep(f * 3 + (e + 1) % 3);
-            if (a != b) edges[(uint64_t(a) << 32) | b].push_back(f);
+            if (a != b) edges.push_back(Edge{(uint64_t(a) << 32) | b, f});
         }
+    std::sort(edges.begin(), edges.end(),
+              [](const Edge &x, const Edge &y) { return x.key != y.key ? x.key < y.key : x.face < y.face; });
     for (DWORD f = 0; f < num_faces; ++f)
         for (DWORD e = 0; e < 3; ++e) {
             DWORD &out = adjacency[f * 3 + e];
             out = 0xffffffffu;
             const DWORD a = rep(f * 3 + e), b = rep(f * 3 + (e + 1) % 3);
             if (a == b) continue;
-            const auto it = edges.find((uint64_t(b) << 32) | a);
-            if (it == edges.end()) continue;
-            for (DWORD g : it->second)
-                if (g != f) {
-                    out = g;
+            const uint64_t want = (uint64_t(b) << 32) | a;
+            auto it = std::lower_bound(edges.begin(), edges.end(), want,
+                                       [](const Edge &x, uint64_t k) { return x.key < k; });
+            for (; it != edges.end() && it->key == want; ++it)
+                if (it->face != f) {
+                    out = it->face;
                     break;
                 }
         }
