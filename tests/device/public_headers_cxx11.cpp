@@ -6,6 +6,8 @@
 #include <d3d8types.h>
 #include <d3d8.h>
 #include <d3dx8core.h>
+#include <d3dx8shape.h>
+#include <d3dx8mesh.h>
 
 int main()
 {
@@ -14,9 +16,15 @@ int main()
     LPDIRECT3DDEVICE8 device = nullptr;
     LPDIRECT3DTEXTURE8 texture = nullptr;
     LPD3DXRENDERTOSURFACE rts = nullptr;
+    LPD3DXMESH mesh = nullptr;
+    LPD3DXBUFFER buffer = nullptr;
+    D3DXATTRIBUTERANGE range = {};
     D3DCAPS8 caps = {};
     D3DXRTS_DESC desc = {};
     (void)d3d;
+    (void)mesh;
+    (void)buffer;
+    (void)range;
     (void)device;
     (void)texture;
     (void)rts;
