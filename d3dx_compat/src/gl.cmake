@@ -47,9 +47,10 @@ list(APPEND D3DX_COMPAT_EXPORTED_TARGETS d3dx_compat_gl)
 set(D3DX_COMPAT_GL_PRIVATE_INCLUDE_DIR ${CMAKE_CURRENT_LIST_DIR} CACHE INTERNAL "")
 
 include(${CMAKE_CURRENT_LIST_DIR}/d3dx/tex.cmake OPTIONAL)
+include(${CMAKE_CURRENT_LIST_DIR}/d3dx/xfile.cmake OPTIONAL)
 
 # pkg-config modules the installed static library needs (ours + tex.cmake's).
-set(D3DX_COMPAT_GL_PKGCONFIG_DEPS osmesa egl ${D3DX_COMPAT_TEX_PKGCONFIG_DEPS})
+set(D3DX_COMPAT_GL_PKGCONFIG_DEPS osmesa egl ${D3DX_COMPAT_TEX_PKGCONFIG_DEPS} ${D3DX_COMPAT_XFILE_PKGCONFIG_DEPS})
 configure_file(${CMAKE_CURRENT_LIST_DIR}/d3dx_compatGLDependencies.cmake.in
                ${CMAKE_CURRENT_BINARY_DIR}/d3dx_compatGLDependencies.cmake @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/d3dx_compatGLDependencies.cmake

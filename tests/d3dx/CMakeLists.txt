@@ -41,3 +41,12 @@ if(TARGET d3dx_compat_gl AND EXISTS ${PROJECT_SOURCE_DIR}/d3dx_compat/src/d3dx/t
     SOURCES output_safety_test.cpp
     LIBS d3dx_compat::d3dx_compat d3dx_compat_image)
 endif()
+
+# The .x file module (d3dx_compat/src/d3dx/xfile.h): parser, D3DXLoadMeshFromX's
+# merged mesh, writer; no GL (label device, like the image module).
+if(NOT TARGET d3dx_compat_xfile)
+  include(${PROJECT_SOURCE_DIR}/d3dx_compat/src/d3dx/xfile.cmake)
+endif()
+d3dx_compat_add_gtest(d3dx_xfile_test LABELS device
+  SOURCES xfile_test.cpp
+  LIBS d3dx_compat_xfile)
