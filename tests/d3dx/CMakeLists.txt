@@ -50,3 +50,10 @@ endif()
 d3dx_compat_add_gtest(d3dx_xfile_test LABELS device
   SOURCES xfile_test.cpp
   LIBS d3dx_compat_xfile)
+
+# D3DXLoadMeshFromX(InMemory) / D3DXSaveMeshToX through a headless device.
+if(TARGET d3dx_compat_gl)
+  d3dx_compat_add_gtest(d3dx_xfile_gl_test LABELS gl
+    SOURCES xfile_gl_test.cpp
+    LIBS d3dx_compat::d3dx_compat)
+endif()

@@ -8,6 +8,7 @@
 #                          d3dx_compat_gl and into:
 #   d3dx_compat_xfile      STATIC, build tree only: what the unit tests and the
 #                          fuzzer link (no GL).
+#   xfile_d3dx.cpp         the d3dx8mesh.h .x functions, compiled into d3dx_compat_gl.
 # Written here rather than through assimp: assimp converts a .x file into its own
 # scene model (one mesh per material, vertices duplicated per face corner), which
 # loses the vertex and face counts and order that D3DXLoadMeshFromX returns
@@ -37,6 +38,7 @@ target_include_directories(d3dx_compat_xfile PUBLIC $<BUILD_INTERFACE:${_d3dx_xf
 target_link_libraries(d3dx_compat_xfile PUBLIC PkgConfig::zlib d3dx_compat_math)
 
 if(TARGET d3dx_compat_gl)
-  target_sources(d3dx_compat_gl PRIVATE $<TARGET_OBJECTS:d3dx_compat_xfile_obj>)
+  # xfile_d3dx.cpp: D3DXLoadMeshFromX(InMemory) / D3DXSaveMeshToX over ID3DXMesh.
+  target_sources(d3dx_compat_gl PRIVATE $<TARGET_OBJECTS:d3dx_compat_xfile_obj> ${_d3dx_xfile_dir}/xfile_d3dx.cpp)
   target_link_libraries(d3dx_compat_gl PRIVATE PkgConfig::zlib)
 endif()
