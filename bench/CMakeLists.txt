@@ -53,3 +53,19 @@ if(TARGET vcp_mirror_app)
     set_tests_properties(sample.mirror_tradeoff_quick sample.mirror_tradeoff_bad_args PROPERTIES LABELS sample)
   endif()
 endif()
+
+# mesh_load: the .x loader (GL-free part of D3DXLoadMeshFromX) against assimp's
+# importer on a generated 1M-triangle file, text and binary, time and peak RSS
+# (docs/bench-mesh.md). Without assimp (Debian libassimp-dev) it measures ours only.
+if(TARGET d3dx_compat_xfile)
+  add_executable(mesh_load mesh_load.cpp)
+  target_link_libraries(mesh_load PRIVATE d3dx_compat_xfile)
+  d3dx_compat_project_options(mesh_load)
+  find_package(assimp CONFIG QUIET)
+  if(TARGET assimp::assimp)
+    target_link_libraries(mesh_load PRIVATE assimp::assimp)
+    target_compile_definitions(mesh_load PRIVATE D3DX_COMPAT_HAVE_ASSIMP=1)
+  else()
+    message(STATUS "d3dx_compat: assimp not found (libassimp-dev); mesh_load measures the .x loader alone")
+  endif()
+endif()

@@ -3,7 +3,7 @@
 set -euo pipefail
 pkgs=(cmake ninja-build pkg-config g++ clang libclang-rt-14-dev
       libosmesa6-dev libegl-dev libgles-dev libglm-dev
-      libgtest-dev libgmock-dev libbenchmark-dev libpng-dev libstb-dev zlib1g-dev
+      libgtest-dev libgmock-dev libbenchmark-dev libpng-dev libstb-dev zlib1g-dev libassimp-dev
       libtinyobjloader-dev libcli11-dev gnuplot-nox valgrind)
 missing=()
 for p in "${pkgs[@]}"; do
