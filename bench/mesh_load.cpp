@@ -8,7 +8,8 @@
 //     with normals, uvs and two materials; default 1000 x 500 = 1M triangles)
 //     with the project's writer, then runs each (loader, file) N times (default
 //     3), every run in a fresh child process so that its peak RSS (VmHWM) is its
-//     own, and prints a Markdown table: median wall time, peak RSS above the
+//     own, and prints a Markdown table: median wall time, median CPU time
+//     (user + system, less sensitive to a loaded machine), peak RSS above the
 //     process's baseline, and the vertex/face counts each loader returns.
 //   mesh_load --child ours|assimp FILE   (used by the above)
 #include "xfile.h"
@@ -26,6 +27,7 @@
 #include <string>
 #include <vector>
 
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -57,10 +59,18 @@ bool read_all(const char *path, std::vector<uint8_t> *out)
     return ok;
 }
 
-// Child: one load, prints "seconds peak_kib vertices faces".
+double cpu_seconds()
+{
+    rusage ru{};
+    getrusage(RUSAGE_SELF, &ru);
+    return ru.ru_utime.tv_sec + ru.ru_stime.tv_sec + (ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) * 1e-6;
+}
+
+// Child: one load, prints "wall_seconds cpu_seconds peak_kib vertices faces".
 int child(const std::string &loader, const char *path)
 {
     const long base = status_kib("VmHWM:");
+    const double cpu0 = cpu_seconds();
     const auto t0 = std::chrono::steady_clock::now();
     size_t nv = 0, nf = 0;
     if (loader == "ours") {
@@ -95,12 +105,12 @@ int child(const std::string &loader, const char *path)
 #endif
     }
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("%.6f %ld %zu %zu\n", s, status_kib("VmHWM:") - base, nv, nf);
+    std::printf("%.6f %.6f %ld %zu %zu\n", s, cpu_seconds() - cpu0, status_kib("VmHWM:") - base, nv, nf);
     return 0;
 }
 
-bool run_child(const char *self, const char *loader, const std::string &file, double *sec, long *kib, size_t *nv,
-               size_t *nf)
+bool run_child(const char *self, const char *loader, const std::string &file, double *sec, double *cpu, long *kib,
+               size_t *nv, size_t *nf)
 {
     int fds[2];
     if (pipe(fds) != 0) return false;
@@ -121,7 +131,7 @@ bool run_child(const char *self, const char *loader, const std::string &file, do
     int status = 0;
     waitpid(pid, &status, 0);
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return false;
-    return std::sscanf(buf, "%lf %ld %zu %zu", sec, kib, nv, nf) == 4;
+    return std::sscanf(buf, "%lf %lf %ld %zu %zu", sec, cpu, kib, nv, nf) == 5;
 }
 
 d3dx_compat::xfile::MeshData make_grid(unsigned qx, unsigned qy)
@@ -219,7 +229,8 @@ int main(int argc, char **argv)
     }
     std::printf("grid: %zu vertices, %zu triangles, 2 materials; %d runs each, median\n\n", grid.num_vertices(),
                 grid.num_faces(), runs);
-    std::printf("| file | size | loader | time (s) | peak RSS (MiB) | vertices | faces |\n|---|---:|---|---:|---:|---:|---:|\n");
+    std::printf("| file | size | loader | wall (s) | CPU (s) | peak RSS (MiB) | vertices | faces |\n"
+                "|---|---:|---|---:|---:|---:|---:|---:|\n");
     const char *loaders[] = {"ours",
 #ifdef D3DX_COMPAT_HAVE_ASSIMP
                              "assimp"
@@ -228,26 +239,28 @@ int main(int argc, char **argv)
     int status = 0;
     for (const File &f : files)
         for (const char *l : loaders) {
-            std::vector<double> t;
+            std::vector<double> t, c;
             std::vector<long> k;
             size_t nv = 0, nf = 0;
             for (int r = 0; r < runs; ++r) {
-                double s;
+                double s, cs;
                 long kib;
-                if (!run_child(argv[0], l, f.path, &s, &kib, &nv, &nf)) {
+                if (!run_child(argv[0], l, f.path, &s, &cs, &kib, &nv, &nf)) {
                     std::fprintf(stderr, "mesh_load: %s on %s failed\n", l, f.path.c_str());
                     status = 1;
                     break;
                 }
                 t.push_back(s);
+                c.push_back(cs);
                 k.push_back(kib);
             }
             if (t.empty()) continue;
             std::sort(t.begin(), t.end());
+            std::sort(c.begin(), c.end());
             std::sort(k.begin(), k.end());
-            std::printf("| %s | %.1f MiB | %s | %.3f | %.1f | %zu | %zu |\n", f.label, f.bytes / 1048576.0,
-                        std::strcmp(l, "ours") == 0 ? "d3dx_compat" : "assimp", t[t.size() / 2], k[k.size() / 2] / 1024.0,
-                        nv, nf);
+            std::printf("| %s | %.1f MiB | %s | %.3f | %.3f | %.1f | %zu | %zu |\n", f.label, f.bytes / 1048576.0,
+                        std::strcmp(l, "ours") == 0 ? "d3dx_compat" : "assimp", t[t.size() / 2], c[c.size() / 2],
+                        k[k.size() / 2] / 1024.0, nv, nf);
             std::fflush(stdout);
         }
     for (const File &f : files) std::remove(f.path.c_str());

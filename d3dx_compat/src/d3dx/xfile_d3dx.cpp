@@ -8,7 +8,7 @@
 // - A file that cannot be read, or malformed content: D3DXERR_INVALIDDATA with
 //   one line "d3dx_compat: <function>: <file>: line N|byte N: <why>" on stderr.
 // - A well-formed file without any mesh: E_FAIL (as native).
-// - More than 65535 vertices without D3DXMESH_32BIT: D3DERR_INVALIDCALL.
+// - More than 65536 vertices without D3DXMESH_32BIT: D3DERR_INVALIDCALL.
 // - Saving: a mesh whose FVF has components the .x Mesh templates cannot hold
 //   (anything beyond XYZ, NORMAL, DIFFUSE and one 2D texture coordinate):
 //   D3DERR_INVALIDCALL; the file is written atomically (write_file_atomic):
@@ -86,7 +86,7 @@ HRESULT create_d3dx_mesh(const char *fn, const xfile::MeshData &md, DWORD option
 {
     const DWORD nv = static_cast<DWORD>(md.num_vertices()), nf = static_cast<DWORD>(md.num_faces());
     if (nf == 0) return fail(fn, D3DXERR_INVALIDDATA, source + ": the mesh has vertices but no faces");
-    if (!(options & D3DXMESH_32BIT) && nv > 0xFFFF)
+    if (!(options & D3DXMESH_32BIT) && nv > 0x10000)
         return fail(fn, D3DERR_INVALIDCALL,
                     source + ": " + std::to_string(nv) + " vertices need 32-bit indices (D3DXMESH_32BIT)");
     Ref<ID3DXMesh> mesh;
