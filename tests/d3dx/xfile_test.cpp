@@ -354,7 +354,8 @@ Mesh {
 // Materials declared at the top level and referenced by name, a texture name,
 // faces sorted by material (stably), a mesh without materials merged with one
 // that has them, comments of both kinds, templates declared in the file (also
-// redeclaring a standard one), a custom child object the loader ignores.
+// redeclaring a standard one), a custom child object the loader ignores,
+// names with '.' and '-'.
 TEST(XFileDocuments, ReferencesTemplatesCommentsAndMaterialSort)
 {
     const std::string doc = R"(xof 0302txt 0064
@@ -363,8 +364,8 @@ template Vector { <3D82AB5E-62DA-11CF-AB39-0020AF71E433> FLOAT x; FLOAT y; FLOAT
 template Tag { <11111111-2222-3333-4444-555555555555> DWORD n; array STRING words[n]; }
 Material Red { 1;0;0;1;; 8; 0.25;0.25;0.25;; 0.5;0;0;; TextureFilename { "red wall.bmp"; } }
 Material Green { 0;1;0;1;; 2; 0;0;0;; 0;0;0;; }
-Frame Room {
-  Mesh Plain { 3; 5;5;5;, 6;5;5;, 5;6;5;; 1; 3;0,1,2;; }
+Frame Room.001 {
+  Mesh Plain-mesh { 3; 5;5;5;, 6;5;5;, 5;6;5;; 1; 3;0,1,2;; }
   Mesh Walls {
     4; 0;0;0;, 1;0;0;, 1;1;0;, 0;1;0;;
     4; 3;0,1,2;, 3;0,2,3;, 3;1,0,3;, 3;2,1,3;;

@@ -182,7 +182,9 @@ struct ParseError {
 };
 
 bool ident_start(unsigned char c) { return std::isalpha(c) || c == '_'; }
-bool ident_char(unsigned char c) { return std::isalnum(c) || c == '_' || c == '-'; }
+// Names: a letter or '_' first, then letters, digits, '_', '-' and '.' (exporters
+// write names like "Cube.001" and "Box01-mesh").
+bool ident_char(unsigned char c) { return std::isalnum(c) || c == '_' || c == '-' || c == '.'; }
 
 bool iequals(const char *a, size_t n, const char *b)
 {
