@@ -22,6 +22,10 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(D3dxCompatWarnings)
 
 add_subdirectory(d3dx_compat)
+# The DX8.1 SDK sample framework, headless (needs the GL device).
+if(TARGET d3dx_compat_gl AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/framework/CMakeLists.txt)
+  add_subdirectory(framework)
+endif()
 
 if(D3DX_COMPAT_BUILD_TESTS)
   enable_testing()

@@ -21,6 +21,9 @@ foreach(area ${_d3dx_test_areas})
     add_subdirectory(${area})
   endif()
 endforeach()
+if(TARGET d3dx_compat_dx8_framework)
+  add_subdirectory(framework)
+endif()
 add_subdirectory(package)
 
 # The tests re-expressed from Wine's d3d8 suite (their names start with Wine_;
