@@ -4,7 +4,8 @@ set -euo pipefail
 pkgs=(cmake ninja-build pkg-config g++ clang libclang-rt-14-dev
       libosmesa6-dev libegl-dev libgles-dev libglm-dev
       libgtest-dev libgmock-dev libbenchmark-dev libpng-dev libstb-dev
-      libtinyobjloader-dev libcli11-dev gnuplot-nox valgrind)
+      libtinyobjloader-dev libcli11-dev gnuplot-nox valgrind
+      libfreetype-dev fonts-dejavu-core)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
