@@ -20,7 +20,6 @@
 
 #include "dx8_win32.h"
 #include <d3dx_compat/d3dx8.h>
-#include "dx8_quaternion.h"
 
 VOID D3DUtil_InitMaterial(D3DMATERIAL8 &mtrl, FLOAT r = 0.0f, FLOAT g = 0.0f, FLOAT b = 0.0f, FLOAT a = 1.0f);
 VOID D3DUtil_InitLight(D3DLIGHT8 &light, D3DLIGHTTYPE ltType, FLOAT x = 0.0f, FLOAT y = 0.0f, FLOAT z = 0.0f);
@@ -50,10 +49,10 @@ class CD3DArcBall
 
     D3DXQUATERNION m_qDown;
     D3DXQUATERNION m_qNow;
-    D3DXMATRIX m_matRotation;
-    D3DXMATRIX m_matRotationDelta;
-    D3DXMATRIX m_matTranslation;
-    D3DXMATRIX m_matTranslationDelta;
+    D3DXMATRIXA16 m_matRotation;
+    D3DXMATRIXA16 m_matRotationDelta;
+    D3DXMATRIXA16 m_matTranslation;
+    D3DXMATRIXA16 m_matTranslationDelta;
     BOOL m_bDrag;
     BOOL m_bRightHanded;
 

@@ -1,7 +1,6 @@
 // d3dutil.cpp - D3DUtil_*, CD3DArcBall and CD3DCamera of the headless DX8.1
-// framework (see d3dutil.h). Quaternion arithmetic follows D3DX's
-// conventions: Multiply(q1, q2) is the rotation q1 followed by q2, and the
-// rotation matrix is the row-vector one D3DXMatrixRotationQuaternion builds.
+// framework (see d3dutil.h). Quaternions go through d3dx8math.h
+// (D3DXQuaternionMultiply(q1, q2) is the rotation q1 followed by q2).
 #include "d3dutil.h"
 
 #include "dxutil.h"
@@ -10,41 +9,6 @@
 #include <cstdio>
 #include <cstring>
 
-namespace {
-
-// D3DXQuaternionMultiply(out, a, b) = b * a (Hamilton product).
-D3DXQUATERNION quat_multiply(const D3DXQUATERNION &a, const D3DXQUATERNION &b)
-{
-    return D3DXQUATERNION(b.w * a.x + b.x * a.w + b.y * a.z - b.z * a.y,
-                          b.w * a.y - b.x * a.z + b.y * a.w + b.z * a.x,
-                          b.w * a.z + b.x * a.y - b.y * a.x + b.z * a.w,
-                          b.w * a.w - b.x * a.x - b.y * a.y - b.z * a.z);
-}
-
-void quat_to_matrix(D3DXMATRIX *m, const D3DXQUATERNION &q)
-{
-    D3DXMatrixIdentity(m);
-    m->_11 = 1.0f - 2.0f * (q.y * q.y + q.z * q.z);
-    m->_12 = 2.0f * (q.x * q.y + q.z * q.w);
-    m->_13 = 2.0f * (q.x * q.z - q.y * q.w);
-    m->_21 = 2.0f * (q.x * q.y - q.z * q.w);
-    m->_22 = 1.0f - 2.0f * (q.x * q.x + q.z * q.z);
-    m->_23 = 2.0f * (q.y * q.z + q.x * q.w);
-    m->_31 = 2.0f * (q.x * q.z + q.y * q.w);
-    m->_32 = 2.0f * (q.y * q.z - q.x * q.w);
-    m->_33 = 1.0f - 2.0f * (q.x * q.x + q.y * q.y);
-}
-
-// D3DXQuaternionRotationAxis: the axis normalised, (axis sin(a/2), cos(a/2)).
-D3DXQUATERNION quat_rotation_axis(const D3DXVECTOR3 &axis, float angle)
-{
-    D3DXVECTOR3 n;
-    D3DXVec3Normalize(&n, &axis);
-    const float s = std::sin(angle / 2.0f);
-    return D3DXQUATERNION(n.x * s, n.y * s, n.z * s, std::cos(angle / 2.0f));
-}
-
-} // namespace
 
 VOID D3DUtil_InitMaterial(D3DMATERIAL8 &mtrl, FLOAT r, FLOAT g, FLOAT b, FLOAT a)
 {
@@ -153,7 +117,9 @@ D3DXQUATERNION D3DUtil_GetRotationFromCursor(HWND hWnd, FLOAT r)
     if (t > 1.0f) t = 1.0f;
     if (t < -1.0f) t = -1.0f;
     // The SDK passes asin(t) (half the angle between p1 and p2) as the angle.
-    return quat_rotation_axis(axis, std::asin(t));
+    D3DXQUATERNION q;
+    D3DXQuaternionRotationAxis(&q, &axis, std::asin(t));
+    return q;
 }
 
 D3DXQUATERNION *WINAPI D3DXQuaternionUnitAxisToUnitAxis2(D3DXQUATERNION *pOut, const D3DXVECTOR3 *pvFrom,
@@ -194,8 +160,8 @@ CD3DArcBall::CD3DArcBall()
 
 VOID CD3DArcBall::Init()
 {
-    m_qDown = D3DXQUATERNION(0.0f, 0.0f, 0.0f, 1.0f);
-    m_qNow = D3DXQUATERNION(0.0f, 0.0f, 0.0f, 1.0f);
+    D3DXQuaternionIdentity(&m_qDown);
+    D3DXQuaternionIdentity(&m_qNow);
     D3DXMatrixIdentity(&m_matRotation);
     D3DXMatrixIdentity(&m_matRotationDelta);
     D3DXMatrixIdentity(&m_matTranslation);
@@ -266,9 +232,9 @@ LRESULT CD3DArcBall::HandleMouseMessages(HWND, UINT uMsg, WPARAM wParam, LPARAM 
             const D3DXVECTOR3 cur = ScreenToVector(mx, my);
             D3DXQUATERNION q;
             D3DXQuaternionAxisToAxis(&q, &m_vDown, &cur);
-            m_qNow = quat_multiply(m_qDown, q);
-            quat_to_matrix(&m_matRotationDelta, q);
-            quat_to_matrix(&m_matRotation, m_qNow);
+            D3DXQuaternionMultiply(&m_qNow, &m_qDown, &q);
+            D3DXMatrixRotationQuaternion(&m_matRotationDelta, &q);
+            D3DXMatrixRotationQuaternion(&m_matRotation, &m_qNow);
         } else {
             D3DXMatrixIdentity(&m_matRotationDelta);
             D3DXMatrixIdentity(&m_matTranslationDelta);

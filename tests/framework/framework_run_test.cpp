@@ -39,6 +39,12 @@ protected:
     std::string skip_reason;
 };
 
+// The framework's control flow (flags, ConfirmDevice, errors, Pause) does not
+// depend on the backend: those run on OSMesa only, to keep the suite fast.
+class FrameworkLogic : public FrameworkRun
+{
+};
+
 #define SKIP_IF_NO_DEVICE(r)                                                                   \
     do {                                                                                       \
         if (!skip_reason.empty()) GTEST_SKIP() << GetParam() << ": no device: " << skip_reason; \
@@ -99,7 +105,7 @@ TEST_P(FrameworkRun, DefaultsAndCallOrder)
 // The framework's flags never reach lpCmdLine, in either spelling; everything
 // else does, in order, and after "--" even framework-looking flags pass.
 // Mutation caught: passing the framework's flags through to lpCmdLine.
-TEST_P(FrameworkRun, OwnFlagsStayOutOfLpCmdLine)
+TEST_P(FrameworkLogic, OwnFlagsStayOutOfLpCmdLine)
 {
     RunResult r = run({"--frames=2", "-log", log(), "--fixed-step", "0.25", "extra", "--size", "16x16",
                        "--custom=1", "--out-dir", out(), "--", "--frames", "9"});
@@ -114,7 +120,7 @@ TEST_P(FrameworkRun, OwnFlagsStayOutOfLpCmdLine)
 
 // ConfirmDevice rejecting hardware and mixed vertex processing: the framework
 // asks in the SDK's order and creates the software one it accepted.
-TEST_P(FrameworkRun, ConfirmDeviceChoosesTheAcceptedBehaviour)
+TEST_P(FrameworkLogic, ConfirmDeviceChoosesTheAcceptedBehaviour)
 {
     RunResult r = run({"-reject-hw", "-log", log()});
     SKIP_IF_NO_DEVICE(r);
@@ -142,7 +148,8 @@ TEST_P(FrameworkRun, ConfirmDeviceRejectingAllFails)
 }
 
 // A missing media file: D3DAPPERR_MEDIANOTFOUND with the file's name,
-// non-zero exit although WinMain returns 0, no frames.
+// non-zero exit although WinMain returns 0, no frames. Mutation caught:
+// DisplayErrorMsg not recording the fatal error (the exit status would be 0).
 TEST_P(FrameworkRun, MissingMediaFails)
 {
     RunResult r = run({"-media", "no_such_texture.bmp", "--out-dir", out()},
@@ -155,7 +162,7 @@ TEST_P(FrameworkRun, MissingMediaFails)
 }
 
 // The same media file present in D3DX_COMPAT_MEDIA_PATH is found and loaded.
-TEST_P(FrameworkRun, MediaFoundInMediaPath)
+TEST_P(FrameworkLogic, MediaFoundInMediaPath)
 {
     std::vector<unsigned char> px(8 * 8 * 4, 0xff);
     ASSERT_TRUE(write_png(tmp.path + "/tex.png", 8, 8, px));
@@ -166,7 +173,7 @@ TEST_P(FrameworkRun, MediaFoundInMediaPath)
 
 // FrameMove failing at frame 1 of 3: non-zero exit, the message names it, and
 // the existing frame_0000.png is untouched (all or nothing).
-TEST_P(FrameworkRun, FailingFrameWritesNothing)
+TEST_P(FrameworkLogic, FailingFrameWritesNothing)
 {
     ASSERT_EQ(::mkdir(out().c_str(), 0777), 0);
     { std::ofstream(frame(0)) << "old"; }
@@ -181,7 +188,7 @@ TEST_P(FrameworkRun, FailingFrameWritesNothing)
 }
 
 // A destination that is a directory is refused before anything renders.
-TEST_P(FrameworkRun, FrameNameThatIsADirectoryIsRefused)
+TEST_P(FrameworkLogic, FrameNameThatIsADirectoryIsRefused)
 {
     ASSERT_EQ(::mkdir(out().c_str(), 0777), 0);
     ASSERT_EQ(::mkdir(frame(1).c_str(), 0777), 0);
@@ -194,7 +201,7 @@ TEST_P(FrameworkRun, FrameNameThatIsADirectoryIsRefused)
 }
 
 // PostQuitMessage ends Run after the frame: frames 0 and 1 of 5 are written.
-TEST_P(FrameworkRun, PostQuitMessageEndsTheRun)
+TEST_P(FrameworkLogic, PostQuitMessageEndsTheRun)
 {
     RunResult r = run({"-quit-at", "1", "--frames", "5", "--out-dir", out()});
     SKIP_IF_NO_DEVICE(r);
@@ -205,7 +212,7 @@ TEST_P(FrameworkRun, PostQuitMessageEndsTheRun)
 
 // Pause(TRUE) in frame 1's Render: frames 2.. render and present without
 // FrameMove, with time frozen.
-TEST_P(FrameworkRun, PauseFreezesTime)
+TEST_P(FrameworkLogic, PauseFreezesTime)
 {
     RunResult r = run({"-pause-at", "1", "--frames", "4", "--fixed-step", "0.5", "--out-dir", out(), "-log", log()});
     SKIP_IF_NO_DEVICE(r);
@@ -220,7 +227,7 @@ TEST_P(FrameworkRun, PauseFreezesTime)
 
 // A device reference left over at cleanup: D3DAPPERR_NONZEROREFCOUNT, non-zero
 // exit, no frames.
-TEST_P(FrameworkRun, LeakedDeviceReferenceFails)
+TEST_P(FrameworkLogic, LeakedDeviceReferenceFails)
 {
     RunResult r = run({"-leak", "--out-dir", out()});
     SKIP_IF_NO_DEVICE(r);
@@ -279,6 +286,7 @@ TEST_P(FrameworkRun, FontDrawsGlyphCoverage)
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, FrameworkRun, ::testing::Values("osmesa", "egl"));
+INSTANTIATE_TEST_SUITE_P(OSMesa, FrameworkLogic, ::testing::Values("osmesa"));
 
 // Bad framework flags: exit 2 and a usage line, before WinMain runs. No GL needed.
 TEST(FrameworkFlags, BadFlagsExitTwoWithUsage)

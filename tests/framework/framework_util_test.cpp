@@ -86,6 +86,7 @@ TEST(D3DUtil, CubeMapViewMatricesLookDownEachAxis)
 // Cursor at (150, 50) of a 200 x 100 window: sx = 0.5, sy = 0 -> p1 = (0.5, 0,
 // sqrt(0.75)), p2 = (0, 0, 1); axis p1 x p2 = -y; t = |p2 - p1| / 2 = sin 15
 // deg; the SDK rotates by asin(t) = 15 deg: q = (0, -sin 7.5, 0, cos 7.5).
+// Mutation caught: rotating by 2 asin(t), the true angle between p1 and p2.
 TEST(D3DUtil, RotationFromCursor)
 {
     d3dx_compat_framework::set_window_size(200, 100);
@@ -136,7 +137,7 @@ TEST(D3DUtil, AxisToAxisQuaternions)
 // ball point (0, 0, 1) onto (-0.5, 0, sqrt 0.75): RotationY(-30 deg). A second
 // drag down to (100, 150) adds RotationX(-30 deg) after it: the composition
 // order of the arcball's quaternion product is checked against D3DX matrices
-// (a product in the other order differs).
+// (a product in the other order differs). Mutation caught: m_qNow = q * m_qDown.
 TEST(CD3DArcBall, DragsRotateAndCompose)
 {
     CD3DArcBall ball;
