@@ -4,6 +4,8 @@
 add_executable(sdk_style_app sdk_style_app.cpp)
 target_link_libraries(sdk_style_app PRIVATE d3dx_compat_dx8_framework)
 d3dx_compat_project_options(sdk_style_app)
+# Old code: the program (and so every framework header) builds as C++11.
+set_target_properties(sdk_style_app PROPERTIES CXX_STANDARD 11 CXX_EXTENSIONS OFF)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(fw_png REQUIRED IMPORTED_TARGET libpng)
