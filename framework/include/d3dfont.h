@@ -5,8 +5,10 @@
  * names containing "Courier", "Mono", "Console" or "Fixed" use DejaVu Sans
  * Mono, "Times", "Serif", "Georgia" or "Roman" DejaVu Serif, anything else
  * (Arial, Tahoma, ...) DejaVu Sans, in the Bold / Oblique (Italic) file the
- * flags ask for. The files are looked up in $D3DX_COMPAT_FONT_DIR, then in
- * /usr/share/fonts/truetype/dejavu (Debian's fonts-dejavu-core / -extra). The
+ * flags ask for (a style without its file is synthesised from the regular
+ * file: emboldened, or sheared for italic). The files are looked up in
+ * $D3DX_COMPAT_FONT_DIR when it is set, else in /usr/share/fonts/truetype/dejavu
+ * (Debian's fonts-dejavu-core / -extra). The
  * height is in points at 96 dpi (pixel height = dwHeight * 96 / 72), as GDI on a
  * default Windows desktop. Glyphs go into one A8R8G8B8 texture (white, alpha =
  * coverage; the SDK used A4R4G4B4, which our device does not have) drawn as

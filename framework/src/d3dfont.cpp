@@ -61,11 +61,10 @@ void font_files(const char *face, DWORD flags, std::string *styled, std::string 
 
 std::vector<std::string> font_dirs()
 {
-    std::vector<std::string> dirs;
-    if (const char *env = std::getenv("D3DX_COMPAT_FONT_DIR"))
-        if (*env) dirs.push_back(env);
-    dirs.push_back("/usr/share/fonts/truetype/dejavu");
-    return dirs;
+    // D3DX_COMPAT_FONT_DIR, when set, is the only directory (reproducible glyphs).
+    const char *env = std::getenv("D3DX_COMPAT_FONT_DIR");
+    if (env && *env) return {env};
+    return {"/usr/share/fonts/truetype/dejavu"};
 }
 
 struct FtLibrary {

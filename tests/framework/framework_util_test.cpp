@@ -466,6 +466,52 @@ TEST_F(DeviceTest, FontDrawRestoresStatesAndDraws)
     EXPECT_EQ(font.DrawText(0, 0, 0, _T("x")), E_FAIL);
 }
 
+// The font files come from D3DX_COMPAT_FONT_DIR alone when it is set; a style
+// whose file is missing is synthesised from the regular file (italic: sheared,
+// so the ink of an 'l' leans right: its top row starts further right than its
+// bottom row); a family without its file is E_FAIL.
+TEST_F(DeviceTest, FontFilesAndSyntheticStyles)
+{
+    fwtest::TempDir dir;
+    ASSERT_EQ(::symlink("/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf", (dir.path + "/DejaVuSans.ttf").c_str()), 0);
+    ::setenv("D3DX_COMPAT_FONT_DIR", dir.path.c_str(), 1);
+    CD3DFont serif(_T("Times New Roman"), 12); // DejaVuSerif.ttf is not in the directory
+    EXPECT_EQ(serif.InitDeviceObjects(dev), E_FAIL);
+    CD3DFont plain(_T("Arial"), 40), slanted(_T("Arial"), 40, D3DFONT_ITALIC);
+    ASSERT_EQ(plain.InitDeviceObjects(dev), S_OK);
+    ASSERT_EQ(slanted.InitDeviceObjects(dev), S_OK);
+    ASSERT_EQ(plain.RestoreDeviceObjects(), S_OK);
+    ASSERT_EQ(slanted.RestoreDeviceObjects(), S_OK);
+    // The lean of an 'l' drawn with each: x of the first ink in the top and bottom ink rows.
+    auto lean = [&](CD3DFont &f) {
+        dev->Clear(0, NULL, D3DCLEAR_TARGET, 0, 1.0f, 0);
+        dev->BeginScene();
+        f.DrawText(10, 0, 0xffffffff, _T("l"));
+        dev->EndScene();
+        IDirect3DSurface8 *bb = nullptr, *img = nullptr;
+        dev->GetBackBuffer(0, D3DBACKBUFFER_TYPE_MONO, &bb);
+        dev->CreateImageSurface(64, 32, D3DFMT_X8R8G8B8, &img);
+        dev->CopyRects(bb, NULL, 0, img, NULL);
+        D3DLOCKED_RECT lr;
+        img->LockRect(&lr, NULL, D3DLOCK_READONLY);
+        int top = -1, bottom = -1;
+        for (int y = 0; y < 32; ++y)
+            for (int x = 0; x < 64; ++x)
+                if (reinterpret_cast<const DWORD *>(static_cast<const BYTE *>(lr.pBits) + y * lr.Pitch)[x] & 0x800000) {
+                    if (top < 0) top = x;
+                    bottom = x;
+                    break;
+                }
+        img->UnlockRect();
+        img->Release();
+        bb->Release();
+        return top - bottom;
+    };
+    EXPECT_EQ(lean(plain), 0);
+    EXPECT_GE(lean(slanted), 3);
+    ::unsetenv("D3DX_COMPAT_FONT_DIR");
+}
+
 TEST(D3DUtil, RefusedCallsSayE_NOTIMPL)
 {
     EXPECT_EQ(D3DUtil_CreateVertexShader(NULL, _T("x.vsh"), NULL, NULL), E_NOTIMPL);
