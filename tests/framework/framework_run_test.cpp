@@ -229,7 +229,8 @@ TEST_P(FrameworkLogic, PauseFreezesTime)
 // exit, no frames.
 TEST_P(FrameworkLogic, LeakedDeviceReferenceFails)
 {
-    RunResult r = run({"-leak", "--out-dir", out()});
+    // The program leaks the reference on purpose: LeakSanitizer must not abort it.
+    RunResult r = run({"-leak", "--out-dir", out()}, "ASAN_OPTIONS=\"$ASAN_OPTIONS:detect_leaks=0\"");
     SKIP_IF_NO_DEVICE(r);
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_NE(r.err.find("D3DAPPERR_NONZEROREFCOUNT"), std::string::npos) << r.err;
