@@ -41,3 +41,19 @@ if(TARGET d3dx_compat_gl AND EXISTS ${PROJECT_SOURCE_DIR}/d3dx_compat/src/d3dx/t
     SOURCES output_safety_test.cpp
     LIBS d3dx_compat::d3dx_compat d3dx_compat_image)
 endif()
+
+# The .x file module (d3dx_compat/src/d3dx/xfile.h): parser, D3DXLoadMeshFromX's
+# merged mesh, writer; no GL (label device, like the image module).
+if(NOT TARGET d3dx_compat_xfile)
+  include(${PROJECT_SOURCE_DIR}/d3dx_compat/src/d3dx/xfile.cmake)
+endif()
+d3dx_compat_add_gtest(d3dx_xfile_test LABELS device
+  SOURCES xfile_test.cpp
+  LIBS d3dx_compat_xfile)
+
+# D3DXLoadMeshFromX(InMemory) / D3DXSaveMeshToX through a headless device.
+if(TARGET d3dx_compat_gl)
+  d3dx_compat_add_gtest(d3dx_xfile_gl_test LABELS gl
+    SOURCES xfile_gl_test.cpp
+    LIBS d3dx_compat::d3dx_compat)
+endif()
