@@ -10,7 +10,7 @@ endif()
 
 set(_fw_dir ${CMAKE_CURRENT_SOURCE_DIR})
 add_library(d3dx_compat_dx8_framework_core STATIC
-  src/d3dapp.cpp src/d3dfont.cpp src/d3dutil.cpp src/dxutil.cpp src/win32.cpp)
+  src/d3dapp.cpp src/d3dfile.cpp src/d3dfont.cpp src/d3dutil.cpp src/dxutil.cpp src/win32.cpp)
 add_library(d3dx_compat::dx8_framework_core ALIAS d3dx_compat_dx8_framework_core)
 set_target_properties(d3dx_compat_dx8_framework_core PROPERTIES EXPORT_NAME dx8_framework_core
                       OUTPUT_NAME d3dx_compat_dx8_framework_core POSITION_INDEPENDENT_CODE ON)

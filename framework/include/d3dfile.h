@@ -2,7 +2,8 @@
  * CD3DFile, headless, on d3dx8mesh.h's D3DXLoadMeshFromX.
  *
  * WHAT IT DOES: CD3DMesh::Create finds the .x file with DXUtil_FindMediaFile
- * and loads it with D3DXLoadMeshFromX into a system-memory mesh, with its
+ * (D3DAPPERR_MEDIANOTFOUND when it is not there) and loads it with
+ * D3DXLoadMeshFromX into a system-memory mesh, with its
  * materials (ambient set to diffuse, as the SDK did) and their textures
  * (D3DUtil_CreateTexture; a texture that does not load is left NULL, as the
  * SDK did); RestoreDeviceObjects clones it into a managed local mesh; SetFVF

@@ -286,6 +286,61 @@ TEST_P(FrameworkRun, FontDrawsGlyphCoverage)
     EXPECT_FALSE(lit(cxm, y1 - 2));
 }
 
+// A red quad 2 x 2 at the origin, in a frame translated by +1 in x.
+const char kQuadX[] = "xof 0302txt 0064\n"
+                      "Frame Root {\n"
+                      " FrameTransformMatrix { 1.0,0.0,0.0,0.0, 0.0,1.0,0.0,0.0, 0.0,0.0,1.0,0.0, 1.0,0.0,0.0,1.0;; }\n"
+                      " Mesh Quad {\n"
+                      "  4; -1.0;-1.0;0.0;, -1.0;1.0;0.0;, 1.0;1.0;0.0;, 1.0;-1.0;0.0;;\n"
+                      "  2; 3;0,1,2;, 3;0,2,3;;\n"
+                      "  MeshMaterialList { 1; 2; 0, 0;;\n"
+                      "   Material { 1.0;0.0;0.0;1.0;; 0.0; 0.0;0.0;0.0;; 0.0;0.0;0.0;; }\n"
+                      "  }\n"
+                      " }\n"
+                      "}\n";
+
+// CD3DMesh and CD3DFile load a .x file found through the media path and draw
+// it with its material: lit by white ambient light only, the quad is the
+// material's red (ambient = diffuse, as the SDK sets it), and it sits where its
+// frame put it: x from 0 to 2 of the 4 units across, i.e. the right half,
+// rows h/4 .. 3h/4. Mutations caught: materials not set (black), subsets not
+// drawn, the frame's transform lost on the way (the quad centred).
+TEST_P(FrameworkRun, MeshFromXFileDrawsWithItsMaterial)
+{
+    { std::ofstream(tmp.path + "/quad.x") << kQuadX; }
+    for (const char *how : {"-mesh", "-xfile"}) {
+        TempDir o;
+        RunResult r = run({how, "quad.x", "--size", "64x64", "--out-dir", o.path, "-log", log()},
+                          "D3DX_COMPAT_MEDIA_PATH=" + shell_quote(tmp.path));
+        SKIP_IF_NO_DEVICE(r);
+        ASSERT_EQ(r.exit_code, 0) << how << ": " << r.err;
+        Image img;
+        ASSERT_TRUE(read_png(o.path + "/frame_0000.png", &img));
+        const unsigned char *in = img.at(48, 32), *left = img.at(16, 32), *above = img.at(48, 8);
+        EXPECT_EQ(in[0], 255) << how;
+        EXPECT_EQ(in[1], 0) << how;
+        EXPECT_EQ(in[2], 0) << how;
+        EXPECT_EQ(left[0], 0) << how << ": the frame's +1 translation";
+        EXPECT_EQ(above[0], 0) << how;
+        EXPECT_EQ(img.at(34, 32)[0], 255) << how; // just right of x = 0
+        EXPECT_EQ(img.at(30, 32)[0], 0) << how;   // just left of it
+    }
+    const std::string l = read_text(log());
+    EXPECT_NE(l.find("mesh 2 faces"), std::string::npos) << l;
+    EXPECT_NE(l.find("file mesh found 1"), std::string::npos) << l;
+}
+
+// A .x file that is not there: D3DAPPERR_MEDIANOTFOUND naming it.
+TEST_P(FrameworkLogic, MissingMeshFileFails)
+{
+    RunResult r = run({"-mesh", "absent.x", "--out-dir", out()});
+    SKIP_IF_NO_DEVICE(r);
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.err.find("D3DAPPERR_MEDIANOTFOUND"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("'absent.x'"), std::string::npos) << r.err;
+    EXPECT_FALSE(exists(out()));
+}
+
 INSTANTIATE_TEST_SUITE_P(Backends, FrameworkRun, ::testing::Values("osmesa", "egl"));
 INSTANTIATE_TEST_SUITE_P(OSMesa, FrameworkLogic, ::testing::Values("osmesa"));
 

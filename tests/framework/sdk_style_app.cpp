@@ -13,6 +13,9 @@
 //   -quit-at K       PostQuitMessage in frame K
 //   -leak            keeps a reference to the device (D3DAPPERR_NONZEROREFCOUNT)
 //   -pause-at K      Pause(TRUE) in frame K's Render
+//   -mesh NAME       loads NAME (.x) into a CD3DMesh and draws it lit by
+//                    ambient light only (instead of the quad)
+//   -xfile NAME      the same through CD3DFile
 // Every frame: clear to RGB(0, 0, frame * 16) and a quad over the right half
 // of the bottom half with red = (BYTE)(m_fTime * 100).
 //-----------------------------------------------------------------------------
@@ -23,6 +26,7 @@
 #include <math.h>
 #include <D3DX8.h>
 #include "D3DApp.h"
+#include "D3DFile.h"
 #include "D3DFont.h"
 #include "D3DUtil.h"
 #include "DXUtil.h"
@@ -41,6 +45,10 @@ class CMyD3DApplication : public CD3DApplication
     BOOL m_bRejectAll, m_bRejectHW, m_bLeak;
     int m_iFailAt, m_iQuitAt, m_iPauseAt, m_iFrame;
     CD3DFont *m_pFont;
+    CD3DMesh *m_pMesh;
+    CD3DFile *m_pFile;
+    TCHAR m_strMesh[MAX_PATH];
+    BOOL m_bUseFile;
     LPDIRECT3DTEXTURE8 m_pTexture;
 
     VOID Log(const TCHAR *strFormat, ...)
@@ -90,6 +98,10 @@ CMyD3DApplication::CMyD3DApplication(LPSTR strCmdLine)
     m_iFailAt = m_iQuitAt = m_iPauseAt = -1;
     m_iFrame = 0;
     m_pFont = NULL;
+    m_pMesh = NULL;
+    m_pFile = NULL;
+    m_strMesh[0] = 0;
+    m_bUseFile = FALSE;
     m_pTexture = NULL;
 
     TCHAR strArgs[1024];
@@ -102,6 +114,8 @@ CMyD3DApplication::CMyD3DApplication(LPSTR strCmdLine)
         else if (!_tcscmp(tok, _T("-fail-at"))) { tok = _tcstok(NULL, _T(" ")); if (tok) m_iFailAt = _ttoi(tok); }
         else if (!_tcscmp(tok, _T("-quit-at"))) { tok = _tcstok(NULL, _T(" ")); if (tok) m_iQuitAt = _ttoi(tok); }
         else if (!_tcscmp(tok, _T("-pause-at"))) { tok = _tcstok(NULL, _T(" ")); if (tok) m_iPauseAt = _ttoi(tok); }
+        else if (!_tcscmp(tok, _T("-mesh"))) { tok = _tcstok(NULL, _T(" ")); if (tok) _tcscpy(m_strMesh, tok); }
+        else if (!_tcscmp(tok, _T("-xfile"))) { tok = _tcstok(NULL, _T(" ")); if (tok) { _tcscpy(m_strMesh, tok); m_bUseFile = TRUE; } }
         else if (!_tcscmp(tok, _T("-reject-all"))) m_bRejectAll = TRUE;
         else if (!_tcscmp(tok, _T("-reject-hw"))) m_bRejectHW = TRUE;
         else if (!_tcscmp(tok, _T("-leak"))) m_bLeak = TRUE;
@@ -122,6 +136,8 @@ HRESULT CMyD3DApplication::ConfirmDevice(D3DCAPS8 *, DWORD dwBehavior, D3DFORMAT
 HRESULT CMyD3DApplication::OneTimeSceneInit()
 {
     if (m_strText[0]) m_pFont = new CD3DFont(_T("Arial"), 36, D3DFONT_BOLD);
+    if (m_strMesh[0] && m_bUseFile) m_pFile = new CD3DFile();
+    else if (m_strMesh[0]) m_pMesh = new CD3DMesh(_T("TheMesh"));
     return S_OK;
 }
 
@@ -136,12 +152,18 @@ HRESULT CMyD3DApplication::InitDeviceObjects()
         HRESULT hr = m_pFont->InitDeviceObjects(m_pd3dDevice);
         if (FAILED(hr)) return hr;
     }
+    if (m_pMesh && FAILED(m_pMesh->Create(m_pd3dDevice, m_strMesh))) return D3DAPPERR_MEDIANOTFOUND;
+    if (m_pFile && FAILED(m_pFile->Create(m_pd3dDevice, m_strMesh))) return D3DAPPERR_MEDIANOTFOUND;
+    if (m_pMesh) Log(_T("mesh %lu faces"), (unsigned long)m_pMesh->GetSysMemMesh()->GetNumFaces());
+    if (m_pFile) Log(_T("file mesh found %d"), m_pFile->FindMesh(m_strMesh) != NULL);
     if (m_bLeak) m_pd3dDevice->AddRef();
     return S_OK;
 }
 
 HRESULT CMyD3DApplication::RestoreDeviceObjects()
 {
+    if (m_pMesh && FAILED(m_pMesh->RestoreDeviceObjects(m_pd3dDevice))) return E_FAIL;
+    if (m_pFile && FAILED(m_pFile->RestoreDeviceObjects(m_pd3dDevice))) return E_FAIL;
     if (m_pFont) {
         HRESULT hr = m_pFont->RestoreDeviceObjects();
         if (FAILED(hr)) return hr;
@@ -174,7 +196,23 @@ HRESULT CMyD3DApplication::Render()
         m_pd3dDevice->SetRenderState(D3DRS_CULLMODE, D3DCULL_NONE);
         m_pd3dDevice->SetTexture(0, NULL);
         m_pd3dDevice->SetVertexShader(D3DFVF_TLVERTEX);
-        m_pd3dDevice->DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 2, quad, sizeof(TLVERTEX));
+        if (!m_pMesh && !m_pFile) m_pd3dDevice->DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 2, quad, sizeof(TLVERTEX));
+        if (m_pMesh || m_pFile) {
+            // Orthographic, 4 units across, the eye at z = -5: a unit at the origin
+            // spans an eighth of the width per 0.5.
+            D3DXMATRIX view, proj, world;
+            D3DXVECTOR3 eye(0, 0, -5), at(0, 0, 0), up(0, 1, 0);
+            D3DXMatrixLookAtLH(&view, &eye, &at, &up);
+            D3DXMatrixOrthoLH(&proj, 4.0f, 4.0f * h / w, 0.1f, 10.0f);
+            D3DXMatrixIdentity(&world);
+            m_pd3dDevice->SetTransform(D3DTS_VIEW, &view);
+            m_pd3dDevice->SetTransform(D3DTS_PROJECTION, &proj);
+            m_pd3dDevice->SetTransform(D3DTS_WORLD, &world);
+            m_pd3dDevice->SetRenderState(D3DRS_LIGHTING, TRUE);
+            m_pd3dDevice->SetRenderState(D3DRS_AMBIENT, 0xffffffff);
+            if (m_pMesh) m_pMesh->Render(m_pd3dDevice);
+            if (m_pFile) m_pFile->Render(m_pd3dDevice);
+        }
         if (m_pFont) m_pFont->DrawText(8, 8, D3DCOLOR_ARGB(255, 255, 255, 255), m_strText);
         m_pd3dDevice->EndScene();
     }
@@ -187,6 +225,8 @@ HRESULT CMyD3DApplication::InvalidateDeviceObjects()
 {
     Log(_T("invalidate"));
     if (m_pFont) m_pFont->InvalidateDeviceObjects();
+    if (m_pMesh) m_pMesh->InvalidateDeviceObjects();
+    if (m_pFile) m_pFile->InvalidateDeviceObjects();
     return S_OK;
 }
 
@@ -194,6 +234,8 @@ HRESULT CMyD3DApplication::DeleteDeviceObjects()
 {
     Log(_T("delete"));
     if (m_pFont) m_pFont->DeleteDeviceObjects();
+    if (m_pMesh) m_pMesh->Destroy();
+    if (m_pFile) m_pFile->Destroy();
     SAFE_RELEASE(m_pTexture);
     return S_OK;
 }
@@ -202,5 +244,7 @@ HRESULT CMyD3DApplication::FinalCleanup()
 {
     Log(_T("finalcleanup"));
     SAFE_DELETE(m_pFont);
+    SAFE_DELETE(m_pMesh);
+    SAFE_DELETE(m_pFile);
     return S_OK;
 }
