@@ -21,6 +21,7 @@ run(${WORK_DIR}/build/consumer)
 # The framework program: two frames written as PNGs; skipped only where the
 # machine gives no GL device (the message then names CreateDevice).
 execute_process(COMMAND ${WORK_DIR}/build/framework_consumer --frames 2 --size 48x16 --out-dir ${WORK_DIR}/frames
+                        ${CONSUMER_SRC}/quad.x
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   if(err MATCHES "CreateDevice failed")
