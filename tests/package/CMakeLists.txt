@@ -6,5 +6,6 @@ add_test(NAME package.install_and_consume
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/work
     -DGENERATOR=${CMAKE_GENERATOR}
     -DCONFIG=$<CONFIG>
+    -DEXPECT_FRAMEWORK=$<TARGET_EXISTS:d3dx_compat_dx8_framework>
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
 set_tests_properties(package.install_and_consume PROPERTIES LABELS package TIMEOUT 600)

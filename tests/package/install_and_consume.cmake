@@ -19,7 +19,15 @@ run(${CMAKE_COMMAND} -S ${CONSUMER_SRC} -B ${WORK_DIR}/build -G ${GENERATOR}
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
 run(${WORK_DIR}/build/consumer)
 # The framework program: two frames written as PNGs; skipped only where the
-# machine gives no GL device (the message then names CreateDevice).
+# machine gives no GL device (the message then names CreateDevice), or where
+# the package has no framework (a build without the GL device).
+if(NOT EXISTS ${WORK_DIR}/build/framework_consumer)
+  if(EXPECT_FRAMEWORK)
+    message(FATAL_ERROR "the build has dx8_framework but the installed package does not export it")
+  endif()
+  message(STATUS "the package has no dx8_framework: framework consumer skipped")
+  return()
+endif()
 execute_process(COMMAND ${WORK_DIR}/build/framework_consumer --frames 2 --size 48x16 --out-dir ${WORK_DIR}/frames
                         ${CONSUMER_SRC}/quad.x
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
