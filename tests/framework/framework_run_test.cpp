@@ -330,6 +330,25 @@ TEST_P(FrameworkRun, MeshFromXFileDrawsWithItsMaterial)
     EXPECT_NE(l.find("file mesh found 1"), std::string::npos) << l;
 }
 
+// The depth/stencil format: the SDK's order picks the smallest with the bits
+// asked for (D16 by default, D24S8 for 8 stencil bits); none with them is
+// D3DAPPERR_NOCOMPATIBLEDEVICES naming the bits.
+TEST_P(FrameworkLogic, DepthStencilFormatFromMinimumBits)
+{
+    RunResult r = run({"-log", log()});
+    SKIP_IF_NO_DEVICE(r);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(read_text(log()).find("depthformat 80"), std::string::npos) << read_text(log()); // D3DFMT_D16
+    r = run({"-log", log(), "-min-stencil", "8"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(read_text(log()).find("depthformat 75"), std::string::npos) << read_text(log()); // D3DFMT_D24S8
+    r = run({"-min-depth", "32", "-min-stencil", "8", "--out-dir", out()});
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.err.find("D3DAPPERR_NOCOMPATIBLEDEVICES"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("32 depth and 8 stencil bits"), std::string::npos) << r.err;
+    EXPECT_FALSE(exists(out()));
+}
+
 // A .x file that is not there: D3DAPPERR_MEDIANOTFOUND naming it.
 TEST_P(FrameworkLogic, MissingMeshFileFails)
 {

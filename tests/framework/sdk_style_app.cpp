@@ -16,6 +16,7 @@
 //   -mesh NAME       loads NAME (.x) into a CD3DMesh and draws it lit by
 //                    ambient light only (instead of the quad)
 //   -xfile NAME      the same through CD3DFile
+//   -min-depth N, -min-stencil N   m_dwMinDepthBits, m_dwMinStencilBits
 // Every frame: clear to RGB(0, 0, frame * 16) and a quad over the right half
 // of the bottom half with red = (BYTE)(m_fTime * 100).
 //-----------------------------------------------------------------------------
@@ -116,6 +117,8 @@ CMyD3DApplication::CMyD3DApplication(LPSTR strCmdLine)
         else if (!_tcscmp(tok, _T("-pause-at"))) { tok = _tcstok(NULL, _T(" ")); if (tok) m_iPauseAt = _ttoi(tok); }
         else if (!_tcscmp(tok, _T("-mesh"))) { tok = _tcstok(NULL, _T(" ")); if (tok) _tcscpy(m_strMesh, tok); }
         else if (!_tcscmp(tok, _T("-xfile"))) { tok = _tcstok(NULL, _T(" ")); if (tok) { _tcscpy(m_strMesh, tok); m_bUseFile = TRUE; } }
+        else if (!_tcscmp(tok, _T("-min-depth"))) { tok = _tcstok(NULL, _T(" ")); if (tok) m_dwMinDepthBits = _ttoi(tok); }
+        else if (!_tcscmp(tok, _T("-min-stencil"))) { tok = _tcstok(NULL, _T(" ")); if (tok) m_dwMinStencilBits = _ttoi(tok); }
         else if (!_tcscmp(tok, _T("-reject-all"))) m_bRejectAll = TRUE;
         else if (!_tcscmp(tok, _T("-reject-hw"))) m_bRejectHW = TRUE;
         else if (!_tcscmp(tok, _T("-leak"))) m_bLeak = TRUE;
@@ -146,6 +149,7 @@ HRESULT CMyD3DApplication::InitDeviceObjects()
     Log(_T("created %s %ux%u"), (m_dwCreateFlags & D3DCREATE_SOFTWARE_VERTEXPROCESSING) ? _T("sw") : _T("hw"),
         (unsigned)m_d3dsdBackBuffer.Width, (unsigned)m_d3dsdBackBuffer.Height);
     Log(_T("stats %s"), m_strDeviceStats);
+    Log(_T("depthformat %d"), (int)m_d3dpp.AutoDepthStencilFormat);
     if (m_strMedia[0] && FAILED(D3DUtil_CreateTexture(m_pd3dDevice, m_strMedia, &m_pTexture)))
         return D3DAPPERR_MEDIANOTFOUND;
     if (m_pFont) {
