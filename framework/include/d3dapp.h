@@ -15,6 +15,8 @@
  * DIR/frame_NNNN.png, all or none. Then it calls InvalidateDeviceObjects,
  * DeleteDeviceObjects, releases the device (a reference left over is
  * D3DAPPERR_NONZEROREFCOUNT) and calls FinalCleanup.
+ * A failed Create undoes what succeeded and, once OneTimeSceneInit was
+ * called, calls FinalCleanup (the SDK's WM_CLOSE after its message box did).
  * Errors: a failed step prints "<window title>: <D3DAPPERR_ name or HRESULT>:
  * <message>" on stderr, and the process exits non-zero whatever WinMain
  * returns (the SDK showed a message box); no frame file is left behind.

@@ -392,15 +392,20 @@ HRESULT CD3DApplication::Create(HINSTANCE)
     m_rcWindowBounds = m_rcWindowClient;
 
     DXUtil_Timer(TIMER_START);
-    if (FAILED(hr = OneTimeSceneInit())) {
-        SAFE_RELEASE(m_pD3D);
-        SetErrorDetail("OneTimeSceneInit failed (%s)", hr_hex(hr).c_str());
-        return DisplayErrorMsg(hr, MSGERR_APPMUSTEXIT);
-    }
+    // From here on a fatal error closes the window, as the SDK's did: its
+    // WM_CLOSE ran Cleanup3DEnvironment, FinalCleanup included (also after a
+    // failed OneTimeSceneInit).
     m_bOneTimeInited = TRUE;
+    if (FAILED(hr = OneTimeSceneInit())) {
+        SetErrorDetail("OneTimeSceneInit failed (%s)", hr_hex(hr).c_str());
+        DisplayErrorMsg(hr, MSGERR_APPMUSTEXIT);
+        Cleanup3DEnvironment();
+        return hr;
+    }
     if (FAILED(hr = Initialize3DEnvironment())) {
-        SAFE_RELEASE(m_pD3D);
-        return DisplayErrorMsg(hr, MSGERR_APPMUSTEXIT);
+        DisplayErrorMsg(hr, MSGERR_APPMUSTEXIT);
+        Cleanup3DEnvironment();
+        return hr;
     }
     m_bActive = TRUE;
     m_bReady = TRUE;

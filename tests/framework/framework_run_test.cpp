@@ -144,6 +144,7 @@ TEST_P(FrameworkRun, ConfirmDeviceRejectingAllFails)
     EXPECT_NE(r.err.find("SdkStyleApp: D3DAPPERR_NOCOMPATIBLEDEVICES"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("ConfirmDevice rejected every device"), std::string::npos) << r.err;
     EXPECT_EQ(read_text(log()).find("created"), std::string::npos);
+    EXPECT_EQ(read_text(log()).find("finalcleanup"), std::string::npos); // OneTimeSceneInit never ran
     EXPECT_FALSE(exists(out()));
 }
 
@@ -152,10 +153,14 @@ TEST_P(FrameworkRun, ConfirmDeviceRejectingAllFails)
 // DisplayErrorMsg not recording the fatal error (the exit status would be 0).
 TEST_P(FrameworkRun, MissingMediaFails)
 {
-    RunResult r = run({"-media", "no_such_texture.bmp", "--out-dir", out()},
+    RunResult r = run({"-media", "no_such_texture.bmp", "--out-dir", out(), "-log", log()},
                       "D3DX_COMPAT_MEDIA_PATH=" + shell_quote(tmp.path));
     SKIP_IF_NO_DEVICE(r);
     EXPECT_EQ(r.exit_code, 1);
+    // Cleaned up as the SDK's WM_CLOSE did: device objects, then FinalCleanup.
+    const std::string l = read_text(log());
+    EXPECT_NE(l.find("delete"), std::string::npos) << l;
+    EXPECT_NE(l.find("finalcleanup"), std::string::npos) << l;
     EXPECT_NE(r.err.find("SdkStyleApp: D3DAPPERR_MEDIANOTFOUND"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("'no_such_texture.bmp'"), std::string::npos) << r.err;
     EXPECT_FALSE(exists(out()));
