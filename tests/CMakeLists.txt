@@ -23,6 +23,12 @@ foreach(area ${_d3dx_test_areas})
 endforeach()
 add_subdirectory(package)
 
+# Only backend/ (GlRenderer) and platform/ call the GL function table.
+add_test(NAME device.gl_calls_only_in_backend
+         COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}/d3dx_compat/src
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/source/gl_calls_outside_backend.cmake)
+set_tests_properties(device.gl_calls_only_in_backend PROPERTIES LABELS device)
+
 # The tests re-expressed from Wine's d3d8 suite (their names start with Wine_;
 # the state-block ones too) once more as label `conformance`, on OSMesa and EGL
 # (EGL fixtures skip with the reason where EGL gives no context).

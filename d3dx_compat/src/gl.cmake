@@ -10,15 +10,13 @@ foreach(_d3dx_gl_mod osmesa egl)
   endif()
 endforeach()
 
+# Every source file of these folders is compiled (d3dx/ is added after
+# tex.cmake, below, without the files its GL-free object libraries compile).
 file(GLOB D3DX_COMPAT_GL_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_LIST_DIR}/platform/*.cpp
   ${CMAKE_CURRENT_LIST_DIR}/backend/*.cpp
   ${CMAKE_CURRENT_LIST_DIR}/device/*.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/bridge/*.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/d3dx/render_to_surface*.cpp)
-# ffp_reference.cpp is test-only (the CPU reference of the lighting/texgen
-# equations): tests compile it from ${D3DX_COMPAT_GL_PRIVATE_INCLUDE_DIR}/backend.
-list(FILTER D3DX_COMPAT_GL_SOURCES EXCLUDE REGEX "/backend/ffp_reference\\.cpp$")
+  ${CMAKE_CURRENT_LIST_DIR}/bridge/*.cpp)
 add_library(d3dx_compat_gl STATIC ${D3DX_COMPAT_GL_SOURCES})
 add_library(d3dx_compat::gl ALIAS d3dx_compat_gl)
 set_target_properties(d3dx_compat_gl PROPERTIES EXPORT_NAME gl OUTPUT_NAME d3dx_compat_gl
@@ -47,6 +45,24 @@ list(APPEND D3DX_COMPAT_EXPORTED_TARGETS d3dx_compat_gl)
 set(D3DX_COMPAT_GL_PRIVATE_INCLUDE_DIR ${CMAKE_CURRENT_LIST_DIR} CACHE INTERNAL "")
 
 include(${CMAKE_CURRENT_LIST_DIR}/d3dx/tex.cmake OPTIONAL)
+
+# d3dx/: every source file, except those an OBJECT library of this directory
+# compiles (tex.cmake's GL-free image module, whose objects it adds itself).
+file(GLOB _d3dx_gl_d3dx_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_LIST_DIR}/d3dx/*.cpp)
+get_property(_d3dx_gl_targets DIRECTORY PROPERTY BUILDSYSTEM_TARGETS)
+foreach(_d3dx_gl_t IN LISTS _d3dx_gl_targets)
+  get_target_property(_d3dx_gl_type ${_d3dx_gl_t} TYPE)
+  if(NOT _d3dx_gl_type STREQUAL "OBJECT_LIBRARY")
+    continue()
+  endif()
+  get_target_property(_d3dx_gl_srcs ${_d3dx_gl_t} SOURCES)
+  get_target_property(_d3dx_gl_dir ${_d3dx_gl_t} SOURCE_DIR)
+  foreach(_d3dx_gl_src IN LISTS _d3dx_gl_srcs)
+    get_filename_component(_d3dx_gl_abs ${_d3dx_gl_src} ABSOLUTE BASE_DIR ${_d3dx_gl_dir})
+    list(REMOVE_ITEM _d3dx_gl_d3dx_sources ${_d3dx_gl_abs})
+  endforeach()
+endforeach()
+target_sources(d3dx_compat_gl PRIVATE ${_d3dx_gl_d3dx_sources})
 
 # pkg-config modules the installed static library needs (ours + tex.cmake's).
 set(D3DX_COMPAT_GL_PKGCONFIG_DEPS osmesa egl ${D3DX_COMPAT_TEX_PKGCONFIG_DEPS})

@@ -1,6 +1,6 @@
-# Fixed-function generator tests (issue 4, first phase). The ffp sources are
-# compiled into the test executables directly, so these tests build while the
-# device library (d3dx_compat_gl) is still in progress.
+# Fixed-function generator tests. The ffp sources are compiled into the test
+# executables directly (no device library needed); ffp_reference.cpp, the CPU
+# reference of the lighting/texgen equations, is test support and lives here.
 # Like d3dx_compat_add_gtest, plus the test-name prefix "ffp." so that
 # `ctest -R ffp` selects exactly these.
 function(ffp_add_gtest name)
@@ -14,7 +14,8 @@ endfunction()
 
 set(FFP_SRC_DIR ${PROJECT_SOURCE_DIR}/d3dx_compat/src/backend)
 set(FFP_SOURCES ${FFP_SRC_DIR}/ffp_key.cpp ${FFP_SRC_DIR}/ffp_uniforms.cpp
-                ${FFP_SRC_DIR}/ffp_shader_gen.cpp ${FFP_SRC_DIR}/ffp_reference.cpp ${FFP_SRC_DIR}/ffp_state.cpp)
+                ${FFP_SRC_DIR}/ffp_shader_gen.cpp ${FFP_SRC_DIR}/ffp_state.cpp
+                ${CMAKE_CURRENT_SOURCE_DIR}/ffp_reference.cpp)
 
 # No GL needed: key hashing/equality, canonicalization, FVF layouts, validation.
 ffp_add_gtest(ffp_unit_tests

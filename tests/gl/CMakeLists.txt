@@ -5,7 +5,7 @@ file(GLOB D3DX_COMPAT_GL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_D
 list(FILTER D3DX_COMPAT_GL_TEST_SOURCES EXCLUDE REGEX "/draw_[^/]*_test\\.cpp$")  # d3dx_compat_draw_tests below
 list(FILTER D3DX_COMPAT_GL_TEST_SOURCES EXCLUDE REGEX "/conformance_render_test\\.cpp$")  # draw tests too (draw_fixture)
 d3dx_compat_add_gtest(d3dx_compat_gl_tests LABELS gl
-  SOURCES ${D3DX_COMPAT_GL_TEST_SOURCES}
+  SOURCES ${D3DX_COMPAT_GL_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/internal_draw.cpp
   LIBS d3dx_compat::d3dx_compat)
 target_include_directories(d3dx_compat_gl_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/device
                            ${D3DX_COMPAT_GL_PRIVATE_INCLUDE_DIR})

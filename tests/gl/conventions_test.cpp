@@ -7,7 +7,7 @@
 #include <d3dx8core.h>
 
 #include "device/device8.h"
-#include "device/internal_draw.h"
+#include "internal_draw.h"
 
 using d3dx_compat::InternalDrawOptions;
 using d3dx_compat::InternalVertex;

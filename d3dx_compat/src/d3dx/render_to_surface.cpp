@@ -39,34 +39,18 @@ RenderToSurface::~RenderToSurface()
 void RenderToSurface::release_framebuffer()
 {
     if (!fbo_) return;
-    device_->make_current();
-    device_->forget_framebuffer_object(fbo_);
-    device_->backend().delete_object(GlObjectKind::framebuffer, fbo_);
+    device_->delete_framebuffer_object(fbo_);
     fbo_ = 0;
 }
 
 void RenderToSurface::release_multisample()
 {
-    if (!msaa_color_ && !msaa_depth_ && !resolve_fbo_) return;
+    if (!msaa_.color && !msaa_.depth && !msaa_.resolve_fbo) return;
     device_->make_current();
-    GlBackend &b = device_->backend();
-    if (msaa_color_) b.delete_object(GlObjectKind::renderbuffer, msaa_color_);
-    if (msaa_depth_) b.delete_object(GlObjectKind::renderbuffer, msaa_depth_);
-    if (resolve_fbo_) b.delete_object(GlObjectKind::framebuffer, resolve_fbo_);
-    msaa_color_ = msaa_depth_ = resolve_fbo_ = 0;
+    device_->renderer().delete_multisample(&msaa_);
 }
 
 namespace {
-
-// The sample counts GL offers for a renderbuffer format, e.g. "16, 8, 4, 2".
-std::vector<GLint> renderbuffer_sample_counts(const GlFunctions &g, GLenum internal_format)
-{
-    GLint n = 0;
-    g.GetInternalformativ(GL_RENDERBUFFER, internal_format, GL_NUM_SAMPLE_COUNTS, 1, &n);
-    std::vector<GLint> counts(static_cast<size_t>(n > 0 ? n : 0));
-    if (n > 0) g.GetInternalformativ(GL_RENDERBUFFER, internal_format, GL_SAMPLES, n, counts.data());
-    return counts;
-}
 
 std::string join(const std::vector<GLint> &v)
 {
@@ -84,7 +68,7 @@ HRESULT RenderToSurface::set_multisample(D3DMULTISAMPLE_TYPE type)
     if (n == 1 || n > 16)
         return report_invalid_call(fn, ("MultiSampleType " + std::to_string(n) + " is not a D3DMULTISAMPLE_TYPE").c_str());
     if (in_scene_) return report_invalid_call(fn, "called between BeginScene and EndScene");
-    if (type == samples_ && (n == 0 || msaa_color_)) return D3D_OK;
+    if (type == samples_ && (n == 0 || msaa_.color)) return D3D_OK;
     if (n == 0) {
         release_multisample();
         samples_ = D3DMULTISAMPLE_NONE;
@@ -110,9 +94,8 @@ HRESULT RenderToSurface::set_multisample(D3DMULTISAMPLE_TYPE type)
         if (FAILED(sized)) return sized;
     }
     device_->make_current();
-    const GlFunctions &g = device_->gl();
-    GLint max_samples = 0;
-    g.GetIntegerv(GL_MAX_SAMPLES, &max_samples);
+    GlRenderer &r = device_->renderer();
+    const GLint max_samples = r.max_samples();
     const std::string count = std::to_string(n) + " samples";
     if (static_cast<GLint>(n) > max_samples)
         return report_invalid_call(fn, (count + " exceed GL_MAX_SAMPLES (" + std::to_string(max_samples) + ")").c_str(),
@@ -121,7 +104,7 @@ HRESULT RenderToSurface::set_multisample(D3DMULTISAMPLE_TYPE type)
     const GLenum formats[2] = {color.internal_format, desc_.DepthStencil ? depth.internal_format : GLenum(0)};
     for (GLenum f : formats) {
         if (!f) continue;
-        const std::vector<GLint> counts = renderbuffer_sample_counts(g, f);
+        const std::vector<GLint> counts = r.renderbuffer_sample_counts(f);
         bool listed = false;
         for (GLint c : counts) listed = listed || c == static_cast<GLint>(n);
         if (!listed)
@@ -140,94 +123,38 @@ HRESULT RenderToSurface::set_multisample(D3DMULTISAMPLE_TYPE type)
 HRESULT RenderToSurface::allocate_multisample(const char *fn)
 {
     device_->make_current();
-    const GlFunctions &g = device_->gl();
-    GlBackend &b = device_->backend();
     GlPixelFormat color, depth = {};
     gl_pixel_format_from_d3d(desc_.Format, &color);
     if (desc_.DepthStencil) gl_pixel_format_from_d3d(desc_.DepthStencilFormat, &depth);
     const GLsizei n = static_cast<GLsizei>(samples_);
-    const GLsizei w = static_cast<GLsizei>(desc_.Width), h = static_cast<GLsizei>(desc_.Height);
-    for (int i = 0; i < 16 && g.GetError() != GL_NO_ERROR; ++i) {
-    } // errors left by others are not ours
-    msaa_color_ = b.create_renderbuffer();
-    if (msaa_color_) g.NamedRenderbufferStorageMultisample(msaa_color_, n, color.internal_format, w, h);
-    if (desc_.DepthStencil) {
-        msaa_depth_ = b.create_renderbuffer();
-        if (msaa_depth_) g.NamedRenderbufferStorageMultisample(msaa_depth_, n, depth.internal_format, w, h);
-    }
-    resolve_fbo_ = b.create_framebuffer();
-    const GLenum error = g.GetError();
-    GLint got = 0;
-    if (msaa_color_) g.GetNamedRenderbufferParameteriv(msaa_color_, GL_RENDERBUFFER_SAMPLES, &got);
     std::string why;
-    if (!msaa_color_ || (desc_.DepthStencil && !msaa_depth_) || !resolve_fbo_)
-        why = "GL could not create the renderbuffers";
-    else if (error != GL_NO_ERROR)
-        why = "GL error " + std::to_string(error) + " allocating the renderbuffers";
-    else if (got != n)
-        why = "GL allocated " + std::to_string(got) + " samples";
-    GLenum status = GL_FRAMEBUFFER_COMPLETE;
-    if (why.empty()) {
-        // Completeness, and a defined first content (black, depth 1, stencil 0),
-        // checked on the resolve FBO; GL clears obey the masks and scissor, which
-        // the device re-sends at the next draw.
-        const GLenum ds_point = depth.stencil ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT;
-        g.NamedFramebufferRenderbuffer(resolve_fbo_, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_color_);
-        if (msaa_depth_) g.NamedFramebufferRenderbuffer(resolve_fbo_, ds_point, GL_RENDERBUFFER, msaa_depth_);
-        status = g.CheckNamedFramebufferStatus(resolve_fbo_, GL_FRAMEBUFFER);
-        if (status == GL_FRAMEBUFFER_COMPLETE) {
-            g.Disable(GL_SCISSOR_TEST);
-            g.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-            g.DepthMask(GL_TRUE);
-            g.StencilMask(0xffffffffu);
-            const float black[4] = {0, 0, 0, 0};
-            g.ClearNamedFramebufferfv(resolve_fbo_, GL_COLOR, 0, black);
-            if (msaa_depth_) g.ClearNamedFramebufferfi(resolve_fbo_, GL_DEPTH_STENCIL, 0, 1.0f, 0);
-            device_->mark_dirty(dirty_scissor_and_masks);
-        } else {
-            why = "the multisampled framebuffer is incomplete (status " + std::to_string(status) + ")";
-        }
-        g.NamedFramebufferRenderbuffer(resolve_fbo_, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, 0);
-        if (msaa_depth_) g.NamedFramebufferRenderbuffer(resolve_fbo_, ds_point, GL_RENDERBUFFER, 0);
-    }
-    if (why.empty()) return D3D_OK;
-    release_multisample();
+    if (device_->renderer().create_multisample(n, color.internal_format,
+                                               desc_.DepthStencil ? depth.internal_format : GLenum(0), depth.stencil,
+                                               static_cast<GLsizei>(desc_.Width), static_cast<GLsizei>(desc_.Height),
+                                               &msaa_, &why))
+        return D3D_OK;
     return report_invalid_call(fn, (std::to_string(n) + " samples: " + why).c_str(), D3DERR_NOTAVAILABLE);
 }
 
 void RenderToSurface::attach_multisample()
 {
-    // Over what prepare_draw() attached to fbo_ for the device's surfaces; its
-    // cache of fbo_ keeps their serials, so draws in the scene leave these alone.
-    const GlFunctions &g = device_->gl();
-    g.NamedFramebufferRenderbuffer(fbo_, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_color_);
-    g.NamedFramebufferRenderbuffer(fbo_, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, 0);
-    if (msaa_depth_) {
-        GlPixelFormat depth;
-        gl_pixel_format_from_d3d(desc_.DepthStencilFormat, &depth);
-        g.NamedFramebufferRenderbuffer(fbo_, depth.stencil ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT,
-                                       GL_RENDERBUFFER, msaa_depth_);
-    }
+    // Over what bind_render_targets() attached to fbo_ for the device's
+    // surfaces: draws in the scene render into the multisampled buffers.
+    device_->renderer().attach_multisample(fbo_, msaa_);
     msaa_scene_ = true;
 }
 
 void RenderToSurface::resolve_multisample()
 {
     device_->make_current();
-    const GlFunctions &g = device_->gl();
     // The region BeginScene opened (the whole surface without a viewport):
     // pixels outside it keep the surface's content.
     const D3DVIEWPORT8 &v = scene_viewport_;
-    const GLint x0 = static_cast<GLint>(v.X), y0 = static_cast<GLint>(v.Y);
-    const GLint x1 = x0 + static_cast<GLint>(v.Width), y1 = y0 + static_cast<GLint>(v.Height);
-    g.NamedFramebufferTexture(resolve_fbo_, GL_COLOR_ATTACHMENT0, resolve_target_->gl_name(),
-                              resolve_target_->gl_level());
-    // The device keeps the scissor test off outside Clear; masks are forced
-    // (whether a blit obeys them differs between drivers) and re-sent later.
-    g.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    device_->mark_dirty(dirty_scissor_and_masks);
-    g.BlitNamedFramebuffer(fbo_, resolve_fbo_, x0, y0, x1, y1, x0, y0, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    g.NamedFramebufferTexture(resolve_fbo_, GL_COLOR_ATTACHMENT0, 0, 0);
+    const GlRect region = {static_cast<GLint>(v.X), static_cast<GLint>(v.Y), static_cast<GLsizei>(v.Width),
+                           static_cast<GLsizei>(v.Height)};
+    GlRenderer &r = device_->renderer();
+    r.resolve_multisample(fbo_, msaa_, resolve_target_->gl_name(), resolve_target_->gl_level(), region);
+    r.detach_multisample(fbo_);
 }
 
 void RenderToSurface::release_scene_objects()
@@ -273,7 +200,7 @@ void RenderToSurface::restore_device_state()
     device_->SetRenderTarget(saved_render_target_, saved_depth_stencil_);
     device_->SetViewport(&saved_viewport_);
     // Put the GL bindings back now, not at the next draw.
-    device_->prepare_draw();
+    device_->bind_render_targets();
 }
 
 HRESULT STDMETHODCALLTYPE RenderToSurface::BeginScene(IDirect3DSurface8 *pSurface, CONST D3DVIEWPORT8 *pViewport)
@@ -308,11 +235,11 @@ HRESULT STDMETHODCALLTYPE RenderToSurface::BeginScene(IDirect3DSurface8 *pSurfac
                                                 &depth_stencil_);
     if (SUCCEEDED(hr) && !fbo_) {
         device_->make_current();
-        fbo_ = device_->backend().create_framebuffer();
+        fbo_ = device_->renderer().create_framebuffer();
         if (!fbo_) hr = D3DERR_OUTOFVIDEOMEMORY;
     }
     // After OnLostDevice the multisampled buffers are made again.
-    if (SUCCEEDED(hr) && samples_ != D3DMULTISAMPLE_NONE && !msaa_color_) hr = allocate_multisample(fn);
+    if (SUCCEEDED(hr) && samples_ != D3DMULTISAMPLE_NONE && !msaa_.color) hr = allocate_multisample(fn);
     if (SUCCEEDED(hr)) {
         // Attachments are rebound on this object's FBO per scene.
         device_->set_framebuffer_object(fbo_);
@@ -325,7 +252,7 @@ HRESULT STDMETHODCALLTYPE RenderToSurface::BeginScene(IDirect3DSurface8 *pSurfac
         release_scene_objects();
         return hr;
     }
-    device_->prepare_draw(); // attach the surfaces to this object's FBO now
+    device_->bind_render_targets(); // attach the surfaces to this object's FBO now
     if (samples_ != D3DMULTISAMPLE_NONE) {
         resolve_target_ = static_cast<Surface8 *>(target);
         scene_viewport_ = pViewport ? *pViewport : D3DVIEWPORT8{0, 0, d.Width, d.Height, 0.0f, 1.0f};
@@ -344,11 +271,7 @@ HRESULT STDMETHODCALLTYPE RenderToSurface::EndScene()
     // D3DX8 leaves lower mip levels stale; the opt-in extension regenerates them.
     if (auto_gen_mips_ && surface_->container() && surface_->gl_level() == 0) surface_->container()->generate_mips();
     restore_device_state();
-    if (msaa_scene_) {
-        // fbo_'s attachments are ours now, not what the device's cache says.
-        device_->forget_framebuffer_object(fbo_);
-        msaa_scene_ = false;
-    }
+    msaa_scene_ = false;
     resolve_target_ = nullptr;
     release_scene_objects();
     in_scene_ = false;

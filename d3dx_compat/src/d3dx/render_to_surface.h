@@ -7,12 +7,14 @@
 // Extension (headless.h): with multisampling on, the scene renders into
 // multisampled colour/depth renderbuffers attached to the same FBO over the
 // surfaces the device bound there, and EndScene resolves the colour into the
-// target by glBlitNamedFramebuffer (then forgets the FBO's attachment cache so
-// that the device re-attaches its surfaces next time).
+// target (GlRenderer::resolve_multisample), and the FBO gets the device's
+// surfaces back at the next scene. Every GL operation goes through the
+// device's renderer.
 #pragma once
 
 #include <GL/glcorearb.h>
 
+#include "backend/gl_renderer.h"
 #include "d3dx8core.h"
 #include "device/com_object.h"
 
@@ -64,8 +66,7 @@ private:
     bool in_scene_ = false;
     bool auto_gen_mips_ = false;
     D3DMULTISAMPLE_TYPE samples_ = D3DMULTISAMPLE_NONE;
-    GLuint msaa_color_ = 0, msaa_depth_ = 0; // renderbuffers while samples_ != NONE
-    GLuint resolve_fbo_ = 0;                 // draw framebuffer of the resolve (target attached only then)
+    GlMultisampleTarget msaa_; // renderbuffers while samples_ != NONE
 
     // Open scene only:
     Surface8 *surface_ = nullptr;        // AddRef'd destination

@@ -44,7 +44,5 @@ target_link_libraries(d3dx_compat_image PUBLIC PkgConfig::libpng PkgConfig::stb)
 
 if(TARGET d3dx_compat_gl)
   target_sources(d3dx_compat_gl PRIVATE $<TARGET_OBJECTS:d3dx_compat_image_obj>)
-  file(GLOB _d3dx_tex_sources CONFIGURE_DEPENDS ${_d3dx_tex_dir}/texture_file*.cpp)
-  target_sources(d3dx_compat_gl PRIVATE ${_d3dx_tex_sources})
   target_link_libraries(d3dx_compat_gl PRIVATE PkgConfig::libpng PkgConfig::stb)
 endif()

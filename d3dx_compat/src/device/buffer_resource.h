@@ -92,13 +92,13 @@ public:
         if (--lock_count_ > 0) return D3D_OK;
         if (!lock_writes_) return D3D_OK;
         device_->make_current();
-        const GlFunctions &g = device_->gl();
+        GlRenderer &r = device_->renderer();
         if (lock_discard_) {
             // Orphan: the draws still queued keep the old storage.
-            g.NamedBufferData(gl_name_, static_cast<GLsizeiptr>(shadow_.size()), shadow_.data(), gl_usage());
+            r.buffer_data(gl_name_, static_cast<GLsizeiptr>(shadow_.size()), shadow_.data(), gl_usage());
         } else if (lock_end_ > lock_begin_) {
-            g.NamedBufferSubData(gl_name_, static_cast<GLintptr>(lock_begin_),
-                                 static_cast<GLsizeiptr>(lock_end_ - lock_begin_), shadow_.data() + lock_begin_);
+            r.buffer_sub_data(gl_name_, static_cast<GLintptr>(lock_begin_),
+                              static_cast<GLsizeiptr>(lock_end_ - lock_begin_), shadow_.data() + lock_begin_);
         }
         ++generation_;
         return D3D_OK;
@@ -122,9 +122,7 @@ protected:
     {
         device_->AddRef();
         shadow_.assign(size, 0);
-        gl_name_ = device_->backend().create_buffer();
-        if (gl_name_)
-            device_->gl().NamedBufferData(gl_name_, static_cast<GLsizeiptr>(size), shadow_.data(), gl_usage());
+        gl_name_ = device_->renderer().create_buffer(static_cast<GLsizeiptr>(size), shadow_.data(), gl_usage());
         if (pool_ == D3DPOOL_DEFAULT)
             device_->track_default_pool(this, "a vertex or index buffer", [](const void *b) {
                 return static_cast<const BufferResource *>(b)->public_refcount();
@@ -135,7 +133,7 @@ protected:
         if (pool_ == D3DPOOL_DEFAULT) device_->untrack_default_pool(this);
         if (gl_name_) {
             device_->make_current();
-            device_->backend().delete_object(GlObjectKind::buffer, gl_name_);
+            device_->renderer().delete_buffer(gl_name_);
         }
         if (holds_device_ref_) device_->Release();
     }

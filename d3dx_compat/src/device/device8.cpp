@@ -134,17 +134,13 @@ HRESULT Device8::check_present_parameters(const char *fn, const D3DPRESENT_PARAM
 HRESULT Device8::initialise(Direct3D8 *d3d, UINT adapter, D3DDEVTYPE type, HWND focus, DWORD flags,
                             const D3DPRESENT_PARAMETERS &pp, std::unique_ptr<GlBackend> backend)
 {
-    backend_ = std::move(backend);
+    renderer_.reset(new GlRenderer(std::move(backend)));
     d3d_ = d3d;
     d3d_->AddRef();
     creation_ = {adapter, type, focus, flags};
     present_parameters_ = pp;
     init_draw_state();
-    const GlFunctions &g = gl();
-    g.ClipControl(gl_clip_origin_for_d3d(), gl_clip_depth_for_d3d());
-    g.FrontFace(gl_front_face_from_d3d());
-
-    default_fbo_ = backend_->create_framebuffer();
+    default_fbo_ = renderer_->create_framebuffer();
     if (!default_fbo_) {
         set_last_error("IDirect3D8::CreateDevice: GL objects for the back buffer could not be created");
         return D3DERR_OUTOFVIDEOMEMORY;
@@ -155,7 +151,6 @@ HRESULT Device8::initialise(Direct3D8 *d3d, UINT adapter, D3DDEVTYPE type, HWND 
 
 HRESULT Device8::create_swap_chain(const char *fn, const D3DPRESENT_PARAMETERS &pp)
 {
-    const GlFunctions &g = gl();
     const bool lockable = (pp.Flags & D3DPRESENTFLAG_LOCKABLE_BACKBUFFER) != 0;
     Surface8 *back_buffer = Surface8::create_implicit(
         this, surface_desc(pp.BackBufferWidth, pp.BackBufferHeight, pp.BackBufferFormat, D3DUSAGE_RENDERTARGET,
@@ -167,11 +162,14 @@ HRESULT Device8::create_swap_chain(const char *fn, const D3DPRESENT_PARAMETERS &
             this, surface_desc(pp.BackBufferWidth, pp.BackBufferHeight, pp.AutoDepthStencilFormat,
                                D3DUSAGE_DEPTHSTENCIL, D3DPOOL_DEFAULT),
             false);
-    const GLuint front_buffer = backend_->create_texture(GL_TEXTURE_2D);
+    GlPixelFormat f;
+    gl_pixel_format_from_d3d(pp.BackBufferFormat, &f);
+    const GLuint front_buffer = renderer_->create_texture(1, f.internal_format, static_cast<GLsizei>(pp.BackBufferWidth),
+                                                         static_cast<GLsizei>(pp.BackBufferHeight));
     if (!back_buffer || (pp.EnableAutoDepthStencil && !auto_depth_stencil) || !front_buffer) {
         if (back_buffer) back_buffer->destroy_owned();
         if (auto_depth_stencil) auto_depth_stencil->destroy_owned();
-        backend_->delete_object(GlObjectKind::texture, front_buffer);
+        renderer_->delete_texture(front_buffer);
         set_last_error(std::string(fn) + ": GL objects for the back buffer could not be created");
         return D3DERR_OUTOFVIDEOMEMORY;
     }
@@ -179,18 +177,14 @@ HRESULT Device8::create_swap_chain(const char *fn, const D3DPRESENT_PARAMETERS &
     bind_surfaces(nullptr, nullptr);
     if (back_buffer_) back_buffer_->destroy_owned();
     if (auto_depth_stencil_) auto_depth_stencil_->destroy_owned();
-    backend_->delete_object(GlObjectKind::texture, front_buffer_);
+    renderer_->delete_texture(front_buffer_);
     back_buffer_ = back_buffer;
     auto_depth_stencil_ = auto_depth_stencil;
     front_buffer_ = front_buffer;
 
-    GlPixelFormat f;
-    gl_pixel_format_from_d3d(pp.BackBufferFormat, &f);
-    g.TextureStorage2D(front_buffer_, 1, f.internal_format, static_cast<GLsizei>(pp.BackBufferWidth),
-                       static_cast<GLsizei>(pp.BackBufferHeight));
     const unsigned char black[4] = {0, 0, 0, 0};
-    g.ClearTexImage(front_buffer_, 0, GL_BGRA, GL_UNSIGNED_BYTE, black);
-    g.ClearTexImage(back_buffer_->gl_name(), 0, GL_BGRA, GL_UNSIGNED_BYTE, black);
+    renderer_->clear_texture(front_buffer_, 0, GL_BGRA, GL_UNSIGNED_BYTE, black);
+    renderer_->clear_texture(back_buffer_->gl_name(), 0, GL_BGRA, GL_UNSIGNED_BYTE, black);
     bind_surfaces(back_buffer_, auto_depth_stencil_);
     full_viewport();
     // Deterministic start: depth 1.0, stencil 0.
@@ -204,7 +198,7 @@ HRESULT Device8::create_swap_chain(const char *fn, const D3DPRESENT_PARAMETERS &
 
 Device8::~Device8()
 {
-    if (backend_) {
+    if (renderer_) {
         make_current();
         // Binding references may be the last ones on app surfaces, textures
         // and buffers (their GL objects go while the context still exists);
@@ -214,13 +208,9 @@ Device8::~Device8()
         bind_surfaces(nullptr, nullptr);
         if (back_buffer_) back_buffer_->destroy_owned();
         if (auto_depth_stencil_) auto_depth_stencil_->destroy_owned();
-        backend_->delete_object(GlObjectKind::framebuffer, default_fbo_);
-        backend_->delete_object(GlObjectKind::program, internal_draw_.program);
-        backend_->delete_object(GlObjectKind::vertex_array, internal_draw_.vao);
-        backend_->delete_object(GlObjectKind::buffer, internal_draw_.vbo);
-        backend_->delete_object(GlObjectKind::sampler, internal_draw_.sampler);
-        backend_->delete_object(GlObjectKind::texture, front_buffer_);
-        backend_.reset();
+        renderer_->delete_framebuffer(default_fbo_);
+        renderer_->delete_texture(front_buffer_);
+        renderer_.reset(); // the draw path's own GL objects go with it
     }
     if (d3d_) d3d_->Release();
 }
@@ -235,6 +225,8 @@ void Device8::bind_surfaces(Surface8 *render_target, Surface8 *depth_stencil)
     state_.render_target = render_target;
     state_.depth_stencil = depth_stencil;
     dirty_ |= dirty_framebuffer;
+    // A texture bound to a stage may be (or stop being) the render target's.
+    if (render_target != old_rt) dirty_ |= dirty_textures | dirty_ffp_key;
     // Releasing may destroy an orphaned surface: do it after the switch.
     if (old_rt) old_rt->release_binding_ref();
     if (old_ds) old_ds->release_binding_ref();
@@ -244,7 +236,7 @@ void Device8::full_viewport()
 {
     state_.viewport = {0, 0, state_.render_target ? state_.render_target->desc().Width : 0,
                        state_.render_target ? state_.render_target->desc().Height : 0, 0.0f, 1.0f};
-    dirty_ |= dirty_viewport;
+    dirty_ |= dirty_viewport | dirty_viewport_uniforms;
 }
 
 void Device8::set_framebuffer_object(GLuint fbo)
@@ -253,50 +245,12 @@ void Device8::set_framebuffer_object(GLuint fbo)
     dirty_ |= dirty_framebuffer;
 }
 
-void Device8::forget_framebuffer_object(GLuint fbo)
+void Device8::delete_framebuffer_object(GLuint fbo)
 {
-    attachments_.erase(fbo);
-    if (bound_fbo_ == fbo) bound_fbo_ = 0;
-    if (current_fbo_ == fbo) set_framebuffer_object(default_fbo_);
-}
-
-void Device8::prepare_draw()
-{
+    if (!fbo) return;
     make_current();
-    const GlFunctions &g = gl();
-    if (dirty_ & dirty_framebuffer) {
-        Attachments &a = attachments_[current_fbo_];
-        Surface8 *rt = state_.render_target;
-        Surface8 *ds = state_.depth_stencil;
-        const uint64_t color = rt ? rt->serial() : 0, depth = ds ? ds->serial() : 0;
-        if (a.color != color) {
-            g.NamedFramebufferTexture(current_fbo_, GL_COLOR_ATTACHMENT0, rt ? rt->gl_name() : 0,
-                                      rt ? rt->gl_level() : 0);
-            a.color = color;
-        }
-        if (a.depth != depth) {
-            // Detach both so that a D24S8 -> D16 change leaves no stencil behind.
-            g.NamedFramebufferRenderbuffer(current_fbo_, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, 0);
-            if (ds) {
-                GlPixelFormat f;
-                gl_pixel_format_from_d3d(ds->desc().Format, &f);
-                g.NamedFramebufferRenderbuffer(current_fbo_, f.stencil ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT,
-                                               GL_RENDERBUFFER, ds->gl_name());
-            }
-            a.depth = depth;
-        }
-        if (bound_fbo_ != current_fbo_) {
-            g.BindFramebuffer(GL_FRAMEBUFFER, current_fbo_);
-            bound_fbo_ = current_fbo_;
-        }
-        dirty_ &= ~static_cast<uint32_t>(dirty_framebuffer);
-    }
-    if (dirty_ & dirty_viewport) {
-        const GlRect r = gl_viewport_from_d3d(state_.viewport);
-        g.Viewport(r.x, r.y, r.width, r.height);
-        g.DepthRangef(state_.viewport.MinZ, state_.viewport.MaxZ);
-        dirty_ &= ~static_cast<uint32_t>(dirty_viewport);
-    }
+    renderer_->delete_framebuffer(fbo);
+    if (current_fbo_ == fbo) set_framebuffer_object(default_fbo_);
 }
 
 // ---------------------------------------------------------------- simple queries
@@ -325,7 +279,7 @@ HRESULT STDMETHODCALLTYPE Device8::GetDirect3D(IDirect3D8 **ppD3D8)
 HRESULT STDMETHODCALLTYPE Device8::GetDeviceCaps(D3DCAPS8 *pCaps)
 {
     if (!pCaps) return report_invalid_call("IDirect3DDevice8::GetDeviceCaps", "NULL pCaps");
-    Direct3D8::fill_caps(pCaps, static_cast<UINT>(backend_->max_texture_size()));
+    Direct3D8::fill_caps(pCaps, static_cast<UINT>(renderer_->backend().max_texture_size()));
     return D3D_OK;
 }
 
@@ -352,7 +306,7 @@ HRESULT STDMETHODCALLTYPE Device8::Reset(D3DPRESENT_PARAMETERS *pPresentationPar
     // CreateDevice's checks and error codes; nothing changes when they fail.
     D3DPRESENT_PARAMETERS p;
     const HRESULT checked =
-        check_present_parameters(fn, *pPresentationParameters, static_cast<UINT>(backend_->max_texture_size()), &p);
+        check_present_parameters(fn, *pPresentationParameters, static_cast<UINT>(renderer_->backend().max_texture_size()), &p);
     if (FAILED(checked)) return checked;
     // D3D8: every D3DPOOL_DEFAULT resource must be released first (bindings
     // alone do not count: Reset drops them), and the implicit surfaces may
@@ -405,8 +359,8 @@ HRESULT STDMETHODCALLTYPE Device8::Present(CONST RECT *pSourceRect, CONST RECT *
         return report_unsupported("IDirect3DDevice8::Present", "presenting with rectangles, a window or a region");
     make_current();
     const D3DSURFACE_DESC &d = back_buffer_->desc();
-    gl().CopyImageSubData(back_buffer_->gl_name(), GL_TEXTURE_2D, 0, 0, 0, 0, front_buffer_, GL_TEXTURE_2D, 0, 0, 0, 0,
-                          static_cast<GLsizei>(d.Width), static_cast<GLsizei>(d.Height), 1);
+    renderer_->copy_texture(back_buffer_->gl_name(), 0, 0, 0, front_buffer_, 0, 0, 0, static_cast<GLsizei>(d.Width),
+                            static_cast<GLsizei>(d.Height));
     ++present_count_;
     return D3D_OK;
 }
@@ -438,9 +392,8 @@ HRESULT STDMETHODCALLTYPE Device8::GetFrontBuffer(IDirect3DSurface8 *pDestSurfac
     if (dst->is_locked()) return report_invalid_call(fn, "pDestSurface is locked");
     make_current();
     std::vector<unsigned char> rows(static_cast<size_t>(dst->pitch()) * bb.Height);
-    const GlFunctions &g = gl();
-    g.GetTextureSubImage(front_buffer_, 0, 0, 0, 0, static_cast<GLsizei>(bb.Width), static_cast<GLsizei>(bb.Height), 1,
-                         GL_BGRA, GL_UNSIGNED_BYTE, static_cast<GLsizei>(rows.size()), rows.data());
+    renderer_->texture_read_back(front_buffer_, 0, 0, 0, static_cast<GLsizei>(bb.Width), static_cast<GLsizei>(bb.Height),
+                                 GL_BGRA, GL_UNSIGNED_BYTE, 0, rows.size(), rows.data());
     dst->write_pixels(0, 0, static_cast<LONG>(bb.Width), static_cast<LONG>(bb.Height), rows.data(), dst->pitch());
     return D3D_OK;
 }
@@ -465,7 +418,7 @@ HRESULT STDMETHODCALLTYPE Device8::CreateTexture(UINT Width, UINT Height, UINT L
         return report_invalid_call(fn, "D3DUSAGE_RENDERTARGET requires D3DPOOL_DEFAULT");
     if (!d3d_format_is_supported_color(Format))
         return report_unsupported(fn, "this texture format (supported: A8R8G8B8, X8R8G8B8, R5G6B5, A1R5G5B5)");
-    const UINT max_size = static_cast<UINT>(backend_->max_texture_size());
+    const UINT max_size = static_cast<UINT>(renderer_->backend().max_texture_size());
     if (Width > max_size || Height > max_size) return report_invalid_call(fn, "size above MaxTextureWidth/Height");
     const UINT full = Texture8::full_chain_levels(Width, Height);
     if (Levels == 0) Levels = full;
@@ -495,7 +448,7 @@ HRESULT STDMETHODCALLTYPE Device8::CreateRenderTarget(UINT Width, UINT Height, D
     if (MultiSample != D3DMULTISAMPLE_NONE) return report_unsupported(fn, "multisampled render targets", D3DERR_NOTAVAILABLE);
     if (!d3d_format_is_supported_color(Format))
         return report_unsupported(fn, "this render-target format (supported: A8R8G8B8, X8R8G8B8, R5G6B5, A1R5G5B5)");
-    const UINT max_size = static_cast<UINT>(backend_->max_texture_size());
+    const UINT max_size = static_cast<UINT>(renderer_->backend().max_texture_size());
     if (Width > max_size || Height > max_size) return report_invalid_call(fn, "size above GL_MAX_TEXTURE_SIZE");
     const HRESULT sized = check_resource_bytes(fn, describe(Width, Height, Format, "render target").c_str(),
                                                d3d_surface_bytes(Format, Width, Height), D3DERR_OUTOFVIDEOMEMORY);
@@ -524,7 +477,7 @@ HRESULT STDMETHODCALLTYPE Device8::CreateDepthStencilSurface(UINT Width, UINT He
         return report_unsupported(fn, "multisampled depth-stencil surfaces", D3DERR_NOTAVAILABLE);
     if (!d3d_format_is_supported_depth_stencil(Format))
         return report_unsupported(fn, "this depth-stencil format (supported: D16, D24S8, D24X8, D32F_LOCKABLE)");
-    const UINT max_size = static_cast<UINT>(backend_->max_renderbuffer_size());
+    const UINT max_size = static_cast<UINT>(renderer_->backend().max_renderbuffer_size());
     if (Width > max_size || Height > max_size) return report_invalid_call(fn, "size above GL_MAX_RENDERBUFFER_SIZE");
     const HRESULT sized = check_resource_bytes(fn, describe(Width, Height, Format, "depth-stencil surface").c_str(),
                                                d3d_surface_bytes(Format, Width, Height), D3DERR_OUTOFVIDEOMEMORY);
@@ -727,31 +680,18 @@ HRESULT STDMETHODCALLTYPE Device8::Clear(DWORD Count, CONST D3DRECT *pRects, DWO
             if (r.x1 < r.x2 && r.y1 < r.y2) rects.push_back(r);
         }
     }
-    prepare_draw();
-    const GlFunctions &g = gl();
-    // D3D8 Clear ignores COLORWRITEENABLE / ZWRITEENABLE / STENCILWRITEMASK.
-    g.Enable(GL_SCISSOR_TEST);
-    g.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    g.DepthMask(GL_TRUE);
-    g.StencilMask(0xffffffffu);
-    float rgba[4];
-    gl_rgba_from_d3d_color(Color, rgba);
-    const float depth = Z;
-    const GLint stencil = static_cast<GLint>(Stencil & 0xff);
-    for (const D3DRECT &r : rects) {
-        const GlRect s = gl_scissor_from_d3d_rect(r);
-        g.Scissor(s.x, s.y, s.width, s.height);
-        if (Flags & D3DCLEAR_TARGET) g.ClearNamedFramebufferfv(current_fbo_, GL_COLOR, 0, rgba);
-        const bool z = (Flags & D3DCLEAR_ZBUFFER) != 0, st = (Flags & D3DCLEAR_STENCIL) != 0;
-        if (z && st)
-            g.ClearNamedFramebufferfi(current_fbo_, GL_DEPTH_STENCIL, 0, depth, stencil);
-        else if (z)
-            g.ClearNamedFramebufferfv(current_fbo_, GL_DEPTH, 0, &depth);
-        else if (st)
-            g.ClearNamedFramebufferiv(current_fbo_, GL_STENCIL, 0, &stencil);
-    }
-    g.Disable(GL_SCISSOR_TEST);
-    dirty_ |= dirty_scissor_and_masks;
+    bind_render_targets();
+    GlClearValues c;
+    c.color = (Flags & D3DCLEAR_TARGET) != 0;
+    c.depth = (Flags & D3DCLEAR_ZBUFFER) != 0;
+    c.stencil = (Flags & D3DCLEAR_STENCIL) != 0;
+    gl_rgba_from_d3d_color(Color, c.rgba);
+    c.depth_value = Z;
+    c.stencil_value = static_cast<GLint>(Stencil & 0xff);
+    std::vector<GlRect> regions;
+    regions.reserve(rects.size());
+    for (const D3DRECT &r : rects) regions.push_back(gl_scissor_from_d3d_rect(r));
+    renderer_->clear(current_fbo_, regions.data(), regions.size(), c);
     return D3D_OK;
 }
 
@@ -775,7 +715,7 @@ HRESULT STDMETHODCALLTYPE Device8::SetViewport(CONST D3DVIEWPORT8 *pViewport)
         return D3D_OK;
     }
     state_.viewport = *pViewport;
-    dirty_ |= dirty_viewport;
+    dirty_ |= dirty_viewport | dirty_viewport_uniforms;
     return D3D_OK;
 }
 

@@ -3,11 +3,12 @@
 // attachments; Present counts frames (and copies to a front buffer for
 // GetFrontBuffer).
 //
-// Layout for the fixed-function work (issue 4): D3D state is stored verbatim
-// in DeviceState and marked in dirty_; GL is touched at draw time by
-// prepare_draw() (framebuffer + viewport today; add render states,
-// transforms, texture stages there). Methods outside the subset are in
-// device8_unsupported.cpp and go through report_unsupported().
+// The device keeps the D3D8 state verbatim (DeviceState, DrawState) and marks
+// what changed in dirty_ (one bit per group of state, each consumed in one
+// place). It never calls GL: bind_render_targets() and flush_draw_state()
+// translate the dirty groups through the bridge into the plain structs of
+// backend/gl_renderer.h, and the renderer sends them. Methods outside the
+// subset are in device8_unsupported.cpp and go through report_unsupported().
 #pragma once
 
 #include <GL/glcorearb.h>
@@ -18,9 +19,7 @@
 #include <string>
 
 #include "backend/ffp_key.h"
-#include "backend/ffp_program_cache.h"
-#include "backend/ffp_uniforms.h"
-#include "backend/gl_backend.h"
+#include "backend/gl_renderer.h"
 #include "device/com_object.h"
 #include "device/state_block.h"
 
@@ -32,25 +31,26 @@ class Texture8;
 class VertexBuffer8;
 class IndexBuffer8;
 
-// Bits of GL state that D3D-level code changed behind the draw path's back, or
-// D3D state waiting to be sent to GL.
+// Groups of D3D state changed since they were last handed to the renderer.
+// Each bit has one consumer: bind_render_targets() (framebuffer, viewport) or
+// flush_draw_state() (the rest), both in device8_draw.cpp.
 enum DirtyBits : uint32_t {
-    dirty_framebuffer = 1u << 0,
-    dirty_viewport = 1u << 1,
-    dirty_scissor_and_masks = 1u << 2, // Clear enabled scissor and forced write masks
-    // fixed-function drawing (device8_state.cpp records, device8_draw.cpp flushes)
-    dirty_depth = 1u << 3,        // ZENABLE, ZFUNC (ZWRITEENABLE: dirty_write_masks)
-    dirty_stencil = 1u << 4,      // STENCILENABLE/FUNC/REF/MASK/FAIL/ZFAIL/PASS
-    dirty_blend = 1u << 5,        // ALPHABLENDENABLE, SRCBLEND, DESTBLEND, BLENDOP
-    dirty_raster = 1u << 6,       // CULLMODE, FILLMODE
-    dirty_write_masks = 1u << 7,  // ZWRITEENABLE, COLORWRITEENABLE, STENCILWRITEMASK
-    dirty_ffp_key = 1u << 8,      // anything build_key() reads: program choice
-    dirty_uniforms = 1u << 9,     // FfpUniforms changed on the CPU side
-    dirty_derived = 1u << 10,     // WORLD or VIEW changed: world_view, normal matrix
-    dirty_lights = 1u << 11,      // SetLight / LightEnable: repack the enabled lights
-    dirty_textures = 1u << 12,    // SetTexture or the render target changed
-    dirty_samplers = 1u << 13,    // ADDRESS*, *FILTER, BORDERCOLOR, MAXANISOTROPY ...
-    dirty_fixed_gl = 1u << 14,    // provoking vertex, UBO binding, dither: set once
+    dirty_framebuffer = 1u << 0,        // render target, depth-stencil, the FBO they attach to
+    dirty_viewport = 1u << 1,           // SetViewport: the GL viewport and depth range
+    dirty_viewport_uniforms = 1u << 2,  // SetViewport: the shaders' viewport and pixel-centre offset
+    dirty_depth = 1u << 3,              // ZENABLE, ZFUNC, the FVF's position type (depth clamp)
+    dirty_stencil = 1u << 4,            // STENCILENABLE/FUNC/REF/MASK/FAIL/ZFAIL/PASS
+    dirty_blend = 1u << 5,              // ALPHABLENDENABLE, SRCBLEND, DESTBLEND, BLENDOP
+    dirty_raster = 1u << 6,             // CULLMODE, FILLMODE
+    dirty_write_masks = 1u << 7,        // ZWRITEENABLE, COLORWRITEENABLE, STENCILWRITEMASK
+    dirty_ffp_key = 1u << 8,            // anything build_key() reads: program choice, clip planes on
+    dirty_render_state_uniforms = 1u << 9, // ALPHAREF, AMBIENT, TEXTUREFACTOR, FOGCOLOR/START/END
+    dirty_transforms = 1u << 10,        // SetTransform (WORLD, VIEW, PROJECTION, TEXTURE0..1)
+    dirty_lights = 1u << 11,            // SetLight / LightEnable: repack the enabled lights
+    dirty_textures = 1u << 12,          // SetTexture or the render target changed
+    dirty_samplers = 1u << 13,          // ADDRESS*, *FILTER, BORDERCOLOR, MAXANISOTROPY ...
+    dirty_material = 1u << 14,          // SetMaterial
+    dirty_clip_planes = 1u << 15,       // SetClipPlane
     dirty_all = 0xffffffffu,
 };
 
@@ -194,15 +194,16 @@ public:
     HRESULT STDMETHODCALLTYPE DeletePatch(UINT Handle) override;
 
     // --- internal API ---
-    GlBackend &backend() { return *backend_; }
-    const GlFunctions &gl() const { return backend_->gl(); }
-    bool make_current() { return backend_->make_current(); }
+    GlRenderer &renderer() { return *renderer_; }
+    GlBackend &backend() { return renderer_->backend(); }
+    // White-box tests read GL state through this; the library goes through renderer().
+    const GlFunctions &gl() const { return renderer_->gl(); }
+    bool make_current() { return renderer_->make_current(); }
 
-    // Binds the current FBO with the current render target / depth-stencil
-    // attached and sends the viewport: everything a Clear or Draw* needs.
-    // Issue 4 adds its render-state / transform / stage flush after this.
-    void prepare_draw();
-    void mark_dirty(uint32_t bits) { dirty_ |= bits; }
+    // Makes the context current, attaches the current render target /
+    // depth-stencil to the current FBO, binds it and sends the viewport:
+    // everything a Clear or Draw* needs.
+    void bind_render_targets();
 
     Surface8 *render_target() const { return state_.render_target; }
     Surface8 *depth_stencil() const { return state_.depth_stencil; }
@@ -215,14 +216,9 @@ public:
     // puts the previous one back at EndScene (attachments follow the D3D state).
     GLuint framebuffer_object() const { return current_fbo_; }
     void set_framebuffer_object(GLuint fbo);
-    // Forget the attachment cache of an FBO that is being deleted.
-    void forget_framebuffer_object(GLuint fbo);
-
-    // GL objects of device/internal_draw.cpp (test-only draw path), freed with the device.
-    struct InternalDrawResources {
-        GLuint program = 0, vao = 0, vbo = 0, sampler = 0;
-    };
-    InternalDrawResources &internal_draw_resources() { return internal_draw_; }
+    // Deletes an FBO made with renderer().create_framebuffer(); if it is the
+    // current one, the device's own FBO becomes current.
+    void delete_framebuffer_object(GLuint fbo);
 
     // D3DPOOL_DEFAULT resources alive on this device (textures, render targets,
     // depth-stencil surfaces, vertex/index buffers): each registers itself at
@@ -298,40 +294,6 @@ private:
         IndexBuffer8 *indices = nullptr;
         UINT base_vertex_index = 0;
     };
-    // GL objects and derived values of the draw path (device8_draw.cpp).
-    struct DrawResources {
-        FfpProgramCache programs;
-        GLuint ubo = 0, up_vbo = 0, up_ibo = 0;
-        GLuint samplers[kTextureStages] = {};
-        // Per FVF: attribute formats set once; the buffers attached last, by
-        // buffer serial (GL names are reused), so unchanged bindings are not re-sent.
-        struct VertexArray {
-            GLuint name = 0;
-            uint64_t vertex_buffer = 0, index_buffer = 0;
-            GLsizei stride = 0;
-        };
-        std::map<DWORD, VertexArray> vaos;
-        ffp::FfpUniforms uniforms;
-        ffp::FfpKey key = {};
-        GLuint program = 0;
-        std::string key_error; // non-empty: the current state cannot be drawn
-        uint8_t clip_mask = 0;  // GL_CLIP_DISTANCEi enabled
-        D3DVIEWPORT8 uniform_viewport = {}; // the viewport FfpUniforms holds
-        uint64_t key_render_target = 0; // serial of the render target the key/textures were built for
-        bool rt_texture_unbound[kTextureStages] = {};
-        // What GL holds now, so that unchanged values are not sent again
-        // (reset by dirty_fixed_gl, which code that touches GL behind the
-        // draw path's back sets through dirty_all).
-        struct SamplerValues {
-            GLint wrap_s, wrap_t, mag, min;
-            float border[4];
-            float anisotropy, lod_bias, min_lod;
-        };
-        SamplerValues sampler_values[kTextureStages] = {};
-        bool sampler_values_valid[kTextureStages] = {};
-        GLuint bound_textures[kTextureStages] = {};
-        GLuint bound_program = 0, bound_vao = 0;
-    };
     // State blocks (state_block.cpp). capture_state_block: the current values
     // of the states the block contains; apply_state_block: sets them through
     // the Set* methods (unchanged render / stage states skipped).
@@ -347,17 +309,12 @@ private:
     std::string build_current_key(ffp::FfpKey *out);
     void flush_samplers();
     void flush_textures(const char *fn);
-    // The FVF's VAO with stream 0 = (buffer, stride) and the element buffer
-    // attached (serials identify the buffers; 0 index serial = leave as is), bound.
-    void bind_vertex_input(DWORD fvf, GLuint vb, uint64_t vb_serial, GLsizei stride, GLuint ib, uint64_t ib_serial);
+    void flush_uniforms();
     void set_stream0(VertexBuffer8 *vb, UINT stride);
     HRESULT record_stream0(VertexBuffer8 *vb, UINT stride); // SetStreamSource while recording
     void set_indices(IndexBuffer8 *ib, UINT base);
-    struct Attachments {
-        uint64_t color = 0, depth = 0; // Surface8 serials
-    };
 
-    std::unique_ptr<GlBackend> backend_;
+    std::unique_ptr<GlRenderer> renderer_;
     Direct3D8 *d3d_ = nullptr;
     D3DDEVICE_CREATION_PARAMETERS creation_ = {};
     D3DPRESENT_PARAMETERS present_parameters_ = {};
@@ -370,16 +327,15 @@ private:
     UINT present_count_ = 0;
     GLuint default_fbo_ = 0;
     GLuint current_fbo_ = 0;
-    GLuint bound_fbo_ = 0;
-    std::map<GLuint, Attachments> attachments_;
     struct TrackedResource {
         const char *kind;
         PublicRefs public_refs;
     };
     std::map<const void *, TrackedResource> default_pool_;
-    InternalDrawResources internal_draw_;
     DrawState draw_;
-    DrawResources draw_gl_;
+    // Stages whose texture is the current render target's (drawn as unbound);
+    // build_current_key() sets them.
+    bool rt_texture_unbound_[kTextureStages] = {};
     // Tokens are never reused: a deleted token stays invalid.
     std::map<DWORD, std::unique_ptr<StateBlock>> state_blocks_;
     DWORD next_state_block_token_ = 1;

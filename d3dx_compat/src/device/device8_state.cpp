@@ -1,4 +1,4 @@
-// IDirect3DDevice8: the fixed-function state methods (issue 4). Setters
+// IDirect3DDevice8: the fixed-function state methods. Setters
 // validate and record the D3D values verbatim in draw_ and mark what changed
 // in dirty_; device8_draw.cpp translates to GL at draw time.
 // Values outside the supported subset are refused here with one line naming
@@ -20,20 +20,6 @@
 
 namespace d3dx_compat {
 namespace {
-
-DWORD float_bits(float f)
-{
-    DWORD d;
-    std::memcpy(&d, &f, sizeof d);
-    return d;
-}
-
-float bits_float(DWORD d)
-{
-    float f;
-    std::memcpy(&f, &d, sizeof f);
-    return f;
-}
 
 const D3DMATRIX kIdentity = {{{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}}};
 
@@ -57,6 +43,91 @@ enum class Rs {
     only_default, // unsupported feature: only its default value (or an equivalent) is accepted
 };
 
+// Every D3D8 render state, one row each: name, how SetRenderState checks the
+// value (Rs), the dirty group it belongs to (which translation in
+// device8_draw.cpp reads it; 0: read nowhere at draw time) and its CreateDevice
+// default (DirectX 8.1 SDK, "Render States"; Wine's state init). Floats are
+// their bit patterns. ZENABLE's default follows the auto depth-stencil
+// (default_render_states). docs/conventions.md: adding a render state.
+constexpr DWORD kF0 = 0x00000000u, kF1 = 0x3f800000u, kF64 = 0x42800000u; // 0.0f, 1.0f, 64.0f
+#define D3DX_COMPAT_RENDER_STATES(X)                                                      \
+    X(D3DRS_ZENABLE, zenable, dirty_depth, D3DZB_FALSE)                                   \
+    X(D3DRS_FILLMODE, fill, dirty_raster, D3DFILL_SOLID)                                  \
+    X(D3DRS_SHADEMODE, shade, dirty_ffp_key, D3DSHADE_GOURAUD)                            \
+    X(D3DRS_LINEPATTERN, only_default, 0, 0)                                              \
+    X(D3DRS_ZWRITEENABLE, boolean, dirty_write_masks, TRUE)                               \
+    X(D3DRS_ALPHATESTENABLE, boolean, dirty_ffp_key, FALSE)                               \
+    X(D3DRS_LASTPIXEL, any, 0, TRUE)                                                      \
+    X(D3DRS_SRCBLEND, blend, dirty_blend, D3DBLEND_ONE)                                   \
+    X(D3DRS_DESTBLEND, blend, dirty_blend, D3DBLEND_ZERO)                                 \
+    X(D3DRS_CULLMODE, cull, dirty_raster, D3DCULL_CCW)                                    \
+    X(D3DRS_ZFUNC, cmp, dirty_depth, D3DCMP_LESSEQUAL)                                    \
+    X(D3DRS_ALPHAREF, any, dirty_render_state_uniforms, 0)                                \
+    X(D3DRS_ALPHAFUNC, cmp, dirty_ffp_key, D3DCMP_ALWAYS)                                 \
+    X(D3DRS_DITHERENABLE, boolean, 0, FALSE)                                              \
+    X(D3DRS_ALPHABLENDENABLE, boolean, dirty_blend, FALSE)                                \
+    X(D3DRS_FOGENABLE, boolean, dirty_ffp_key, FALSE)                                     \
+    X(D3DRS_SPECULARENABLE, boolean, dirty_ffp_key, FALSE)                                \
+    X(D3DRS_ZVISIBLE, only_default, 0, 0)                                                 \
+    X(D3DRS_FOGCOLOR, any, dirty_render_state_uniforms, 0)                                \
+    X(D3DRS_FOGTABLEMODE, only_default, dirty_ffp_key, D3DFOG_NONE)                       \
+    X(D3DRS_FOGSTART, any, dirty_render_state_uniforms, kF0)                              \
+    X(D3DRS_FOGEND, any, dirty_render_state_uniforms, kF1)                                \
+    X(D3DRS_FOGDENSITY, any, 0, kF1)                                                      \
+    X(D3DRS_EDGEANTIALIAS, only_default, 0, FALSE)                                        \
+    X(D3DRS_ZBIAS, only_default, 0, 0)                                                    \
+    X(D3DRS_RANGEFOGENABLE, only_default, dirty_ffp_key, FALSE)                           \
+    X(D3DRS_STENCILENABLE, boolean, dirty_stencil, FALSE)                                 \
+    X(D3DRS_STENCILFAIL, stencil_op, dirty_stencil, D3DSTENCILOP_KEEP)                    \
+    X(D3DRS_STENCILZFAIL, stencil_op, dirty_stencil, D3DSTENCILOP_KEEP)                   \
+    X(D3DRS_STENCILPASS, stencil_op, dirty_stencil, D3DSTENCILOP_KEEP)                    \
+    X(D3DRS_STENCILFUNC, cmp, dirty_stencil, D3DCMP_ALWAYS)                               \
+    X(D3DRS_STENCILREF, any, dirty_stencil, 0)                                            \
+    X(D3DRS_STENCILMASK, any, dirty_stencil, 0xffffffffu)                                 \
+    X(D3DRS_STENCILWRITEMASK, any, dirty_write_masks, 0xffffffffu)                        \
+    X(D3DRS_TEXTUREFACTOR, any, dirty_render_state_uniforms, 0xffffffffu)                 \
+    X(D3DRS_WRAP0, only_default, 0, 0)                                                    \
+    X(D3DRS_WRAP1, only_default, 0, 0)                                                    \
+    X(D3DRS_WRAP2, only_default, 0, 0)                                                    \
+    X(D3DRS_WRAP3, only_default, 0, 0)                                                    \
+    X(D3DRS_WRAP4, only_default, 0, 0)                                                    \
+    X(D3DRS_WRAP5, only_default, 0, 0)                                                    \
+    X(D3DRS_WRAP6, only_default, 0, 0)                                                    \
+    X(D3DRS_WRAP7, only_default, 0, 0)                                                    \
+    X(D3DRS_CLIPPING, boolean, dirty_ffp_key, TRUE)                                       \
+    X(D3DRS_LIGHTING, boolean, dirty_ffp_key, TRUE)                                       \
+    X(D3DRS_AMBIENT, any, dirty_render_state_uniforms, 0)                                 \
+    X(D3DRS_FOGVERTEXMODE, fog_vertex, dirty_ffp_key, D3DFOG_NONE)                        \
+    X(D3DRS_COLORVERTEX, boolean, dirty_ffp_key, TRUE)                                    \
+    X(D3DRS_LOCALVIEWER, boolean, dirty_ffp_key, TRUE)                                    \
+    X(D3DRS_NORMALIZENORMALS, boolean, dirty_ffp_key, FALSE)                              \
+    X(D3DRS_DIFFUSEMATERIALSOURCE, mcs, dirty_ffp_key, D3DMCS_COLOR1)                     \
+    X(D3DRS_SPECULARMATERIALSOURCE, mcs, dirty_ffp_key, D3DMCS_COLOR2)                    \
+    X(D3DRS_AMBIENTMATERIALSOURCE, mcs, dirty_ffp_key, D3DMCS_MATERIAL)                   \
+    X(D3DRS_EMISSIVEMATERIALSOURCE, mcs, dirty_ffp_key, D3DMCS_MATERIAL)                  \
+    X(D3DRS_VERTEXBLEND, only_default, dirty_ffp_key, D3DVBF_DISABLE)                     \
+    X(D3DRS_CLIPPLANEENABLE, clip_planes, dirty_ffp_key, 0)                               \
+    X(D3DRS_SOFTWAREVERTEXPROCESSING, boolean, 0, FALSE)                                  \
+    X(D3DRS_POINTSIZE, only_default, 0, kF1)                                              \
+    X(D3DRS_POINTSIZE_MIN, any, 0, kF0)                                                   \
+    X(D3DRS_POINTSPRITEENABLE, only_default, 0, FALSE)                                    \
+    X(D3DRS_POINTSCALEENABLE, only_default, 0, FALSE)                                     \
+    X(D3DRS_POINTSCALE_A, any, 0, kF1)                                                    \
+    X(D3DRS_POINTSCALE_B, any, 0, kF0)                                                    \
+    X(D3DRS_POINTSCALE_C, any, 0, kF0)                                                    \
+    X(D3DRS_MULTISAMPLEANTIALIAS, boolean, 0, TRUE)                                       \
+    X(D3DRS_MULTISAMPLEMASK, any, 0, 0xffffffffu)                                         \
+    X(D3DRS_PATCHEDGESTYLE, only_default, 0, D3DPATCHEDGE_DISCRETE)                       \
+    X(D3DRS_PATCHSEGMENTS, any, 0, kF1)                                                   \
+    X(D3DRS_DEBUGMONITORTOKEN, any, 0, 0xbaadcafeu) /* as Wine's state init */            \
+    X(D3DRS_POINTSIZE_MAX, any, 0, kF64)                                                  \
+    X(D3DRS_INDEXEDVERTEXBLENDENABLE, only_default, 0, FALSE)                             \
+    X(D3DRS_COLORWRITEENABLE, color_write, dirty_write_masks, 0xfu)                       \
+    X(D3DRS_TWEENFACTOR, any, 0, kF0)                                                     \
+    X(D3DRS_BLENDOP, blend_op, dirty_blend, D3DBLENDOP_ADD)                               \
+    X(D3DRS_POSITIONORDER, any, 0, D3DORDER_CUBIC)                                        \
+    X(D3DRS_NORMALORDER, any, 0, D3DORDER_LINEAR)
+
 struct RsInfo {
     const char *name;
     Rs kind;
@@ -66,140 +137,23 @@ struct RsInfo {
 RsInfo rs_info(DWORD state)
 {
     switch (state) {
-#define RS(name, kind, dirty) \
-    case name: return {#name, Rs::kind, dirty};
-        RS(D3DRS_ZENABLE, zenable, dirty_depth)
-        RS(D3DRS_FILLMODE, fill, dirty_raster)
-        RS(D3DRS_SHADEMODE, shade, dirty_ffp_key)
-        RS(D3DRS_LINEPATTERN, only_default, 0)
-        RS(D3DRS_ZWRITEENABLE, boolean, dirty_write_masks)
-        RS(D3DRS_ALPHATESTENABLE, boolean, dirty_ffp_key)
-        RS(D3DRS_LASTPIXEL, any, 0)
-        RS(D3DRS_SRCBLEND, blend, dirty_blend)
-        RS(D3DRS_DESTBLEND, blend, dirty_blend)
-        RS(D3DRS_CULLMODE, cull, dirty_raster)
-        RS(D3DRS_ZFUNC, cmp, dirty_depth)
-        RS(D3DRS_ALPHAREF, any, dirty_uniforms)
-        RS(D3DRS_ALPHAFUNC, cmp, dirty_ffp_key)
-        RS(D3DRS_DITHERENABLE, boolean, 0)
-        RS(D3DRS_ALPHABLENDENABLE, boolean, dirty_blend)
-        RS(D3DRS_FOGENABLE, boolean, dirty_ffp_key)
-        RS(D3DRS_SPECULARENABLE, boolean, dirty_ffp_key)
-        RS(D3DRS_ZVISIBLE, only_default, 0)
-        RS(D3DRS_FOGCOLOR, any, dirty_uniforms)
-        RS(D3DRS_FOGTABLEMODE, only_default, dirty_ffp_key)
-        RS(D3DRS_FOGSTART, any, dirty_uniforms)
-        RS(D3DRS_FOGEND, any, dirty_uniforms)
-        RS(D3DRS_FOGDENSITY, any, 0)
-        RS(D3DRS_EDGEANTIALIAS, only_default, 0)
-        RS(D3DRS_ZBIAS, only_default, 0)
-        RS(D3DRS_RANGEFOGENABLE, only_default, dirty_ffp_key)
-        RS(D3DRS_STENCILENABLE, boolean, dirty_stencil)
-        RS(D3DRS_STENCILFAIL, stencil_op, dirty_stencil)
-        RS(D3DRS_STENCILZFAIL, stencil_op, dirty_stencil)
-        RS(D3DRS_STENCILPASS, stencil_op, dirty_stencil)
-        RS(D3DRS_STENCILFUNC, cmp, dirty_stencil)
-        RS(D3DRS_STENCILREF, any, dirty_stencil)
-        RS(D3DRS_STENCILMASK, any, dirty_stencil)
-        RS(D3DRS_STENCILWRITEMASK, any, dirty_write_masks)
-        RS(D3DRS_TEXTUREFACTOR, any, dirty_uniforms)
-        RS(D3DRS_WRAP0, only_default, 0)
-        RS(D3DRS_WRAP1, only_default, 0)
-        RS(D3DRS_WRAP2, only_default, 0)
-        RS(D3DRS_WRAP3, only_default, 0)
-        RS(D3DRS_WRAP4, only_default, 0)
-        RS(D3DRS_WRAP5, only_default, 0)
-        RS(D3DRS_WRAP6, only_default, 0)
-        RS(D3DRS_WRAP7, only_default, 0)
-        RS(D3DRS_CLIPPING, boolean, dirty_ffp_key)
-        RS(D3DRS_LIGHTING, boolean, dirty_ffp_key)
-        RS(D3DRS_AMBIENT, any, dirty_uniforms)
-        RS(D3DRS_FOGVERTEXMODE, fog_vertex, dirty_ffp_key)
-        RS(D3DRS_COLORVERTEX, boolean, dirty_ffp_key)
-        RS(D3DRS_LOCALVIEWER, boolean, dirty_ffp_key)
-        RS(D3DRS_NORMALIZENORMALS, boolean, dirty_ffp_key)
-        RS(D3DRS_DIFFUSEMATERIALSOURCE, mcs, dirty_ffp_key)
-        RS(D3DRS_SPECULARMATERIALSOURCE, mcs, dirty_ffp_key)
-        RS(D3DRS_AMBIENTMATERIALSOURCE, mcs, dirty_ffp_key)
-        RS(D3DRS_EMISSIVEMATERIALSOURCE, mcs, dirty_ffp_key)
-        RS(D3DRS_VERTEXBLEND, only_default, dirty_ffp_key)
-        RS(D3DRS_CLIPPLANEENABLE, clip_planes, dirty_ffp_key)
-        RS(D3DRS_SOFTWAREVERTEXPROCESSING, boolean, 0)
-        RS(D3DRS_POINTSIZE, only_default, 0)
-        RS(D3DRS_POINTSIZE_MIN, any, 0)
-        RS(D3DRS_POINTSPRITEENABLE, only_default, 0)
-        RS(D3DRS_POINTSCALEENABLE, only_default, 0)
-        RS(D3DRS_POINTSCALE_A, any, 0)
-        RS(D3DRS_POINTSCALE_B, any, 0)
-        RS(D3DRS_POINTSCALE_C, any, 0)
-        RS(D3DRS_MULTISAMPLEANTIALIAS, boolean, 0)
-        RS(D3DRS_MULTISAMPLEMASK, any, 0)
-        RS(D3DRS_PATCHEDGESTYLE, only_default, 0)
-        RS(D3DRS_PATCHSEGMENTS, any, 0)
-        RS(D3DRS_DEBUGMONITORTOKEN, any, 0)
-        RS(D3DRS_POINTSIZE_MAX, any, 0)
-        RS(D3DRS_INDEXEDVERTEXBLENDENABLE, only_default, 0)
-        RS(D3DRS_COLORWRITEENABLE, color_write, dirty_write_masks)
-        RS(D3DRS_TWEENFACTOR, any, 0)
-        RS(D3DRS_BLENDOP, blend_op, dirty_blend)
-        RS(D3DRS_POSITIONORDER, any, 0)
-        RS(D3DRS_NORMALORDER, any, 0)
-#undef RS
+#define D3DX_COMPAT_RS_INFO(name, kind, dirty, value) \
+    case name: return {#name, Rs::kind, static_cast<DWORD>(dirty)};
+        D3DX_COMPAT_RENDER_STATES(D3DX_COMPAT_RS_INFO)
+#undef D3DX_COMPAT_RS_INFO
     default: return {nullptr, Rs::unknown, 0};
     }
 }
 
-// D3D8's CreateDevice defaults (DirectX 8.1 SDK, "Render States"; Wine's
-// state init). ZENABLE depends on the auto depth-stencil.
+// D3D8's CreateDevice defaults (the table's last column); states outside the
+// table are 0. ZENABLE is TRUE with an auto depth-stencil.
 void default_render_states(DWORD rs[Device8::kRenderStateCount], bool auto_depth)
 {
     for (int i = 0; i < Device8::kRenderStateCount; ++i) rs[i] = 0;
-    rs[D3DRS_ZENABLE] = auto_depth ? D3DZB_TRUE : D3DZB_FALSE;
-    rs[D3DRS_FILLMODE] = D3DFILL_SOLID;
-    rs[D3DRS_SHADEMODE] = D3DSHADE_GOURAUD;
-    rs[D3DRS_ZWRITEENABLE] = TRUE;
-    rs[D3DRS_LASTPIXEL] = TRUE;
-    rs[D3DRS_SRCBLEND] = D3DBLEND_ONE;
-    rs[D3DRS_DESTBLEND] = D3DBLEND_ZERO;
-    rs[D3DRS_CULLMODE] = D3DCULL_CCW;
-    rs[D3DRS_ZFUNC] = D3DCMP_LESSEQUAL;
-    rs[D3DRS_ALPHAFUNC] = D3DCMP_ALWAYS;
-    rs[D3DRS_FOGSTART] = float_bits(0.0f);
-    rs[D3DRS_FOGEND] = float_bits(1.0f);
-    rs[D3DRS_FOGDENSITY] = float_bits(1.0f);
-    rs[D3DRS_STENCILFAIL] = D3DSTENCILOP_KEEP;
-    rs[D3DRS_STENCILZFAIL] = D3DSTENCILOP_KEEP;
-    rs[D3DRS_STENCILPASS] = D3DSTENCILOP_KEEP;
-    rs[D3DRS_STENCILFUNC] = D3DCMP_ALWAYS;
-    rs[D3DRS_STENCILMASK] = 0xffffffffu;
-    rs[D3DRS_STENCILWRITEMASK] = 0xffffffffu;
-    rs[D3DRS_TEXTUREFACTOR] = 0xffffffffu;
-    rs[D3DRS_CLIPPING] = TRUE;
-    rs[D3DRS_LIGHTING] = TRUE;
-    rs[D3DRS_FOGVERTEXMODE] = D3DFOG_NONE;
-    rs[D3DRS_COLORVERTEX] = TRUE;
-    rs[D3DRS_LOCALVIEWER] = TRUE;
-    rs[D3DRS_DIFFUSEMATERIALSOURCE] = D3DMCS_COLOR1;
-    rs[D3DRS_SPECULARMATERIALSOURCE] = D3DMCS_COLOR2;
-    rs[D3DRS_AMBIENTMATERIALSOURCE] = D3DMCS_MATERIAL;
-    rs[D3DRS_EMISSIVEMATERIALSOURCE] = D3DMCS_MATERIAL;
-    rs[D3DRS_VERTEXBLEND] = D3DVBF_DISABLE;
-    rs[D3DRS_POINTSIZE] = float_bits(1.0f);
-    rs[D3DRS_POINTSIZE_MIN] = float_bits(0.0f);
-    rs[D3DRS_POINTSCALE_A] = float_bits(1.0f);
-    rs[D3DRS_POINTSCALE_B] = float_bits(0.0f);
-    rs[D3DRS_POINTSCALE_C] = float_bits(0.0f);
-    rs[D3DRS_MULTISAMPLEANTIALIAS] = TRUE;
-    rs[D3DRS_MULTISAMPLEMASK] = 0xffffffffu;
-    rs[D3DRS_PATCHEDGESTYLE] = D3DPATCHEDGE_DISCRETE;
-    rs[D3DRS_PATCHSEGMENTS] = float_bits(1.0f);
-    rs[D3DRS_DEBUGMONITORTOKEN] = 0xbaadcafe; // as Wine's state init
-    rs[D3DRS_POINTSIZE_MAX] = float_bits(64.0f);
-    rs[D3DRS_COLORWRITEENABLE] = 0xf;
-    rs[D3DRS_TWEENFACTOR] = float_bits(0.0f);
-    rs[D3DRS_BLENDOP] = D3DBLENDOP_ADD;
-    rs[D3DRS_POSITIONORDER] = D3DORDER_CUBIC;
-    rs[D3DRS_NORMALORDER] = D3DORDER_LINEAR;
+#define D3DX_COMPAT_RS_DEFAULT(name, kind, dirty, value) rs[name] = static_cast<DWORD>(value);
+    D3DX_COMPAT_RENDER_STATES(D3DX_COMPAT_RS_DEFAULT)
+#undef D3DX_COMPAT_RS_DEFAULT
+    if (auto_depth) rs[D3DRS_ZENABLE] = D3DZB_TRUE;
 }
 
 void default_stage_states(DWORD ts[Device8::kStageStateCount], DWORD stage)
@@ -302,8 +256,6 @@ void Device8::init_draw_state()
     for (D3DMATRIX &t : draw_.texture) t = kIdentity;
     default_render_states(draw_.render_states, present_parameters_.EnableAutoDepthStencil != FALSE);
     for (DWORD s = 0; s < kStageCount; ++s) default_stage_states(draw_.stage_states[s], s);
-    ffp::init_uniforms(draw_gl_.uniforms);
-    draw_gl_.key_error.clear();
     dirty_ = dirty_all;
 }
 
@@ -318,8 +270,6 @@ void Device8::reset_draw_state()
     set_stream0(nullptr, 0);
     set_indices(nullptr, 0);
     init_draw_state();
-    // init_uniforms() cleared the viewport uniforms: make flush_draw_state() resend them.
-    draw_gl_.uniform_viewport = D3DVIEWPORT8{};
 }
 
 void Device8::release_draw_state()
@@ -331,15 +281,6 @@ void Device8::release_draw_state()
     }
     set_stream0(nullptr, 0);
     set_indices(nullptr, 0);
-    draw_gl_.programs.clear(*backend_);
-    for (auto &v : draw_gl_.vaos) backend_->delete_object(GlObjectKind::vertex_array, v.second.name);
-    draw_gl_.vaos.clear();
-    backend_->delete_object(GlObjectKind::buffer, draw_gl_.ubo);
-    backend_->delete_object(GlObjectKind::buffer, draw_gl_.up_vbo);
-    backend_->delete_object(GlObjectKind::buffer, draw_gl_.up_ibo);
-    for (GLuint &s : draw_gl_.samplers) backend_->delete_object(GlObjectKind::sampler, s);
-    draw_gl_.ubo = draw_gl_.up_vbo = draw_gl_.up_ibo = 0;
-    for (GLuint &s : draw_gl_.samplers) s = 0;
 }
 
 // ---------------------------------------------------------------- transforms
@@ -348,7 +289,6 @@ HRESULT STDMETHODCALLTYPE Device8::SetTransform(D3DTRANSFORMSTATETYPE State, CON
 {
     static const char *const fn = "IDirect3DDevice8::SetTransform";
     if (!pMatrix) return report_invalid_call(fn, "NULL pMatrix");
-    ffp::FfpUniforms &u = draw_gl_.uniforms;
     const int t = texture_transform_index(State);
     if (recording_) {
         for (int i = 0; i < StateBlock::kTransforms; ++i)
@@ -359,25 +299,17 @@ HRESULT STDMETHODCALLTYPE Device8::SetTransform(D3DTRANSFORMSTATETYPE State, CON
             }
         return report_unsupported(fn, "this transform state (supported: WORLD, VIEW, PROJECTION, TEXTURE0..1)");
     }
-    if (State == D3DTS_WORLD) {
+    if (State == D3DTS_WORLD)
         draw_.world = *pMatrix;
-        ffp::set_matrix(u.world, *pMatrix);
-        dirty_ |= dirty_uniforms | dirty_derived;
-    } else if (State == D3DTS_VIEW) {
+    else if (State == D3DTS_VIEW)
         draw_.view = *pMatrix;
-        ffp::set_matrix(u.view, *pMatrix);
-        dirty_ |= dirty_uniforms | dirty_derived;
-    } else if (State == D3DTS_PROJECTION) {
+    else if (State == D3DTS_PROJECTION)
         draw_.projection = *pMatrix;
-        ffp::set_matrix(u.projection, *pMatrix);
-        dirty_ |= dirty_uniforms;
-    } else if (t >= 0) {
+    else if (t >= 0)
         draw_.texture[t] = *pMatrix;
-        ffp::set_matrix(u.texture_matrix[t], *pMatrix);
-        dirty_ |= dirty_uniforms;
-    } else {
+    else
         return report_unsupported(fn, "this transform state (supported: WORLD, VIEW, PROJECTION, TEXTURE0..1)");
-    }
+    dirty_ |= dirty_transforms;
     return D3D_OK;
 }
 
@@ -471,20 +403,6 @@ HRESULT Device8::set_render_state_checked(const char *fn, D3DRENDERSTATETYPE Sta
     if (draw_.render_states[index] == Value) return D3D_OK;
     draw_.render_states[index] = Value;
     dirty_ |= info.dirty;
-    ffp::FfpUniforms &u = draw_gl_.uniforms;
-    switch (State) {
-    case D3DRS_ALPHAREF: u.alpha_ref = static_cast<float>(Value & 0xffu); break;
-    case D3DRS_AMBIENT: ffp::color_from_argb(u.global_ambient, Value); break;
-    case D3DRS_TEXTUREFACTOR: ffp::color_from_argb(u.texture_factor, Value); break;
-    case D3DRS_FOGCOLOR:
-    case D3DRS_FOGSTART:
-    case D3DRS_FOGEND:
-        ffp::set_fog(u, bits_float(draw_.render_states[D3DRS_FOGSTART]), bits_float(draw_.render_states[D3DRS_FOGEND]),
-                     draw_.render_states[D3DRS_FOGCOLOR]);
-        break;
-    case D3DRS_ZENABLE: dirty_ |= dirty_write_masks; break;
-    default: break;
-    }
     return D3D_OK;
 }
 
@@ -515,8 +433,7 @@ HRESULT STDMETHODCALLTYPE Device8::SetMaterial(CONST D3DMATERIAL8 *pMaterial)
         return D3D_OK;
     }
     draw_.material = *pMaterial;
-    ffp::set_material(draw_gl_.uniforms.material, *pMaterial);
-    dirty_ |= dirty_uniforms;
+    dirty_ |= dirty_material;
     return D3D_OK;
 }
 
@@ -567,7 +484,8 @@ HRESULT STDMETHODCALLTYPE Device8::SetLight(DWORD Index, CONST D3DLIGHT8 *pLight
         draw_.lights.emplace(Index, LightSlot{*pLight, false});
     else
         it->second.light = *pLight;
-    dirty_ |= dirty_lights;
+    // The light's type is part of the key.
+    dirty_ |= dirty_lights | dirty_ffp_key;
     return D3D_OK;
 }
 
@@ -604,7 +522,7 @@ HRESULT STDMETHODCALLTYPE Device8::LightEnable(DWORD Index, BOOL Enable)
     // with more than 8 (and LIGHTING on) is refused by build_key().
     if (it->second.enabled != enable) {
         it->second.enabled = enable;
-        dirty_ |= dirty_lights;
+        dirty_ |= dirty_lights | dirty_ffp_key;
     }
     return D3D_OK;
 }
@@ -630,11 +548,8 @@ HRESULT STDMETHODCALLTYPE Device8::SetClipPlane(DWORD Index, CONST float *pPlane
         for (int i = 0; i < 4; ++i) recording_->clip_planes[Index][i] = pPlane[i];
         return D3D_OK;
     }
-    for (int i = 0; i < 4; ++i) {
-        draw_.clip_planes[Index][i] = pPlane[i];
-        draw_gl_.uniforms.clip_planes[Index][i] = pPlane[i];
-    }
-    dirty_ |= dirty_uniforms;
+    for (int i = 0; i < 4; ++i) draw_.clip_planes[Index][i] = pPlane[i];
+    dirty_ |= dirty_clip_planes;
     return D3D_OK;
 }
 
@@ -804,7 +719,7 @@ HRESULT STDMETHODCALLTYPE Device8::SetVertexShader(DWORD Handle)
     }
     if (draw_.fvf != Handle) {
         draw_.fvf = Handle;
-        dirty_ |= dirty_ffp_key;
+        dirty_ |= dirty_ffp_key | dirty_depth; // the position type decides the depth clamp
     }
     return D3D_OK;
 }

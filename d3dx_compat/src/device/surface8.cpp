@@ -24,8 +24,10 @@ Surface8::~Surface8()
     if (tracked_) device_->untrack_default_pool(this);
     if (owns_gl_name_ && gl_name_) {
         device_->make_current();
-        device_->backend().delete_object(
-            storage_ == Storage::gl_renderbuffer ? GlObjectKind::renderbuffer : GlObjectKind::texture, gl_name_);
+        if (storage_ == Storage::gl_renderbuffer)
+            device_->renderer().delete_renderbuffer(gl_name_);
+        else
+            device_->renderer().delete_texture(gl_name_);
     }
     if (holds_device_ref_) device_->Release();
 }
@@ -80,7 +82,7 @@ Surface8 *Surface8::create_implicit(Device8 *device, const D3DSURFACE_DESC &desc
 
 bool Surface8::allocate_storage()
 {
-    const GlFunctions &gl = device_->gl();
+    GlRenderer &r = device_->renderer();
     switch (role_) {
     case Role::image:
         storage_ = Storage::system_memory;
@@ -88,19 +90,17 @@ bool Surface8::allocate_storage()
         return true;
     case Role::depth_stencil:
         storage_ = Storage::gl_renderbuffer;
-        gl_name_ = device_->backend().create_renderbuffer();
+        gl_name_ = r.create_renderbuffer(format_.internal_format, static_cast<GLsizei>(desc_.Width),
+                                         static_cast<GLsizei>(desc_.Height));
         if (!gl_name_) return false;
         owns_gl_name_ = true;
-        gl.NamedRenderbufferStorage(gl_name_, format_.internal_format, static_cast<GLsizei>(desc_.Width),
-                                    static_cast<GLsizei>(desc_.Height));
         return true;
     case Role::render_target:
         storage_ = Storage::gl_texture;
-        gl_name_ = device_->backend().create_texture(GL_TEXTURE_2D);
+        gl_name_ = r.create_texture(1, format_.internal_format, static_cast<GLsizei>(desc_.Width),
+                                    static_cast<GLsizei>(desc_.Height));
         if (!gl_name_) return false;
         owns_gl_name_ = true;
-        gl.TextureStorage2D(gl_name_, 1, format_.internal_format, static_cast<GLsizei>(desc_.Width),
-                            static_cast<GLsizei>(desc_.Height));
         return true;
     default: return false;
     }
@@ -271,11 +271,9 @@ void Surface8::read_pixels(LONG x, LONG y, LONG w, LONG h, void *dst, UINT dst_p
         return;
     }
     device_->make_current();
-    const GlFunctions &gl = device_->gl();
-    gl.PixelStorei(GL_PACK_ROW_LENGTH, static_cast<GLint>(dst_pitch / bpp));
-    gl.GetTextureSubImage(gl_name_, level_, x, y, 0, w, h, 1, format_.format, format_.type,
-                          static_cast<GLsizei>(static_cast<size_t>(dst_pitch) * static_cast<size_t>(h)), dst);
-    gl.PixelStorei(GL_PACK_ROW_LENGTH, 0);
+    device_->renderer().texture_read_back(gl_name_, level_, x, y, w, h, format_.format, format_.type,
+                                          static_cast<GLint>(dst_pitch / bpp),
+                                          static_cast<size_t>(dst_pitch) * static_cast<size_t>(h), dst);
 }
 
 void Surface8::write_pixels(LONG x, LONG y, LONG w, LONG h, const void *src, UINT src_pitch)
@@ -289,10 +287,8 @@ void Surface8::write_pixels(LONG x, LONG y, LONG w, LONG h, const void *src, UIN
         return;
     }
     device_->make_current();
-    const GlFunctions &gl = device_->gl();
-    gl.PixelStorei(GL_UNPACK_ROW_LENGTH, static_cast<GLint>(src_pitch / bpp));
-    gl.TextureSubImage2D(gl_name_, level_, x, y, w, h, format_.format, format_.type, src);
-    gl.PixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    device_->renderer().texture_upload(gl_name_, level_, x, y, w, h, format_.format, format_.type,
+                                       static_cast<GLint>(src_pitch / bpp), src);
 }
 
 void Surface8::copy_rect(Surface8 &src, const RECT &r, Surface8 &dst, POINT p)
@@ -300,8 +296,8 @@ void Surface8::copy_rect(Surface8 &src, const RECT &r, Surface8 &dst, POINT p)
     const LONG w = r.right - r.left, h = r.bottom - r.top;
     if (src.storage_ == Storage::gl_texture && dst.storage_ == Storage::gl_texture) {
         src.device_->make_current();
-        src.device_->gl().CopyImageSubData(src.gl_name_, GL_TEXTURE_2D, src.level_, r.left, r.top, 0, dst.gl_name_,
-                                           GL_TEXTURE_2D, dst.level_, p.x, p.y, 0, w, h, 1);
+        src.device_->renderer().copy_texture(src.gl_name_, src.level_, r.left, r.top, dst.gl_name_, dst.level_, p.x,
+                                             p.y, w, h);
         return;
     }
     const UINT pitch = d3d_pitch_from_width(src.desc_.Format, static_cast<UINT>(w));

@@ -30,7 +30,7 @@ Texture8::~Texture8()
     for (Surface8 *s : levels_) s->destroy_owned();
     if (gl_name_) {
         device_->make_current();
-        device_->backend().delete_object(GlObjectKind::texture, gl_name_);
+        device_->renderer().delete_texture(gl_name_);
     }
     if (holds_device_ref_) device_->Release();
 }
@@ -42,13 +42,12 @@ Texture8 *Texture8::create(Device8 *device, UINT width, UINT height, UINT levels
     if (!gl_pixel_format_from_d3d(format, &f)) return nullptr;
     Texture8 *t = new Texture8(device, usage, format, pool);
     if (pool != D3DPOOL_SYSTEMMEM) {
-        t->gl_name_ = device->backend().create_texture(GL_TEXTURE_2D);
+        t->gl_name_ = device->renderer().create_texture(static_cast<GLsizei>(levels), f.internal_format,
+                                                        static_cast<GLsizei>(width), static_cast<GLsizei>(height));
         if (!t->gl_name_) {
             t->Release();
             return nullptr;
         }
-        device->gl().TextureStorage2D(t->gl_name_, static_cast<GLsizei>(levels), f.internal_format,
-                                      static_cast<GLsizei>(width), static_cast<GLsizei>(height));
     }
     for (UINT i = 0; i < levels; ++i) {
         D3DSURFACE_DESC d = {};
@@ -124,7 +123,7 @@ DWORD STDMETHODCALLTYPE Texture8::SetLOD(DWORD LODNew)
     const DWORD old = lod_;
     lod_ = LODNew < levels_.size() ? LODNew : static_cast<DWORD>(levels_.size() - 1);
     device_->make_current();
-    device_->gl().TextureParameteri(gl_name_, GL_TEXTURE_BASE_LEVEL, static_cast<GLint>(lod_));
+    device_->renderer().set_texture_base_level(gl_name_, static_cast<GLint>(lod_));
     return old;
 }
 
@@ -168,7 +167,7 @@ void Texture8::generate_mips()
 {
     if (!gl_name_ || levels_.size() < 2) return;
     device_->make_current();
-    device_->gl().GenerateTextureMipmap(gl_name_);
+    device_->renderer().generate_mipmaps(gl_name_);
 }
 
 } // namespace d3dx_compat

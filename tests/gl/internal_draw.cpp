@@ -1,4 +1,4 @@
-#include "device/internal_draw.h"
+#include "internal_draw.h"
 
 #include <cstddef>
 #include <string>
@@ -48,31 +48,41 @@ HRESULT internal_draw_triangles(Device8 &device, const InternalVertex *vertices,
 {
     static const char *const fn = "d3dx_compat::internal_draw_triangles";
     if (!vertices || vertex_count % 3) return report_invalid_call(fn, "vertex count is not a multiple of 3");
-    device.prepare_draw();
-    GlBackend &backend = device.backend();
+    device.bind_render_targets();
+    GlRenderer &renderer = device.renderer();
+    GlBackend &backend = renderer.backend();
     const GlFunctions &gl = backend.gl();
-    Device8::InternalDrawResources &r = device.internal_draw_resources();
-    if (!r.program) {
-        std::string log;
-        r.program = backend.create_program(kVertexShader, kFragmentShader, &log);
-        if (!r.program) return report_invalid_call(fn, ("shader build failed: " + log).c_str(), E_FAIL);
-        r.vao = backend.create_vertex_array();
-        r.vbo = backend.create_buffer();
-        r.sampler = backend.create_sampler();
-        gl.SamplerParameteri(r.sampler, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-        gl.SamplerParameteri(r.sampler, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-        gl.SamplerParameteri(r.sampler, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-        gl.SamplerParameteri(r.sampler, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-        gl.VertexArrayVertexBuffer(r.vao, 0, r.vbo, 0, sizeof(InternalVertex));
-        gl.EnableVertexArrayAttrib(r.vao, 0);
-        gl.EnableVertexArrayAttrib(r.vao, 1);
-        gl.EnableVertexArrayAttrib(r.vao, 2);
-        gl.VertexArrayAttribFormat(r.vao, 0, 4, GL_FLOAT, GL_FALSE, offsetof(InternalVertex, x));
-        gl.VertexArrayAttribFormat(r.vao, 1, 2, GL_FLOAT, GL_FALSE, offsetof(InternalVertex, u));
-        // D3DCOLOR is 0xAARRGGBB: bytes B, G, R, A -> GL's BGRA vertex size.
-        gl.VertexArrayAttribFormat(r.vao, 2, GL_BGRA, GL_UNSIGNED_BYTE, GL_TRUE, offsetof(InternalVertex, diffuse));
-        for (GLuint a = 0; a < 3; ++a) gl.VertexArrayAttribBinding(r.vao, a, 0);
-    }
+    // Objects of this draw only: made here, deleted before returning.
+    struct Objects {
+        GlBackend &backend;
+        GLuint program = 0, vao = 0, vbo = 0, sampler = 0;
+        ~Objects()
+        {
+            backend.delete_object(GlObjectKind::program, program);
+            backend.delete_object(GlObjectKind::vertex_array, vao);
+            backend.delete_object(GlObjectKind::buffer, vbo);
+            backend.delete_object(GlObjectKind::sampler, sampler);
+        }
+    } r{backend};
+    std::string log;
+    r.program = backend.create_program(kVertexShader, kFragmentShader, &log);
+    if (!r.program) return report_invalid_call(fn, ("shader build failed: " + log).c_str(), E_FAIL);
+    r.vao = backend.create_vertex_array();
+    r.vbo = backend.create_buffer();
+    r.sampler = backend.create_sampler();
+    gl.SamplerParameteri(r.sampler, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    gl.SamplerParameteri(r.sampler, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    gl.SamplerParameteri(r.sampler, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    gl.SamplerParameteri(r.sampler, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    gl.VertexArrayVertexBuffer(r.vao, 0, r.vbo, 0, sizeof(InternalVertex));
+    gl.EnableVertexArrayAttrib(r.vao, 0);
+    gl.EnableVertexArrayAttrib(r.vao, 1);
+    gl.EnableVertexArrayAttrib(r.vao, 2);
+    gl.VertexArrayAttribFormat(r.vao, 0, 4, GL_FLOAT, GL_FALSE, offsetof(InternalVertex, x));
+    gl.VertexArrayAttribFormat(r.vao, 1, 2, GL_FLOAT, GL_FALSE, offsetof(InternalVertex, u));
+    // D3DCOLOR is 0xAARRGGBB: bytes B, G, R, A -> GL's BGRA vertex size.
+    gl.VertexArrayAttribFormat(r.vao, 2, GL_BGRA, GL_UNSIGNED_BYTE, GL_TRUE, offsetof(InternalVertex, diffuse));
+    for (GLuint a = 0; a < 3; ++a) gl.VertexArrayAttribBinding(r.vao, a, 0);
     gl.NamedBufferData(r.vbo, static_cast<GLsizeiptr>(sizeof(InternalVertex) * vertex_count), vertices, GL_STREAM_DRAW);
 
     static const D3DMATRIX identity = {{{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}}};
@@ -110,7 +120,8 @@ HRESULT internal_draw_triangles(Device8 &device, const InternalVertex *vertices,
         gl.BindTextureUnit(0, 0);
         gl.BindSampler(0, 0);
     }
-    device.mark_dirty(dirty_all & ~static_cast<uint32_t>(dirty_framebuffer | dirty_viewport));
+    // GL no longer holds what the renderer's cache says: it sends everything again.
+    renderer.invalidate_state_cache();
     return D3D_OK;
 }
 

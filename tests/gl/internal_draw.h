@@ -1,9 +1,10 @@
-// A minimal, internal, test-only draw path: triangles with positions given
-// in D3D clip space, an optional D3D matrix (uploaded untransposed), an
-// optional texture sampled with D3D UVs, D3D8 pixel centres. It exists so that
-// the bridge's conventions can be pinned by pixel tests before fixed-function
-// drawing (issue 4) lands; it uses the same bridge functions the real draw
-// path must use. Not part of the public API.
+// Test support: a minimal draw path of its own, beside the fixed-function
+// one: triangles with positions given in D3D clip space, an optional D3D
+// matrix (uploaded untransposed), an optional texture sampled with D3D UVs,
+// D3D8 pixel centres. It pins the bridge's conventions by pixel tests
+// independently of the shader generator, with the same bridge functions the
+// device's draw path uses. It drives GL through the device's function table
+// and then invalidates the renderer's state cache.
 #pragma once
 
 #include "d3d8.h"

@@ -1,0 +1,50 @@
+# cmake -DSRC=<d3dx_compat/src> -P gl_calls_outside_backend.cmake
+#
+# Fails when a call into the GL function table (a name listed in
+# backend/gl_functions.inc, called as `x.Name(` or `x->Name(`) appears in a
+# source file under SRC outside backend/ and platform/: GlRenderer
+# (backend/gl_renderer.h) is the only code that drives GL. Prints
+# "file: count" for every offending file.
+if(NOT SRC)
+  message(FATAL_ERROR "usage: cmake -DSRC=<d3dx_compat/src> -P gl_calls_outside_backend.cmake")
+endif()
+file(STRINGS ${SRC}/backend/gl_functions.inc _decls REGEX "^D3DX_COMPAT_GL_FN\\(")
+set(_names "")
+foreach(_d IN LISTS _decls)
+  string(REGEX REPLACE "^D3DX_COMPAT_GL_FN\\([A-Za-z0-9_]+, *([A-Za-z0-9_]+)\\).*$" "\\1" _n "${_d}")
+  list(APPEND _names ${_n})
+endforeach()
+list(LENGTH _names _count)
+if(_count LESS 50)
+  message(FATAL_ERROR "read only ${_count} names from ${SRC}/backend/gl_functions.inc")
+endif()
+
+file(GLOB_RECURSE _files ${SRC}/*.cpp ${SRC}/*.h ${SRC}/*.inc)
+set(_bad 0)
+foreach(_f IN LISTS _files)
+  file(RELATIVE_PATH _rel ${SRC} ${_f})
+  if(_rel MATCHES "^(backend|platform)/")
+    continue()
+  endif()
+  file(STRINGS ${_f} _lines REGEX "[.>][ \t]*[A-Z][A-Za-z0-9]*[ \t]*\\(")
+  set(_hits 0)
+  foreach(_l IN LISTS _lines)
+    string(REGEX MATCHALL "[.>][ \t]*[A-Z][A-Za-z0-9]*[ \t]*\\(" _calls "${_l}")
+    foreach(_c IN LISTS _calls)
+      string(REGEX REPLACE "^[.>][ \t]*([A-Za-z0-9]+).*$" "\\1" _n "${_c}")
+      list(FIND _names ${_n} _i)
+      if(NOT _i EQUAL -1)
+        math(EXPR _hits "${_hits} + 1")
+      endif()
+    endforeach()
+  endforeach()
+  if(_hits GREATER 0)
+    message(STATUS "${_rel}: ${_hits}")
+    math(EXPR _bad "${_bad} + ${_hits}")
+  endif()
+endforeach()
+if(_bad GREATER 0)
+  message(FATAL_ERROR "${_bad} GL function-table call(s) outside backend/ and platform/ (above); "
+                      "add what is needed to GlRenderer (backend/gl_renderer.h) instead")
+endif()
+message(STATUS "no GL function-table call outside backend/ and platform/ (${_count} names checked)")
