@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "backend/gl_backend.h"
+#include "gl_version_override.h"
 
 using d3dx_compat_test::default_present_parameters;
 using d3dx_compat_test::DeviceTest;
@@ -175,13 +176,14 @@ TEST_F(CreateDeviceArgs, EveryDepthFormatAndBothBackBufferFormats)
 
 TEST_F(CreateDeviceArgs, NoGl45GivesNotAvailableWithTheCause)
 {
-    d3dx_compat::set_required_gl_version_for_testing(9, 9);
+    // The context claims 4.4: the device needs 4.5 and says what it got.
+    d3dx_compat_test::override_gl_version(4, 4);
     const HRESULT hr = create(default_present_parameters());
-    d3dx_compat::set_required_gl_version_for_testing(0, 0);
+    d3dx_compat_test::override_gl_version(0, 0);
     EXPECT_EQ(hr, D3DERR_NOTAVAILABLE);
     const std::string why = D3DXCompatGetLastError();
     EXPECT_NE(why.find("IDirect3D8::CreateDevice"), std::string::npos) << why;
-    EXPECT_NE(why.find("needs OpenGL 9.9 core"), std::string::npos) << why;
+    EXPECT_NE(why.find("needs OpenGL 4.5 core, the context is '4.4 "), std::string::npos) << why;
 }
 
 TEST_F(CreateDeviceArgs, UnknownBackendGivesNotAvailableWithTheCause)

@@ -6,7 +6,7 @@ namespace d3dx_compat {
 namespace {
 
 std::atomic<long> g_live[static_cast<int>(GlObjectKind::count)];
-int g_required_major = 4, g_required_minor = 5;
+constexpr int g_required_major = 4, g_required_minor = 5;
 
 void count(GlObjectKind kind, long delta) { g_live[static_cast<int>(kind)] += delta; }
 
@@ -19,12 +19,6 @@ long live_gl_objects_total()
     long total = 0;
     for (const auto &n : g_live) total += n.load();
     return total;
-}
-
-void set_required_gl_version_for_testing(int major, int minor)
-{
-    g_required_major = major ? major : 4;
-    g_required_minor = major ? minor : 5;
 }
 
 std::unique_ptr<GlBackend> GlBackend::create(std::string *error)

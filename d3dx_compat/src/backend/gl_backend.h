@@ -61,7 +61,4 @@ private:
     int max_renderbuffer_size_ = 0;
 };
 
-// Test hook: pretend the backend needs a higher GL version than 4.5 (0, 0 resets).
-void set_required_gl_version_for_testing(int major, int minor);
-
 } // namespace d3dx_compat
