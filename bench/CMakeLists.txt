@@ -27,7 +27,7 @@ else()
 endif()
 
 # draw_bench: D3D8 DrawIndexedPrimitive overhead vs the same work as raw GL on an
-# OSMesa context of its own (issue 4); counts GL calls by interposing
+# OSMesa context of its own; counts GL calls by interposing
 # OSMesaGetProcAddress. Results: docs/bench-draw.md.
 if(TARGET d3dx_compat_gl)
   add_executable(draw_bench draw_bench.cpp)
@@ -37,7 +37,7 @@ if(TARGET d3dx_compat_gl)
   d3dx_compat_project_options(draw_bench)
 endif()
 
-# mirror_tradeoff: the VCP mirror's speed/accuracy trade (issue 6) through
+# mirror_tradeoff: the VCP mirror's speed/accuracy trade through
 # vcp_mirror_app's public API; writes docs/tradeoff.{csv,md,png}.
 if(TARGET vcp_mirror_app)
   add_executable(mirror_tradeoff mirror_tradeoff.cpp)

@@ -847,7 +847,7 @@ std::string render(const Ctx &c)
          "- Structural zeros are exactly zero in every function (pinned by the unit tests).\n";
     o += extremes();
     if (!c.glm_notes.empty()) {
-        o += "\n## GLM comparison (issue 2: \"GLM's lookAtLH orders operations differently\")\n\n";
+        o += "\n## GLM comparison (\"GLM's lookAtLH orders operations differently\")\n\n";
         for (const std::string &n : c.glm_notes) o += "- " + n + "\n";
     }
     return o;

@@ -1,4 +1,4 @@
-// mirror_tradeoff - issue 6's speed/accuracy trade of the VCP mirror, measured
+// mirror_tradeoff - the speed/accuracy trade of the VCP mirror, measured
 // through vcp_mirror_app's public API only (MirrorApp::render_view, FrameStats,
 // render_mirror_mask, read_back_buffer, the image helpers).
 //
@@ -106,7 +106,7 @@ struct Config {
     bool culling = ViewSettings{}.reflection_culling;
     vcp::DepthFormat depth = ViewSettings{}.reflection_depth;
     D3DMULTISAMPLE_TYPE msaa = ViewSettings{}.reflection_multisample;
-    // The previous --rt-size auto default (before issue 5's per-pixel fit): the
+    // The previous --rt-size auto default (before the per-pixel fit): the
     // power of two >= the mirror's on-screen box (MirrorFootprint's
     // suggested_texture_size), bilinear, no LOD bias, the scene's anisotropic
     // filter inside the mirror too - for a vcp row; for a reference row, the
@@ -815,7 +815,7 @@ std::string md_table(const PathData &p)
     return s.str();
 }
 
-// Where we stand against issue 6's goals.
+// Where we stand against the trade-off's goals (goals_text).
 std::string goals_text(const std::vector<PathData> &paths)
 {
     std::ostringstream s;
@@ -956,7 +956,7 @@ std::string md_text(const std::vector<PathData> &paths, const Options &o, const 
                     const std::string &msaa, double seconds, bool plotted, const std::string &load)
 {
     std::ostringstream s;
-    s << "# The VCP mirror's speed/accuracy trade (issue 6)\n\n"
+    s << "# The VCP mirror's speed/accuracy trade\n\n"
       << "Written by `bench/mirror_tradeoff" << (o.quick ? " --quick" : "") << "` (" << fmt(seconds, 0)
       << " s); do not edit by hand. Renderer: " << renderer << ", " << o.width << "×" << o.height
       << ". Raw numbers: `tradeoff.csv`; plot: `tradeoff.png`.\n\n"

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Fuzzing (issue 7): builds tests/fuzz (a separate CMake project, clang 14,
+# Fuzzing: builds tests/fuzz (a separate CMake project, clang 14,
 # -fsanitize=fuzzer,address,undefined) in build/fuzz, replays every committed
 # regression input (tests/fuzz/regressions/<target>/) and seed
 # (tests/fuzz/corpus/<target>/), then runs each libFuzzer target for a bounded

@@ -4,7 +4,7 @@
 # -fsanitize=address,undefined; then valgrind memcheck over the math/device
 # tests of the first build, and the libFuzzer targets (clang build): committed
 # regression inputs and seeds replayed, then N seconds of fuzzing per target
-# (default 60, as issue 7 asks; --fuzz-seconds 0 replays only). The fuzz run
+# (default 60; --fuzz-seconds 0 replays only). The fuzz run
 # writes new inputs to a temporary directory, never to the tree; only a real
 # finding (crash, UB, leak, hang > 30 s, > 4 GiB) fails it (scripts/fuzz.sh).
 # Usage: scripts/test.sh [--no-sanitize] [--fuzz-seconds N]

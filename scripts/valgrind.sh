@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# valgrind memcheck over the math and device test executables (issue 7).
+# valgrind memcheck over the math and device test executables.
 # Builds a plain RelWithDebInfo tree in build/valgrind (g++, no sanitizers),
 # then runs each executable under memcheck with --error-exitcode=1, full leak
 # checking (definite leaks are errors) and scripts/valgrind.supp (Mesa's own

@@ -32,7 +32,7 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/d3dx_compat/include/d3dx_compat/d3d8.h)
     ${PROJECT_SOURCE_DIR}/d3dx_compat/include/d3dx_compat ${CMAKE_CURRENT_SOURCE_DIR})
 endif()
 
-# Output safety (issue 7): saves into a read-only tmpfs, a full 64 KiB tmpfs
+# Output safety: saves into a read-only tmpfs, a full 64 KiB tmpfs
 # (both mount(2), root only, else skipped with the reason) and under
 # RLIMIT_FSIZE (everywhere) fail cleanly: E_FAIL, path + errno text, no partial
 # or temporary file, an existing file unchanged.

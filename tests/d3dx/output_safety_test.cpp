@@ -1,4 +1,4 @@
-// Output safety (issue 7): D3DXSaveSurfaceToFileA / D3DXSaveTextureToFileA
+// Output safety: D3DXSaveSurfaceToFileA / D3DXSaveTextureToFileA
 // (and write_file_atomic under them) on a destination that cannot take the
 // file. Three ways the write fails, each for a new file and for an existing one:
 //  - ReadOnlyMount: the directory is a read-only tmpfs (root only: chmod does

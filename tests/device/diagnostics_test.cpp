@@ -43,7 +43,7 @@ TEST_F(DeviceTest, InvalidCallMessageNamesTheFunctionAndTheReason)
 
 TEST_F(DeviceTest, EveryMethodOutsideTheSubsetFails)
 {
-    // (The fixed-function methods, issue 4, are supported: tests/device/draw_api_test.cpp;
+    // (The fixed-function methods are supported: tests/device/draw_api_test.cpp;
     // so are state blocks: tests/device/state_block_test.cpp.)
     DWORD dw = 0;
     UINT u = 0;

@@ -1,4 +1,4 @@
-// Fixed-function drawing API (issue 4), label device: error codes, what Get
+// Fixed-function drawing API, label device: error codes, what Get
 // returns after Set, the D3D8 defaults, references held by bindings, buffer
 // locks, and the refusals with their messages. Pixel results: tests/gl/draw_*.
 #include <gtest/gtest.h>

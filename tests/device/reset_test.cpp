@@ -1,4 +1,4 @@
-// IDirect3DDevice8::Reset (issue 7): a new back buffer / auto depth-stencil at
+// IDirect3DDevice8::Reset: a new back buffer / auto depth-stencil at
 // the new size, every state back to CreateDevice's defaults, refusals while
 // D3DPOOL_DEFAULT resources or implicit-surface references are alive, bad
 // parameters refused exactly as CreateDevice refuses them with nothing

@@ -155,7 +155,7 @@ bool draw(const d3dx_compat::ffp::FfpKey& key, const d3dx_compat::ffp::FfpUnifor
           const std::vector<unsigned char>& bytes, GLenum mode, int count, const GLuint textures[2],
           std::string* error) {
   using namespace d3dx_compat::ffp;
-  // Program cache keyed by FfpKey, as the device will keep one.
+  // Program cache keyed by FfpKey, as GlRenderer keeps one.
   static std::map<std::string, GLuint> cache;
   const FfpKey ck = canonical_key(key);
   const std::string cache_key(reinterpret_cast<const char*>(&ck), sizeof ck);

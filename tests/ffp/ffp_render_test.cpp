@@ -1,5 +1,5 @@
 // ffp_render_test.cpp - pixels drawn with the generated shaders (VAO and
-// uniform block set up by hand, as the device will) against ffp_reference's
+// uniform block set up by hand, as GlRenderer does) against ffp_reference's
 // D3D8 equations. Most probes are 1-pixel points: a point's pixel is exactly
 // its vertex's colour, so lighting is compared without interpolation.
 // Each test names in a comment a mutation of the generator it catches.

@@ -1,4 +1,4 @@
-# tests/fuzz - libFuzzer targets (issue 7). A separate CMake project, built only
+# tests/fuzz - libFuzzer targets. A separate CMake project, built only
 # by scripts/fuzz.sh with clang (never by the default build):
 #   cmake -S tests/fuzz -B build/fuzz -G Ninja -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++
 # It pulls the library and the sample's GL-free core in with add_subdirectory,

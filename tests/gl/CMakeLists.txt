@@ -10,7 +10,7 @@ d3dx_compat_add_gtest(d3dx_compat_gl_tests LABELS gl
 target_include_directories(d3dx_compat_gl_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/device
                            ${D3DX_COMPAT_GL_PRIVATE_INCLUDE_DIR})
 
-# Fixed-function drawing through the public D3D8 API (issue 4): FVFs, primitives,
+# Fixed-function drawing through the public D3D8 API: FVFs, primitives,
 # buffers, raster state, lighting, texture stages, golden composite scenes.
 file(GLOB D3DX_COMPAT_DRAW_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/draw_*_test.cpp)
 # Native D3D8 rendering rules from Wine's d3d8 visual tests, on the draw fixture.

@@ -1,4 +1,4 @@
-// Fixture and helpers for the fixed-function drawing tests (issue 4), written
+// Fixture and helpers for the fixed-function drawing tests, written
 // against the public D3D8 API only, as a DX8 program uses it. Wine visual-test
 // style: large saturated regions, a probe at each region's centre, a small
 // colour tolerance. Read-back goes GetBackBuffer -> CreateImageSurface ->

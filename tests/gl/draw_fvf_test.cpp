@@ -1,4 +1,4 @@
-// Vertex formats, primitive types and vertex/index buffers (issue 4), through
+// Vertex formats, primitive types and vertex/index buffers, through
 // the public D3D8 API. Each test names in a comment the implementation mistake
 // it catches.
 #include "draw_fixture.h"

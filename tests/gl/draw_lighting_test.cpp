@@ -1,4 +1,4 @@
-// Per-vertex lighting through the public D3D8 API (issue 4), against values
+// Per-vertex lighting through the public D3D8 API, against values
 // worked out by hand from the D3D8 SDK's lighting equations
 // (docs/fixed-function.md, "Lighting"). The geometry is symmetric so that all
 // four vertices of the full-screen quad get the same colour: the probe at the

@@ -1,4 +1,4 @@
-// Raster state through the public D3D8 API (issue 4): culling (with a det -1
+// Raster state through the public D3D8 API: culling (with a det -1
 // world), depth funcs and z-write, stencil masking, user clip planes, alpha
 // blending and alpha test, XYZRHW pixel exactness. Each test names the
 // implementation mistake it catches.

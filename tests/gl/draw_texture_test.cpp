@@ -1,4 +1,4 @@
-// Texture stages through the public D3D8 API (issue 4): every colour op with
+// Texture stages through the public D3D8 API: every colour op with
 // the args TEXTURE/DIFFUSE/CURRENT/TFACTOR on one and two stages, alpha ops,
 // address modes, filters and mip levels, texture transforms, projective
 // texturing with CAMERASPACEPOSITION, and the texture origin for loaded and

@@ -1,4 +1,4 @@
-// Compile check: the public math header is usable from C++11 (issue 2).
+// Compile check: the public math header is usable from C++11.
 #include <d3dx8math.h>
 
 int d3dx_compat_header_cxx11_check()

@@ -18,7 +18,7 @@ add_test(NAME stability_study_writes
                  sh $<TARGET_FILE:stability_study>)
 set_tests_properties(stability_study_check stability_study_bad_args stability_study_writes PROPERTIES LABELS sample)
 
-# The vcp_mirror renderer on the real device (issue 5's verification): VCP vs
+# The vcp_mirror renderer on the real device (its verification): VCP vs
 # the reference method, the analytic marker, mutations, the floor edge, golden
 # images, edge cases. Skips itself when the device cannot draw.
 if(TARGET d3dx_compat_gl)
@@ -28,7 +28,7 @@ if(TARGET d3dx_compat_gl)
     LIBS vcp_mirror_app)
   target_compile_definitions(vcp_mirror_render_test PRIVATE VCP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 
-  # The reflection-pass knobs (issue 6): culling keeps the pixels and cuts draw
+  # The reflection-pass knobs: culling keeps the pixels and cuts draw
   # calls, depth formats / reversed-Z within the reference bound, MSAA changes
   # edges only, the no-mirror frame, the knobs' flags.
   d3dx_compat_add_gtest(vcp_mirror_knobs_test

@@ -6,7 +6,7 @@
 d=$(mktemp -d) || exit 1
 trap 'rm -rf "$d"' EXIT
 skip_if_no_drawing() {
-  if grep -q -e "fixed-function drawing, issue 4" -e "CreateDevice failed" "$d/err"; then
+  if grep -q -e "fixed-function drawing unavailable" -e "CreateDevice failed" "$d/err"; then
     echo "skipped: $(head -1 "$d/err")"; exit 77
   fi
 }

@@ -9,7 +9,7 @@
 
 namespace vcp_test {
 
-// Why this machine's device cannot draw (fixed-function drawing, issue 4); empty when it can.
+// Why this machine's device cannot draw (fixed-function drawing); empty when it can.
 inline std::string drawing_unavailable_reason()
 {
     static std::string reason = [] {
@@ -30,7 +30,7 @@ inline std::string drawing_unavailable_reason()
             why = std::string("no D3D8 device: ") + D3DXCompatGetLastError();
         } else {
             if (FAILED(dev->SetRenderState(D3DRS_LIGHTING, TRUE)) || FAILED(dev->SetVertexShader(D3DFVF_XYZ)))
-                why = "the device cannot draw yet (fixed-function drawing, issue 4)";
+                why = "the device cannot draw (fixed-function drawing unavailable)";
             dev->Release();
         }
         d3d->Release();

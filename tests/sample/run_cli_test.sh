@@ -1,9 +1,9 @@
 #!/bin/sh
 # run_cli_test.sh EXE CASE - one vcp_mirror command-line check (ctest, label sample).
-# Exit 77 (ctest SKIP_RETURN_CODE) when the device cannot draw yet (issue 4).
+# Exit 77 (ctest SKIP_RETURN_CODE) when the device cannot draw.
 exe=$1; case=$2; data=$(dirname "$0")/data
 . "$(dirname "$0")/cli_common.sh"
-# Output safety (issue 7): every way vcp_mirror writes a PNG (--out new / over an
+# Output safety: every way vcp_mirror writes a PNG (--out new / over an
 # existing file, --compare, --frames into an existing --out-dir and into one it
 # must create) into directory $1, where writing fails with errno text $2; $3 is a
 # command prefix (e.g. the file-size limit). Each must exit 1 with a message naming

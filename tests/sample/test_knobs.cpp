@@ -1,4 +1,4 @@
-// vcp_mirror's reflection-pass knobs (issue 6's trade-off sweep): culling,
+// vcp_mirror's reflection-pass knobs (the trade-off sweep's): culling,
 // depth format / reversed-Z, multisampling of the reflection target, the
 // frame without a mirror, and their command-line flags. On the real device;
 // skipped with the reason when it cannot draw.

@@ -1,4 +1,4 @@
-// vcp_mirror's verification tests (issue 5), on the real device: the VCP
+// vcp_mirror's verification tests, on the real device: the VCP
 // mirror against the independent reference method, an analytic marker, the
 // article's own failure modes (mutations), the floor tiles across the mirror's
 // bottom edge, golden images, and the edge cases. Skipped with the reason when
@@ -159,7 +159,7 @@ std::string describe(const char *name, const PoseResult &r)
     return b;
 }
 
-// Issue 5's bound, per pixel: MAE <= 2/255 and >= 99 % of the pixels within
+// The per-pixel bound: MAE <= 2/255 and >= 99 % of the pixels within
 // 16/255 (max channel difference).
 bool meets_issue_bound(const ImageDifference &d) { return d.pixels > 0 && d.mae <= 2.0 && d.within16 >= 0.99; }
 // A looser form with a one-pixel tolerance (the reference's 3x3 range; MAE <=
@@ -319,7 +319,7 @@ void check_all_poses(const char *config, void (*configure)(ViewSettings *), bool
 // The default (--rt-size auto: 4 texels per screen pixel along each texture
 // axis, the scene textures' LOD biased by log2 4 in the reflection pass,
 // trilinear scene textures inside the mirror, the reflection point-sampled):
-// issue 5's bound per pixel at all nine poses (docs/sample.md, "Results").
+// the per-pixel bound (MAE <= 2/255, >= 99 % within 16/255) at all nine poses (docs/sample.md, "Results").
 // Measured mutations it catches (worst pose): the previous default (the power
 // of two >= the on-screen box, bilinear, anisotropic reflections: MAE 3.19,
 // 90.7 % at rolled25), no LOD bias (11.5, 69 % at elevated), anisotropic

@@ -25,7 +25,7 @@ Vec3d tilt(Vec3d a, Vec3d b, double t)
                  a.z * std::cos(t) + b.z * std::sin(t)};
 }
 
-// Every extreme of issue 6, every setup: finite results and a defined status.
+// Every extreme of the stability study, every setup: finite results and a defined status.
 // Mutations caught: removing the acos clamp (NaN from acos(1.0000001)), the
 // LookAt fallback (zero axis), or the far <= near / degenerate guards.
 TEST(Stability, NoNaNAtAnyExtreme)

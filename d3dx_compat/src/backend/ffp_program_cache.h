@@ -1,5 +1,5 @@
 // FfpProgramCache: one linked GL program per canonical FfpKey, built on first
-// use from generate_shaders() and kept until the device goes.
+// use from generate_shaders() and kept until the renderer goes.
 // DOES NOT: canonicalize or check keys (pass canonical_key() of a key that
 // check_key() accepted), or bind anything.
 #pragma once

@@ -1,6 +1,6 @@
 // ffp_shader_gen.cpp - FfpKey -> GLSL 4.50 core. The formulas are D3D8's
 // fixed-function equations; docs/fixed-function.md derives each one, and
-// ffp_reference.cpp computes the same on the CPU for the tests.
+// tests/ffp/ffp_reference.cpp computes the same on the CPU for the tests.
 #include "ffp_shader_gen.h"
 
 #include <string>

@@ -24,8 +24,8 @@ namespace ffp {
 constexpr unsigned kFfpUniformBinding = 0;  // glBindBufferBase(GL_UNIFORM_BUFFER, 0, buf)
 // Texture stage s samples texture unit s (sampler2D ffp_tex0 / ffp_tex1, binding = s).
 
-// Same members and order as D3DCOLORVALUE / D3DLIGHT8 / D3DMATERIAL8, so the
-// device can copy field by field (or static_assert the layouts equal later).
+// Same members and order as D3DCOLORVALUE / D3DLIGHT8 / D3DMATERIAL8
+// (ffp_uniforms.cpp static_asserts the layouts equal).
 struct ColorValue { float r, g, b, a; };
 struct Vector3 { float x, y, z; };
 struct LightDesc {  // D3DLIGHT8

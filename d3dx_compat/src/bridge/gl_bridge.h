@@ -70,7 +70,7 @@ GlRect gl_scissor_from_d3d_rect(const D3DRECT &rect);
 // gives D3D's top-left fill rule for edges on integer coordinates.
 void gl_clip_offset_from_d3d_pixel_centers(UINT viewport_width, UINT viewport_height, float offset[2]);
 
-// ---- fixed-function draw state (issue 4). Each returns false for a D3D value
+// ---- fixed-function draw state. Each returns false for a D3D value
 // outside the supported subset and leaves *out untouched.
 
 // D3DCMPFUNC (ZFUNC, STENCILFUNC; ALPHAFUNC is done in the shader).
