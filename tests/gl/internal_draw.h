@@ -20,11 +20,11 @@ struct InternalVertex {
 };
 
 struct InternalDrawOptions {
-    const D3DMATRIX *transform = nullptr;      // row-vector D3D matrix: v' = v * M
-    IDirect3DTexture8 *texture = nullptr;     // sampled with point filtering, clamped
-    bool cull_counter_clockwise = false;      // D3DCULL_CCW (the D3D default)
-    bool depth_test_less = false;             // D3DCMP_LESS with z writes
-    bool d3d_pixel_centers = true;            // false only to show what the offset fixes
+    const D3DMATRIX *transform = nullptr; // row-vector D3D matrix: v' = v * M
+    IDirect3DTexture8 *texture = nullptr; // sampled with point filtering, clamped
+    bool cull_counter_clockwise = false;  // D3DCULL_CCW (the D3D default)
+    bool depth_test_less = false;         // D3DCMP_LESS with z writes
+    bool d3d_pixel_centers = true;        // false only to show what the offset fixes
 };
 
 HRESULT internal_draw_triangles(Device8 &device, const InternalVertex *vertices, UINT vertex_count,

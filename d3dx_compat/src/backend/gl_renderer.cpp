@@ -127,8 +127,7 @@ void GlRenderer::texture_read_back(GLuint texture, GLint level, GLint x, GLint y
 void GlRenderer::copy_texture(GLuint src, GLint src_level, GLint sx, GLint sy, GLuint dst, GLint dst_level, GLint dx,
                               GLint dy, GLsizei w, GLsizei h)
 {
-    gl().CopyImageSubData(src, GL_TEXTURE_2D, src_level, sx, sy, 0, dst, GL_TEXTURE_2D, dst_level, dx, dy, 0, w, h,
-                          1);
+    gl().CopyImageSubData(src, GL_TEXTURE_2D, src_level, sx, sy, 0, dst, GL_TEXTURE_2D, dst_level, dx, dy, 0, w, h, 1);
 }
 
 void GlRenderer::clear_texture(GLuint texture, GLint level, GLenum format, GLenum type, const void *value)
@@ -166,8 +165,8 @@ void GlRenderer::set_render_targets(GLuint fbo, const GlRenderTargets &t)
             // Detach both so that a D24S8 -> D16 change leaves no stencil behind.
             g.NamedFramebufferRenderbuffer(fbo, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, 0);
             if (t.depth_renderbuffer)
-                g.NamedFramebufferRenderbuffer(fbo, t.depth_has_stencil ? GL_DEPTH_STENCIL_ATTACHMENT
-                                                                        : GL_DEPTH_ATTACHMENT,
+                g.NamedFramebufferRenderbuffer(fbo,
+                                               t.depth_has_stencil ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT,
                                                GL_RENDERBUFFER, t.depth_renderbuffer);
             a.depth = t.depth_serial;
         }
@@ -240,8 +239,7 @@ bool GlRenderer::create_multisample(GLsizei n, GLenum color_format, GLenum depth
     const GlFunctions &g = gl();
     GlMultisampleTarget t;
     t.depth_has_stencil = depth_has_stencil;
-    for (int i = 0; i < 16 && g.GetError() != GL_NO_ERROR; ++i) {
-    } // errors left by others are not ours
+    for (int i = 0; i < 16 && g.GetError() != GL_NO_ERROR; ++i) {} // errors left by others are not ours
     t.color = backend_->create_renderbuffer();
     if (t.color) g.NamedRenderbufferStorageMultisample(t.color, n, color_format, w, h);
     if (depth_format) {
@@ -480,8 +478,8 @@ void GlRenderer::draw_arrays_from_memory(uint32_t fvf, GLenum mode, const void *
 }
 
 void GlRenderer::draw_elements_from_memory(uint32_t fvf, GLenum mode, const void *vertices, size_t vertex_bytes,
-                                           GLsizei stride, const void *indices, size_t index_bytes,
-                                           GLenum index_type, GLsizei count, GLint base_vertex)
+                                           GLsizei stride, const void *indices, size_t index_bytes, GLenum index_type,
+                                           GLsizei count, GLint base_vertex)
 {
     const GlFunctions &g = gl();
     g.NamedBufferData(stream_vbo_, static_cast<GLsizeiptr>(vertex_bytes), vertices, GL_STREAM_DRAW);

@@ -152,12 +152,12 @@ public:
     // ---- uploads and read-backs. row_length: pixels per row in client memory.
     void buffer_data(GLuint buffer, GLsizeiptr size, const void *data, GLenum usage);
     void buffer_sub_data(GLuint buffer, GLintptr offset, GLsizeiptr size, const void *data);
-    void texture_upload(GLuint texture, GLint level, GLint x, GLint y, GLsizei w, GLsizei h, GLenum format,
-                        GLenum type, GLint row_length, const void *pixels);
+    void texture_upload(GLuint texture, GLint level, GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GLenum type,
+                        GLint row_length, const void *pixels);
     void texture_read_back(GLuint texture, GLint level, GLint x, GLint y, GLsizei w, GLsizei h, GLenum format,
                            GLenum type, GLint row_length, size_t bytes, void *pixels);
-    void copy_texture(GLuint src, GLint src_level, GLint sx, GLint sy, GLuint dst, GLint dst_level, GLint dx,
-                      GLint dy, GLsizei w, GLsizei h);
+    void copy_texture(GLuint src, GLint src_level, GLint sx, GLint sy, GLuint dst, GLint dst_level, GLint dx, GLint dy,
+                      GLsizei w, GLsizei h);
     void clear_texture(GLuint texture, GLint level, GLenum format, GLenum type, const void *value);
     void generate_mipmaps(GLuint texture);
     void set_texture_base_level(GLuint texture, GLint level);
@@ -208,11 +208,11 @@ public:
     void draw_arrays(GLenum mode, GLint first, GLsizei count);
     void draw_elements(GLenum mode, GLsizei count, GLenum index_type, size_t index_offset, GLint base_vertex);
     // Draws from client memory through the renderer's streaming buffers.
-    void draw_arrays_from_memory(uint32_t fvf, GLenum mode, const void *vertices, size_t vertex_bytes,
-                                 GLsizei stride, GLsizei count);
-    void draw_elements_from_memory(uint32_t fvf, GLenum mode, const void *vertices, size_t vertex_bytes,
-                                   GLsizei stride, const void *indices, size_t index_bytes, GLenum index_type,
-                                   GLsizei count, GLint base_vertex);
+    void draw_arrays_from_memory(uint32_t fvf, GLenum mode, const void *vertices, size_t vertex_bytes, GLsizei stride,
+                                 GLsizei count);
+    void draw_elements_from_memory(uint32_t fvf, GLenum mode, const void *vertices, size_t vertex_bytes, GLsizei stride,
+                                   const void *indices, size_t index_bytes, GLenum index_type, GLsizei count,
+                                   GLint base_vertex);
 
     // After GL was driven by someone else (test support code): forget the
     // cache, so that everything is sent again.
