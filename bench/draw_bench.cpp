@@ -1,4 +1,4 @@
-// draw_bench: draw-call overhead of the D3D8 fixed-function path (issue 4).
+// draw_bench: draw-call overhead of the D3D8 fixed-function path.
 //
 // 10,000 small DrawIndexedPrimitive calls (an 8x8-pixel textured quad from a
 // vertex and an index buffer) with state changes between them (the stage-0
@@ -14,6 +14,12 @@
 //
 // DOES NOT: measure EGL, a GPU, or Present; link libGL.
 //
+// Both wall-clock and CPU time (the process's, which with LP_NUM_THREADS=0
+// includes llvmpipe's rasterization) are recorded; each case keeps its fastest
+// repetition. The ratios use CPU time: on a shared machine wall-clock time is
+// mostly waiting for a core. The last line of the output is
+// "draw overhead: X.XXx raw GL (worst case)", the larger of the two cases' ratios.
+//
 // Usage: draw_bench [--gl-breakdown] [benchmark flags]; LP_NUM_THREADS=0 for stable
 // llvmpipe numbers on a shared machine. docs/bench-draw.md has results.
 #include <benchmark/benchmark.h>
@@ -26,8 +32,10 @@
 #include <d3dx8math.h>
 #include <headless.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <cstring>
 #include <map>
 #include <string>
@@ -124,10 +132,30 @@ const QuadVertex kQuad[4] = {{-0.125f, 0.125f, 0.5f, 0xff80c0ff, 0, 0},
 const WORD kIndices[6] = {0, 1, 2, 2, 1, 3};
 
 struct Result {
-    double seconds_per_draw = 0;
+    double seconds_per_draw = 0;      // wall clock
+    double cpu_seconds_per_draw = 0;  // process CPU time
     double gl_calls_per_draw = 0;
 };
-std::map<std::string, Result> g_results;  // last run of each benchmark
+std::map<std::string, Result> g_results;  // fastest repetition of each benchmark
+
+void keep_fastest(const std::string &name, const Result &r)
+{
+    auto it = g_results.find(name);
+    if (it == g_results.end()) {
+        g_results[name] = r;
+        return;
+    }
+    it->second.seconds_per_draw = std::min(it->second.seconds_per_draw, r.seconds_per_draw);
+    it->second.cpu_seconds_per_draw = std::min(it->second.cpu_seconds_per_draw, r.cpu_seconds_per_draw);
+    it->second.gl_calls_per_draw = r.gl_calls_per_draw;
+}
+
+double process_cpu_seconds()
+{
+    timespec t = {};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return double(t.tv_sec) + double(t.tv_nsec) * 1e-9;
+}
 
 // ---------------------------------------------------------------------------
 // D3D8 side.
@@ -240,9 +268,10 @@ void BM_D3D8DrawIndexedPrimitive(benchmark::State &state)
     s.read_one_pixel();
     unsigned long long calls = 0;
     long failures = 0;
-    double seconds = 0;
+    double seconds = 0, cpu_seconds = 0;
     for (auto _ : state) {
         const auto t0 = std::chrono::steady_clock::now();
+        const double cpu0 = process_cpu_seconds();
         const unsigned long long c0 = g_gl_calls;
         s.dev->BeginScene();
         for (int i = 0; i < kDraws; ++i) {
@@ -256,12 +285,13 @@ void BM_D3D8DrawIndexedPrimitive(benchmark::State &state)
         calls += g_gl_calls - c0;  // the draws only, not the read-back
         benchmark::DoNotOptimize(s.read_one_pixel());
         seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        cpu_seconds += process_cpu_seconds() - cpu0;
     }
     if (failures) state.SkipWithError("DrawIndexedPrimitive failed");
     const double draws = double(state.iterations()) * kDraws;
     state.SetItemsProcessed(int64_t(draws));
     state.counters["gl_calls_per_draw"] = double(calls) / draws;
-    g_results[changes ? "d3d8" : "d3d8_nochange"] = {seconds / draws, double(calls) / draws};
+    keep_fastest(changes ? "d3d8" : "d3d8_nochange", {seconds / draws, cpu_seconds / draws, double(calls) / draws});
 }
 
 // ---------------------------------------------------------------------------
@@ -444,9 +474,10 @@ void BM_RawGLDrawElements(benchmark::State &state)
     D3DXMATRIX world[4];
     world_matrices(world);
     unsigned long long calls = 0;
-    double seconds = 0;
+    double seconds = 0, cpu_seconds = 0;
     for (auto _ : state) {
         const auto t0 = std::chrono::steady_clock::now();
+        const double cpu0 = process_cpu_seconds();
         const unsigned long long c0 = g_gl_calls;
         for (int i = 0; i < kDraws; ++i) {
             const int p = changes ? (i & 1) : 0;
@@ -463,12 +494,13 @@ void BM_RawGLDrawElements(benchmark::State &state)
         calls += g_gl_calls - c0;
         benchmark::DoNotOptimize(g.read_one_pixel());
         seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        cpu_seconds += process_cpu_seconds() - cpu0;
     }
     const double draws = double(state.iterations()) * kDraws;
     state.SetItemsProcessed(int64_t(draws));
     state.counters["gl_calls_per_draw"] = double(calls) / draws;
-    g_results[std::string(changes ? "gl" : "gl_nochange") + (use_ubo ? "_ubo" : "_uniform")] = {
-        seconds / draws, double(calls) / draws};
+    keep_fastest(std::string(changes ? "gl" : "gl_nochange") + (use_ubo ? "_ubo" : "_uniform"),
+                 {seconds / draws, cpu_seconds / draws, double(calls) / draws});
 }
 
 // The GL functions one D3D8 draw calls, averaged over 1,000 draws, with and
@@ -530,16 +562,25 @@ int main(int argc, char **argv)
     if (benchmark::ReportUnrecognizedArguments(n, args.data())) return 1;
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();
-    // The ratio against the faster raw-GL variant (plain uniform or uniform block).
-    auto report = [](const char *what, const std::string &d3d, const std::string &gl) {
-        if (!g_results.count(d3d) || !g_results.count(gl + "_ubo") || !g_results.count(gl + "_uniform")) return;
+    // The ratio against the faster raw-GL variant (plain uniform or uniform
+    // block), in CPU time (wall-clock time alongside).
+    double worst = 0;
+    bool complete = true;
+    auto report = [&](const char *what, const std::string &d3d, const std::string &gl) {
+        if (!g_results.count(d3d) || !g_results.count(gl + "_ubo") || !g_results.count(gl + "_uniform")) {
+            complete = false;
+            return;
+        }
         const Result &a = g_results[d3d], &u = g_results[gl + "_uniform"], &b = g_results[gl + "_ubo"];
-        const bool ubo_faster = b.seconds_per_draw < u.seconds_per_draw;
-        const Result &best = ubo_faster ? b : u;
-        std::printf("%s: D3D8 %.2f us/draw (%.2f GL calls/draw); raw GL %.2f us/draw with a uniform, %.2f with a "
-                    "uniform block (%.2f GL calls/draw); ratio to the faster raw GL %.2fx (goal <= 1.5x)\n",
-                    what, a.seconds_per_draw * 1e6, a.gl_calls_per_draw, u.seconds_per_draw * 1e6,
-                    b.seconds_per_draw * 1e6, best.gl_calls_per_draw, a.seconds_per_draw / best.seconds_per_draw);
+        const Result &best = b.cpu_seconds_per_draw < u.cpu_seconds_per_draw ? b : u;
+        const double ratio = a.cpu_seconds_per_draw / best.cpu_seconds_per_draw;
+        const double wall = a.seconds_per_draw / std::min(u.seconds_per_draw, b.seconds_per_draw);
+        worst = std::max(worst, ratio);
+        std::printf("%s: D3D8 %.2f us/draw CPU, %.2f wall (%.2f GL calls/draw); raw GL %.2f / %.2f us/draw CPU "
+                    "with a uniform / a uniform block (%.2f GL calls/draw); ratio to the faster raw GL %.2fx CPU "
+                    "(wall clock %.2fx)\n",
+                    what, a.cpu_seconds_per_draw * 1e6, a.seconds_per_draw * 1e6, a.gl_calls_per_draw,
+                    u.cpu_seconds_per_draw * 1e6, b.cpu_seconds_per_draw * 1e6, best.gl_calls_per_draw, ratio, wall);
     };
     report("with state changes", "d3d8", "gl");
     report("without state changes", "d3d8_nochange", "gl_nochange");
@@ -547,5 +588,9 @@ int main(int argc, char **argv)
         print_gl_breakdown(true);
         print_gl_breakdown(false);
     }
+    if (complete)
+        std::printf("draw overhead: %.2fx raw GL (worst case)\n", worst);
+    else
+        std::printf("draw overhead: not measured (a benchmark was filtered out or skipped)\n");
     return 0;
 }
