@@ -1,6 +1,6 @@
 // IDirect3DDevice8: the fixed-function state methods. Setters
 // validate and record the D3D values verbatim in draw_ and mark what changed
-// in dirty_; device8_draw.cpp translates to GL at draw time.
+// in dirty_; device8_draw.cpp translates them for the renderer at draw time.
 // Values outside the supported subset are refused here with one line naming
 // the state; docs/coverage.md lists them.
 #include <cmath>
