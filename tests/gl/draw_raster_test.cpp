@@ -552,3 +552,21 @@ TEST_F(RasterTest, StreamStrideLargerThanTheFvf)
     EXPECT_PIXEL(32, 32, kGreen, 0);
     EXPECT_PIXEL(63, 63, kGreen, 0);
 }
+
+// Catches: Clear's forced write masks (D3D8 Clear ignores COLORWRITEENABLE and
+// ZWRITEENABLE) left on for the next draw - the renderer's state cache not
+// knowing that Clear changed them (checked: GlRenderer::clear setting the
+// masks without updating the cache fails both expectations).
+TEST_F(RasterTest, ClearBetweenDrawsKeepsTheWriteMasks)
+{
+    rs(D3DRS_COLORWRITEENABLE, 0);
+    rs(D3DRS_ZWRITEENABLE, FALSE);
+    rhw_quad(0, 0, 64, 64, 0.5f, kRed);  // masks sent: nothing written
+    clear(kBlack, 1.0f, 0);               // forces every mask on
+    rhw_quad(0, 0, 64, 64, 0.2f, kRed);
+    EXPECT_PIXEL(16, 32, kBlack, 0) << " (COLORWRITEENABLE 0 after Clear)";
+    rs(D3DRS_COLORWRITEENABLE, 0xf);
+    rs(D3DRS_ZFUNC, D3DCMP_LESS);
+    rhw_quad(0, 0, 64, 64, 0.5f, kGreen);
+    EXPECT_PIXEL(16, 32, kGreen, 0) << " (ZWRITEENABLE FALSE after Clear: depth stayed 1.0)";
+}
