@@ -5,12 +5,12 @@ file(GLOB D3DX_COMPAT_GL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_D
 list(FILTER D3DX_COMPAT_GL_TEST_SOURCES EXCLUDE REGEX "/draw_[^/]*_test\\.cpp$")  # d3dx_compat_draw_tests below
 list(FILTER D3DX_COMPAT_GL_TEST_SOURCES EXCLUDE REGEX "/conformance_[^/]*_test\\.cpp$")  # draw tests too (draw_fixture)
 d3dx_compat_add_gtest(d3dx_compat_gl_tests LABELS gl
-  SOURCES ${D3DX_COMPAT_GL_TEST_SOURCES}
+  SOURCES ${D3DX_COMPAT_GL_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/internal_draw.cpp
   LIBS d3dx_compat::d3dx_compat)
 target_include_directories(d3dx_compat_gl_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/device
                            ${D3DX_COMPAT_GL_PRIVATE_INCLUDE_DIR})
 
-# Fixed-function drawing through the public D3D8 API (issue 4): FVFs, primitives,
+# Fixed-function drawing through the public D3D8 API: FVFs, primitives,
 # buffers, raster state, lighting, texture stages, golden composite scenes.
 file(GLOB D3DX_COMPAT_DRAW_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/draw_*_test.cpp)
 # Native D3D8 rendering rules from Wine's d3d8 visual tests, on the draw fixture.
