@@ -1,7 +1,7 @@
 # sample/vcp_mirror - the article's "Virtual Camera Position" mirror.
 #   vcp_mirror_core : the pure parts, no GL (steps 2-10, scene + OBJ/MTL loader,
 #                     stability model); links d3dx_compat::math only.
-#   stability_study : writes docs/stability.md (issue 6).
+#   stability_study : writes docs/stability.md.
 find_package(tinyobjloader CONFIG REQUIRED)
 
 add_library(vcp_mirror_core STATIC

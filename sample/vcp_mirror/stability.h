@@ -1,4 +1,4 @@
-// stability.h - numerical stability model of the mirror-camera setup (issue 6):
+// stability.h - numerical stability model of the mirror-camera setup:
 // scenarios at the extremes, an exact reference computed in long double from
 // first principles (it shares no code with mirror_camera.cpp's steps), error
 // metrics, and a CPU model of depth-buffer precision in the reflection pass.

@@ -1,4 +1,4 @@
-// Golden images of small composite scenes (issue 4), drawn through the public
+// Golden images of small composite scenes, drawn through the public
 // D3D8 API as a DX8 program would. tests/gl/golden/<scene>.ppm (binary PPM,
 // 128x128) with renderer.txt ("GL_RENDERER | GL_VERSION" of the machine that
 // wrote them) beside them: an exact match is required on that renderer, a

@@ -163,7 +163,7 @@ std::string describe(const char *name, const PoseResult &r)
     return b;
 }
 
-// Issue 5's bound, per pixel: MAE <= 2/255 and >= 99 % of the pixels within
+// The fitted frustum's bound, per pixel: MAE <= 2/255 and >= 99 % of the pixels within
 // 16/255 (max channel difference).
 bool meets_issue_bound(const ImageDifference &d) { return d.pixels > 0 && d.mae <= 2.0 && d.within16 >= 0.99; }
 // A looser form with a one-pixel tolerance (the reference's 3x3 range; MAE <=
