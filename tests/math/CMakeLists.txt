@@ -14,6 +14,12 @@ d3dx_compat_add_gtest(math_tests LABELS math
     test_d3dx9_names.cpp
   LIBS d3dx_compat::math)
 
+# Allocation failures (global operator new replaced): not in math_tests, which
+# scripts/valgrind.sh runs under memcheck (valgrind substitutes its own allocator).
+d3dx_compat_add_gtest(math_alloc_tests LABELS math
+  SOURCES test_matrix_stack_alloc.cpp
+  LIBS d3dx_compat::math)
+
 # The public header compiles as C++11 and as C11 (built as part of `all`).
 add_library(math_header_cxx11 OBJECT header_cxx11.cpp)
 set_target_properties(math_header_cxx11 PROPERTIES CXX_STANDARD 11 CXX_EXTENSIONS OFF)
