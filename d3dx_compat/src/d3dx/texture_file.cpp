@@ -14,6 +14,7 @@
 //   D3DX does for non-palettized surfaces, pSrcPalette is ignored on saving
 //   (any value, read never) and pPalette is never written on loading.
 // - Every failure prints one line "d3dx_compat: <function>: <why>" to stderr.
+#include "d3dx_call.h"
 #include "d3dx8tex.h"
 
 #include "image_codec.h"
@@ -26,33 +27,6 @@
 
 namespace d3dx_compat {
 namespace {
-
-HRESULT fail(const char *function, HRESULT hr, const std::string &why)
-{
-    std::fprintf(stderr, "d3dx_compat: %s: %s\n", function, why.c_str());
-    return hr;
-}
-
-// Releases a COM pointer on scope exit.
-template <class T>
-struct ComRef {
-    T *p = nullptr;
-    ComRef() = default;
-    ComRef(const ComRef &) = delete;
-    ComRef &operator=(const ComRef &) = delete;
-    ~ComRef()
-    {
-        if (p) p->Release();
-    }
-    T **out() { return &p; }
-    T *operator->() const { return p; }
-    T *detach()
-    {
-        T *t = p;
-        p = nullptr;
-        return t;
-    }
-};
 
 std::string format_name(uint32_t f)
 {
@@ -170,7 +144,7 @@ HRESULT upload_surface(const char *fn, IDirect3DDevice8 *device, IDirect3DSurfac
             const UINT y1 = std::min(desc.Height, y0 + band);
             const RECT rows = {0, static_cast<LONG>(y0), static_cast<LONG>(desc.Width), static_cast<LONG>(y1)};
             if (FAILED(surface->LockRect(&lr, &rows, 0))) {
-                if (y0 > 0) return fail(fn, D3DERR_INVALIDCALL, "cannot lock the next band of rows");
+                if (y0 > 0) return d3dx_fail(fn, D3DERR_INVALIDCALL, "cannot lock the next band of rows");
                 locked_all = false;
                 break;
             }
@@ -185,14 +159,14 @@ HRESULT upload_surface(const char *fn, IDirect3DDevice8 *device, IDirect3DSurfac
     }
     ComRef<IDirect3DSurface8> staging;
     HRESULT hr = device->CreateImageSurface(desc.Width, desc.Height, desc.Format, staging.out());
-    if (FAILED(hr)) return fail(fn, hr, "surface is not lockable and CreateImageSurface failed");
+    if (FAILED(hr)) return d3dx_fail(fn, hr, "surface is not lockable and CreateImageSurface failed");
     hr = staging->LockRect(&lr, nullptr, 0);
-    if (FAILED(hr)) return fail(fn, hr, "cannot lock the staging image surface");
+    if (FAILED(hr)) return d3dx_fail(fn, hr, "cannot lock the staging image surface");
     store_rgba8(*image, layout, lr.pBits, static_cast<size_t>(lr.Pitch));
     *image = ImageRgba8();
     staging->UnlockRect();
     hr = device->CopyRects(staging.p, nullptr, 0, surface, nullptr);
-    if (FAILED(hr)) return fail(fn, hr, "CopyRects from the staging surface failed");
+    if (FAILED(hr)) return d3dx_fail(fn, hr, "CopyRects from the staging surface failed");
     return D3D_OK;
 }
 
@@ -209,14 +183,14 @@ HRESULT read_surface(const char *fn, IDirect3DSurface8 *surface, const D3DSURFAC
     }
     ComRef<IDirect3DDevice8> device;
     HRESULT hr = surface->GetDevice(device.out());
-    if (FAILED(hr)) return fail(fn, hr, "surface is not lockable and GetDevice failed");
+    if (FAILED(hr)) return d3dx_fail(fn, hr, "surface is not lockable and GetDevice failed");
     ComRef<IDirect3DSurface8> staging;
     hr = device->CreateImageSurface(desc.Width, desc.Height, desc.Format, staging.out());
-    if (FAILED(hr)) return fail(fn, hr, "surface is not lockable and CreateImageSurface failed");
+    if (FAILED(hr)) return d3dx_fail(fn, hr, "surface is not lockable and CreateImageSurface failed");
     hr = device->CopyRects(surface, nullptr, 0, staging.p, nullptr);
-    if (FAILED(hr)) return fail(fn, hr, "CopyRects into the staging image surface failed");
+    if (FAILED(hr)) return d3dx_fail(fn, hr, "CopyRects into the staging image surface failed");
     hr = staging->LockRect(&lr, &rect, D3DLOCK_READONLY);
-    if (FAILED(hr)) return fail(fn, hr, "cannot lock the staging image surface");
+    if (FAILED(hr)) return d3dx_fail(fn, hr, "cannot lock the staging image surface");
     load_rgba8(lr.pBits, static_cast<size_t>(lr.Pitch), layout, w, h, out);
     return staging->UnlockRect();
 }
@@ -224,23 +198,23 @@ HRESULT read_surface(const char *fn, IDirect3DSurface8 *surface, const D3DSURFAC
 HRESULT save_surface(const char *fn, LPCSTR file, D3DXIMAGE_FILEFORMAT dest_format, IDirect3DSurface8 *surface,
                      const RECT *src_rect)
 {
-    if (!file) return fail(fn, D3DERR_INVALIDCALL, "pDestFile is NULL");
-    if (!surface) return fail(fn, D3DERR_INVALIDCALL, "pSrcSurface is NULL");
+    if (!file) return d3dx_fail(fn, D3DERR_INVALIDCALL, "pDestFile is NULL");
+    if (!surface) return d3dx_fail(fn, D3DERR_INVALIDCALL, "pSrcSurface is NULL");
     if (dest_format != D3DXIFF_PNG && dest_format != D3DXIFF_BMP)
-        return fail(fn, D3DERR_INVALIDCALL,
+        return d3dx_fail(fn, D3DERR_INVALIDCALL,
                     std::string(file_format_name(dest_format)) + " is not supported; use D3DXIFF_PNG or D3DXIFF_BMP");
     D3DSURFACE_DESC desc;
     HRESULT hr = surface->GetDesc(&desc);
-    if (FAILED(hr)) return fail(fn, hr, "GetDesc failed");
+    if (FAILED(hr)) return d3dx_fail(fn, hr, "GetDesc failed");
     PixelLayout layout;
     if (!pixel_layout_from_d3dformat(static_cast<uint32_t>(desc.Format), &layout))
-        return fail(fn, D3DERR_INVALIDCALL, format_name(desc.Format) + " surfaces cannot be saved");
+        return d3dx_fail(fn, D3DERR_INVALIDCALL, format_name(desc.Format) + " surfaces cannot be saved");
     RECT rect = {0, 0, static_cast<LONG>(desc.Width), static_cast<LONG>(desc.Height)};
     if (src_rect) {
         if (src_rect->left < 0 || src_rect->top < 0 || src_rect->left >= src_rect->right ||
             src_rect->top >= src_rect->bottom || src_rect->right > static_cast<LONG>(desc.Width) ||
             src_rect->bottom > static_cast<LONG>(desc.Height))
-            return fail(fn, D3DERR_INVALIDCALL, "pSrcRect is empty or outside the surface");
+            return d3dx_fail(fn, D3DERR_INVALIDCALL, "pSrcRect is empty or outside the surface");
         rect = *src_rect;
     }
     ImageRgba8 image;
@@ -251,11 +225,11 @@ HRESULT save_surface(const char *fn, LPCSTR file, D3DXIMAGE_FILEFORMAT dest_form
         const bool alpha = layout_has_alpha(layout);
         const ImageStatus st =
             dest_format == D3DXIFF_PNG ? encode_png(image, alpha, &bytes) : encode_bmp(image, alpha, &bytes);
-        if (!st.ok()) return fail(fn, E_FAIL, st.message);
+        if (!st.ok()) return d3dx_fail(fn, E_FAIL, st.message);
         const ImageStatus wr = write_file_atomic(file, bytes.data(), bytes.size());
-        if (!wr.ok()) return fail(fn, wr.code == ImageStatus::BadTarget ? D3DERR_INVALIDCALL : E_FAIL, wr.message);
+        if (!wr.ok()) return d3dx_fail(fn, wr.code == ImageStatus::BadTarget ? D3DERR_INVALIDCALL : E_FAIL, wr.message);
     } catch (const std::bad_alloc &) {
-        return fail(fn, E_OUTOFMEMORY, "out of memory");
+        return d3dx_fail(fn, E_OUTOFMEMORY, "out of memory");
     }
     return D3D_OK;
 }
@@ -273,7 +247,7 @@ void fill_info(const ImageFileInfo &fi, D3DXIMAGE_INFO *info)
 
 HRESULT not_wide(const char *fn)
 {
-    return fail(fn, E_NOTIMPL, "wide-character file names are not supported; use the A function");
+    return d3dx_fail(fn, E_NOTIMPL, "wide-character file names are not supported; use the A function");
 }
 
 }  // namespace
@@ -284,18 +258,18 @@ using namespace d3dx_compat;
 HRESULT WINAPI D3DXGetImageInfoFromFileA(LPCSTR pSrcFile, D3DXIMAGE_INFO *pSrcInfo)
 {
     const char *fn = "D3DXGetImageInfoFromFileA";
-    if (!pSrcFile) return fail(fn, D3DERR_INVALIDCALL, "pSrcFile is NULL");
-    if (!pSrcInfo) return fail(fn, D3DERR_INVALIDCALL, "pSrcInfo is NULL");
+    if (!pSrcFile) return d3dx_fail(fn, D3DERR_INVALIDCALL, "pSrcFile is NULL");
+    if (!pSrcInfo) return d3dx_fail(fn, D3DERR_INVALIDCALL, "pSrcInfo is NULL");
     try {
         std::vector<uint8_t> bytes;
         ImageStatus st = read_file_bytes(pSrcFile, &bytes);
-        if (!st.ok()) return fail(fn, D3DXERR_INVALIDDATA, st.message);
+        if (!st.ok()) return d3dx_fail(fn, D3DXERR_INVALIDDATA, st.message);
         ImageFileInfo fi;
         st = probe_image(bytes.data(), bytes.size(), &fi);
-        if (!st.ok()) return fail(fn, D3DXERR_INVALIDDATA, std::string("'") + pSrcFile + "': " + st.message);
+        if (!st.ok()) return d3dx_fail(fn, D3DXERR_INVALIDDATA, std::string("'") + pSrcFile + "': " + st.message);
         fill_info(fi, pSrcInfo);
     } catch (const std::bad_alloc &) {
-        return fail(fn, E_OUTOFMEMORY, "out of memory");
+        return d3dx_fail(fn, E_OUTOFMEMORY, "out of memory");
     }
     return D3D_OK;
 }
@@ -310,21 +284,21 @@ HRESULT WINAPI D3DXCreateTextureFromFileExA(LPDIRECT3DDEVICE8 pDevice, LPCSTR pS
 {
     (void)pPalette;  // no palettized formats: nothing to return
     const char *fn = "D3DXCreateTextureFromFileExA";
-    if (!pDevice) return fail(fn, D3DERR_INVALIDCALL, "pDevice is NULL");
-    if (!pSrcFile) return fail(fn, D3DERR_INVALIDCALL, "pSrcFile is NULL");
-    if (!ppTexture) return fail(fn, D3DERR_INVALIDCALL, "ppTexture is NULL");
+    if (!pDevice) return d3dx_fail(fn, D3DERR_INVALIDCALL, "pDevice is NULL");
+    if (!pSrcFile) return d3dx_fail(fn, D3DERR_INVALIDCALL, "pSrcFile is NULL");
+    if (!ppTexture) return d3dx_fail(fn, D3DERR_INVALIDCALL, "ppTexture is NULL");
     ResampleFilter filter, mip_filter;
     // D3DX8: D3DX_DEFAULT is TRIANGLE | DITHER for Filter and BOX | DITHER for MipFilter.
     if (!parse_filter(Filter, D3DX_FILTER_TRIANGLE | D3DX_FILTER_DITHER, &filter))
-        return fail(fn, D3DERR_INVALIDCALL, "invalid Filter " + hex(Filter));
+        return d3dx_fail(fn, D3DERR_INVALIDCALL, "invalid Filter " + hex(Filter));
     if (!parse_filter(MipFilter, D3DX_FILTER_BOX | D3DX_FILTER_DITHER, &mip_filter))
-        return fail(fn, D3DERR_INVALIDCALL, "invalid MipFilter " + hex(MipFilter));
+        return d3dx_fail(fn, D3DERR_INVALIDCALL, "invalid MipFilter " + hex(MipFilter));
 
     try {
         ImageRgba8 src;
         ImageFileInfo fi;
         const ImageStatus st = decode_image_file(pSrcFile, &src, &fi);
-        if (!st.ok()) return fail(fn, D3DXERR_INVALIDDATA, st.message);
+        if (!st.ok()) return d3dx_fail(fn, D3DXERR_INVALIDDATA, st.message);
 
         // Texture description: D3DX_DEFAULT or 0 means "from the file".
         UINT w = (Width == 0 || Width == D3DX_DEFAULT) ? src.width : Width;
@@ -338,14 +312,14 @@ HRESULT WINAPI D3DXCreateTextureFromFileExA(LPDIRECT3DDEVICE8 pDevice, LPCSTR pS
             format = (fi.has_alpha || ColorKey != 0) ? D3DFMT_A8R8G8B8 : D3DFMT_X8R8G8B8;
         PixelLayout layout;
         if (!pixel_layout_from_d3dformat(static_cast<uint32_t>(format), &layout))
-            return fail(fn, D3DERR_INVALIDCALL,
+            return d3dx_fail(fn, D3DERR_INVALIDCALL,
                         format_name(format) + " is not supported (A8R8G8B8, X8R8G8B8, R5G6B5, A1R5G5B5 are)");
 
         apply_color_key(&src, ColorKey);
 
         ComRef<IDirect3DTexture8> tex;
         HRESULT hr = pDevice->CreateTexture(w, h, levels, Usage, format, Pool, tex.out());
-        if (FAILED(hr)) return fail(fn, hr, "CreateTexture failed");
+        if (FAILED(hr)) return d3dx_fail(fn, hr, "CreateTexture failed");
 
         // Memory: the decoded image is the only full-size RGBA8 copy. Level 0 takes
         // it over when no resize is needed (filters other than NONE return the
@@ -356,7 +330,7 @@ HRESULT WINAPI D3DXCreateTextureFromFileExA(LPDIRECT3DDEVICE8 pDevice, LPCSTR pS
         std::vector<D3DSURFACE_DESC> descs(count);
         for (DWORD level = 0; level < count; ++level) {
             hr = tex->GetLevelDesc(level, &descs[level]);
-            if (FAILED(hr)) return fail(fn, hr, "GetLevelDesc failed");
+            if (FAILED(hr)) return d3dx_fail(fn, hr, "GetLevelDesc failed");
         }
         ImageRgba8 level_image;
         if (count > 0) {
@@ -372,7 +346,7 @@ HRESULT WINAPI D3DXCreateTextureFromFileExA(LPDIRECT3DDEVICE8 pDevice, LPCSTR pS
             if (level + 1 < count) next = resample(level_image, descs[level + 1].Width, descs[level + 1].Height, mip_filter);
             ComRef<IDirect3DSurface8> surface;
             hr = tex->GetSurfaceLevel(level, surface.out());
-            if (FAILED(hr)) return fail(fn, hr, "GetSurfaceLevel failed");
+            if (FAILED(hr)) return d3dx_fail(fn, hr, "GetSurfaceLevel failed");
             hr = upload_surface(fn, pDevice, surface.p, desc, layout, &level_image);
             if (FAILED(hr)) return hr;
             level_image = std::move(next);
@@ -380,7 +354,7 @@ HRESULT WINAPI D3DXCreateTextureFromFileExA(LPDIRECT3DDEVICE8 pDevice, LPCSTR pS
         if (pSrcInfo) fill_info(fi, pSrcInfo);
         *ppTexture = tex.detach();
     } catch (const std::bad_alloc &) {
-        return fail(fn, E_OUTOFMEMORY, "out of memory");
+        return d3dx_fail(fn, E_OUTOFMEMORY, "out of memory");
     }
     return D3D_OK;
 }
@@ -423,15 +397,15 @@ HRESULT WINAPI D3DXSaveTextureToFileA(LPCSTR pDestFile, D3DXIMAGE_FILEFORMAT Des
 {
     (void)pSrcPalette;  // ignored, never read: no supported format is palettized
     const char *fn = "D3DXSaveTextureToFileA";
-    if (!pSrcTexture) return fail(fn, D3DERR_INVALIDCALL, "pSrcTexture is NULL");
+    if (!pSrcTexture) return d3dx_fail(fn, D3DERR_INVALIDCALL, "pSrcTexture is NULL");
     if (pSrcTexture->GetType() != D3DRTYPE_TEXTURE)
-        return fail(fn, D3DERR_INVALIDCALL, "only 2D textures are saved (no cube or volume textures)");
+        return d3dx_fail(fn, D3DERR_INVALIDCALL, "only 2D textures are saved (no cube or volume textures)");
     ComRef<IDirect3DTexture8> tex;
     HRESULT hr = pSrcTexture->QueryInterface(IID_IDirect3DTexture8, reinterpret_cast<void **>(tex.out()));
-    if (FAILED(hr)) return fail(fn, D3DERR_INVALIDCALL, "pSrcTexture is not an IDirect3DTexture8");
+    if (FAILED(hr)) return d3dx_fail(fn, D3DERR_INVALIDCALL, "pSrcTexture is not an IDirect3DTexture8");
     ComRef<IDirect3DSurface8> level0;  // D3DX8 saves the top level only
     hr = tex->GetSurfaceLevel(0, level0.out());
-    if (FAILED(hr)) return fail(fn, hr, "GetSurfaceLevel(0) failed");
+    if (FAILED(hr)) return d3dx_fail(fn, hr, "GetSurfaceLevel(0) failed");
     return save_surface(fn, pDestFile, DestFormat, level0.p, nullptr);
 }
 

@@ -15,6 +15,7 @@
 //   a failed write leaves an existing file as it was (E_FAIL), a directory or
 //   device node as the target is D3DERR_INVALIDCALL.
 // On failure no output pointer is written.
+#include "d3dx_call.h"
 #include "d3dx8mesh.h"
 
 #include "d3dx/mesh.h"
@@ -29,30 +30,6 @@
 
 namespace d3dx_compat {
 namespace {
-
-HRESULT fail(const char *function, HRESULT hr, const std::string &why)
-{
-    std::fprintf(stderr, "d3dx_compat: %s: %s\n", function, why.c_str());
-    return hr;
-}
-
-template <class T>
-struct Ref {
-    T *p = nullptr;
-    Ref() = default;
-    Ref(const Ref &) = delete;
-    Ref &operator=(const Ref &) = delete;
-    ~Ref()
-    {
-        if (p) p->Release();
-    }
-    T *detach()
-    {
-        T *t = p;
-        p = nullptr;
-        return t;
-    }
-};
 
 // Adjacency of the merged mesh: each source mesh's own GenerateAdjacency(0.0f)
 // (faces of different meshes are never adjacent), face ids offset.
@@ -85,11 +62,11 @@ HRESULT create_d3dx_mesh(const char *fn, const xfile::MeshData &md, DWORD option
                          LPD3DXMESH *ppMesh, const std::string &source)
 {
     const DWORD nv = static_cast<DWORD>(md.num_vertices()), nf = static_cast<DWORD>(md.num_faces());
-    if (nf == 0) return fail(fn, D3DXERR_INVALIDDATA, source + ": the mesh has vertices but no faces");
+    if (nf == 0) return d3dx_fail(fn, D3DXERR_INVALIDDATA, source + ": the mesh has vertices but no faces");
     if (!(options & D3DXMESH_32BIT) && nv > 0x10000)
-        return fail(fn, D3DERR_INVALIDCALL,
+        return d3dx_fail(fn, D3DERR_INVALIDCALL,
                     source + ": " + std::to_string(nv) + " vertices need 32-bit indices (D3DXMESH_32BIT)");
-    Ref<ID3DXMesh> mesh;
+    ComRef<ID3DXMesh> mesh;
     HRESULT hr = D3DXCreateMeshFVF(nf, nv, options, md.fvf, device, &mesh.p);
     if (FAILED(hr)) return hr;
 
@@ -134,7 +111,7 @@ HRESULT create_d3dx_mesh(const char *fn, const xfile::MeshData &md, DWORD option
     hr = mesh.p->OptimizeInplace(D3DXMESHOPT_ATTRSORT | D3DXMESHOPT_IGNOREVERTS, nullptr, nullptr, nullptr, nullptr);
     if (FAILED(hr)) return hr;
 
-    Ref<ID3DXBuffer> adjacency, materials;
+    ComRef<ID3DXBuffer> adjacency, materials;
     if (ppAdjacency) {
         hr = D3DXCreateBuffer(nf * 3 * sizeof(DWORD), &adjacency.p);
         if (FAILED(hr)) return hr;
@@ -145,7 +122,7 @@ HRESULT create_d3dx_mesh(const char *fn, const xfile::MeshData &md, DWORD option
         size_t bytes = nm * sizeof(D3DXMATERIAL);
         for (const xfile::Material &m : md.materials)
             if (m.has_texture) bytes += m.texture.size() + 1;
-        if (bytes > 0xFFFFFFFFu) return fail(fn, D3DXERR_INVALIDDATA, source + ": material names too long");
+        if (bytes > 0xFFFFFFFFu) return d3dx_fail(fn, D3DXERR_INVALIDDATA, source + ": material names too long");
         hr = D3DXCreateBuffer(static_cast<DWORD>(bytes), &materials.p);
         if (FAILED(hr)) return hr;
         BYTE *base = static_cast<BYTE *>(materials.p->GetBufferPointer());
@@ -181,8 +158,8 @@ HRESULT load(const char *fn, const void *data, size_t size, const std::string &s
 {
     xfile::MeshData md;
     const xfile::Status st = xfile::load_mesh(data, size, source, &md);
-    if (st.code == xfile::Status::NoMesh) return fail(fn, E_FAIL, st.message);
-    if (!st.ok()) return fail(fn, D3DXERR_INVALIDDATA, st.message);
+    if (st.code == xfile::Status::NoMesh) return d3dx_fail(fn, E_FAIL, st.message);
+    if (!st.ok()) return d3dx_fail(fn, D3DXERR_INVALIDDATA, st.message);
     return create_d3dx_mesh(fn, md, options, device, ppAdjacency, ppMaterials, pNumMaterials, ppMesh, source);
 }
 
@@ -214,7 +191,7 @@ HRESULT WINAPI D3DXLoadMeshFromX(LPSTR pFilename, DWORD Options, LPDIRECT3DDEVIC
     if (!ppMesh) return report_invalid_call(fn, "NULL ppMesh");
     std::vector<uint8_t> bytes;
     const ImageStatus rd = read_file_bytes(pFilename, &bytes);
-    if (!rd.ok()) return fail(fn, D3DXERR_INVALIDDATA, rd.message);
+    if (!rd.ok()) return d3dx_fail(fn, D3DXERR_INVALIDDATA, rd.message);
     return load(fn, bytes.data(), bytes.size(), pFilename, Options, pD3D, ppAdjacency, ppMaterials, pNumMaterials,
                 ppMesh);
 }
@@ -292,10 +269,10 @@ HRESULT WINAPI D3DXSaveMeshToX(LPSTR pFilename, LPD3DXMESH pMesh, CONST DWORD *p
               : (zip ? xfile::SaveFormat::CompressedBinary : xfile::SaveFormat::Binary);
     std::vector<uint8_t> bytes;
     const xfile::Status ws = xfile::write_mesh(md, sf, &bytes);
-    if (!ws.ok()) return fail(fn, D3DERR_INVALIDCALL, std::string(pFilename) + ": " + ws.message);
+    if (!ws.ok()) return d3dx_fail(fn, D3DERR_INVALIDCALL, std::string(pFilename) + ": " + ws.message);
     const ImageStatus wr = write_file_atomic(pFilename, bytes.data(), bytes.size());
-    if (wr.code == ImageStatus::BadTarget) return fail(fn, D3DERR_INVALIDCALL, wr.message);
-    if (!wr.ok()) return fail(fn, E_FAIL, wr.message);
+    if (wr.code == ImageStatus::BadTarget) return d3dx_fail(fn, D3DERR_INVALIDCALL, wr.message);
+    if (!wr.ok()) return d3dx_fail(fn, E_FAIL, wr.message);
     return D3D_OK;
 }
 
