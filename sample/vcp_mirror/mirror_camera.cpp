@@ -756,11 +756,11 @@ MirrorCamera compute_mirror_camera(const MirrorSetupInput &input)
         // The reflected eye with the real camera's image plane reflected, the
         // real projection cropped to the mirror's pixels.
         if (!(input.width > 0 && input.height > 0) || !finite(input.at) || !std::isfinite(input.fov_y_deg) ||
-            !(input.fov_y_deg > 0 && input.fov_y_deg < 180) || !(input.real_near > 0) ||
+            !(input.fov_y_deg > 0 && input.fov_y_deg < 180) || !(input.real_near >= float(kMinFloatExtent)) ||
             !(double(input.real_near) < input.far_plane) || !finite(input.view_up)) {
             status = out.status = MirrorStatus::degenerate_polygon;
             out.message = "compute_mirror_camera(): the screen frustum needs a width x height, a field of view in "
-                          "(0, 180) degrees, 0 < near < far and a finite real camera";
+                          "(0, 180) degrees, 1e-18 <= near < far and a finite real camera";
         } else {
             const RealCamera rc = real_camera(input.eye, input.at, input.view_up, input.fov_y_deg, input.width,
                                               input.height, input.real_near, float(input.far_plane), out.origin);

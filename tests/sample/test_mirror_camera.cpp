@@ -702,3 +702,22 @@ TEST(MirrorScreenFrustum, VariationsOffScreenAndPrecisions)
         EXPECT_EQ(q.rect.y1, ok.rect.y1);
     }
 }
+
+// The real camera's near plane has the same floor as the fitted frustum's
+// camera distance (kMinFloatExtent): found by fuzz_mirror_setup, a denormal
+// near (8e-45) passed "near > 0" and a point just in front of it projected to
+// inf. Mutation caught: the guard back at "real_near > 0" (the 1e-40 case
+// comes back ok).
+TEST(MirrorScreenFrustum, RealNearBelowFloatFloorIsRefused)
+{
+    for (float near_plane : {1e-40f, 8.4e-45f, 1e-19f, 0.0f, -1.0f}) {
+        vcp::MirrorSetupInput in = screen_input();
+        in.real_near = near_plane;
+        const vcp::MirrorCamera c = vcp::compute_mirror_camera(in);
+        EXPECT_EQ(c.status, vcp::MirrorStatus::degenerate_polygon) << near_plane;
+        EXPECT_NE(c.message.find("1e-18 <= near < far"), std::string::npos) << c.message;
+    }
+    vcp::MirrorSetupInput in = screen_input();
+    in.real_near = 1e-18f;
+    EXPECT_EQ(vcp::compute_mirror_camera(in).status, vcp::MirrorStatus::ok);
+}
