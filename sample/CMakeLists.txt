@@ -1,4 +1,4 @@
-foreach(s math_demo vcp_mirror)
+foreach(s math_demo vcp_mirror clip_mirror)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${s}/CMakeLists.txt)
     add_subdirectory(${s})
   endif()
