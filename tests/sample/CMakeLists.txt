@@ -74,3 +74,19 @@ endif()
 add_test(NAME stability_study_output_targets
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_cli_output_test.sh $<TARGET_FILE:stability_study> study_targets)
 set_tests_properties(stability_study_output_targets PROPERTIES LABELS sample SKIP_RETURN_CODE 77)
+
+# sample/clip_mirror (the SDK-style clip-plane mirror on the framework) against
+# the scene ray-cast in the test, on OSMesa and EGL; its missing media file.
+if(TARGET d3dx_compat_dx8_framework)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(clip_png REQUIRED IMPORTED_TARGET libpng)
+  d3dx_compat_add_gtest(clip_mirror_test
+    LABELS sample
+    SOURCES clip_mirror_test.cpp
+    LIBS PkgConfig::clip_png)
+  # framework_test_support.h runs the program SDK_STYLE_APP names: here the sample.
+  target_compile_definitions(clip_mirror_test PRIVATE SDK_STYLE_APP="$<TARGET_FILE:clip_mirror>"
+                             CLIP_MIRROR_MEDIA="${PROJECT_SOURCE_DIR}/sample/clip_mirror/media")
+  target_include_directories(clip_mirror_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/framework)
+  add_dependencies(clip_mirror_test clip_mirror)
+endif()
