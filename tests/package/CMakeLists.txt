@@ -7,5 +7,7 @@ add_test(NAME package.install_and_consume
     -DGENERATOR=${CMAKE_GENERATOR}
     -DCONFIG=$<CONFIG>
     -DEXPECT_FRAMEWORK=$<TARGET_EXISTS:d3dx_compat_dx8_framework>
+    # sample/clip_mirror built alone against the install (where the package has the framework)
+    -DSAMPLE_SRC=$<$<TARGET_EXISTS:d3dx_compat_dx8_framework>:${PROJECT_SOURCE_DIR}/sample/clip_mirror>
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
 set_tests_properties(package.install_and_consume PROPERTIES LABELS package TIMEOUT 600)

@@ -48,3 +48,26 @@ else()
   endif()
   message(STATUS "${out}")
 endif()
+
+# sample/clip_mirror, an SDK-style sample of this repository, built on its own
+# against the same install (its CMakeLists.txt is a consumer project when it
+# is the top level) and run for two frames with its media.
+if(SAMPLE_SRC)
+  run(${CMAKE_COMMAND} -S ${SAMPLE_SRC} -B ${WORK_DIR}/clip_mirror -G ${GENERATOR}
+      -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
+  run(${CMAKE_COMMAND} --build ${WORK_DIR}/clip_mirror)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env D3DX_COMPAT_MEDIA_PATH=${SAMPLE_SRC}/media
+                          ${WORK_DIR}/clip_mirror/clip_mirror --frames 2 --size 64x48 --out-dir ${WORK_DIR}/clip_frames
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    if(err MATCHES "CreateDevice failed")
+      message(STATUS "no GL device here: clip_mirror run skipped (${err})")
+    else()
+      message(FATAL_ERROR "clip_mirror built against the install failed (${rc}):\n${out}\n${err}")
+    endif()
+  elseif(NOT EXISTS ${WORK_DIR}/clip_frames/frame_0001.png OR EXISTS ${WORK_DIR}/clip_frames/frame_0002.png)
+    message(FATAL_ERROR "clip_mirror built against the install did not write exactly two frames:\n${out}")
+  else()
+    message(STATUS "${out}")
+  endif()
+endif()
