@@ -188,7 +188,7 @@ struct Scene {
             t0 = std::max(t0, a0);
             t1 = std::min(t1, a1);
         }
-        if (t0 > t1 || t1 > best->t) return;
+        if (t0 > t1 || t0 > best->t) return; // misses the box, or enters it beyond the nearest hit
         for (size_t k = 0; k < mesh.tri.size(); ++k) {
             double t;
             if (hit_triangle(oo, od, mesh.v[mesh.tri[k][0]], mesh.v[mesh.tri[k][1]], mesh.v[mesh.tri[k][2]], &t) &&
@@ -453,6 +453,8 @@ protected:
 //    the mirror where its green back must;
 //  - the mirror drawn without writing depth: the letter behind it shows through;
 //  - the statistics not drawn (text_ink).
+// Not caught: the lights' directions left unreflected in the mirror pass (the
+// two lights are nearly symmetric in z, and brightness is not checked).
 TEST_P(ClipMirror, PictureMatchesRayTracedReflection)
 {
     Scene scene;
