@@ -4,8 +4,8 @@
 # against an installed d3dx_compat,
 #   cmake -S sample/clip_mirror -B build-clip -DCMAKE_PREFIX_PATH=<prefix>
 # Media: media/letter_f.x (set D3DX_COMPAT_MEDIA_PATH to that directory).
-cmake_minimum_required(VERSION 3.25)
 if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
+  cmake_minimum_required(VERSION 3.25)
   project(clip_mirror LANGUAGES CXX)
   find_package(d3dx_compat CONFIG REQUIRED)
 endif()
