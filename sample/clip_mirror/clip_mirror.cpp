@@ -170,12 +170,13 @@ HRESULT CMyD3DApplication::OneTimeSceneInit()
     D3DXMatrixTranslation(&m_matBehind, g_vBehindPos.x, g_vBehindPos.y, g_vBehindPos.z);
     D3DUtil_InitMaterial(m_mtrlBehind, 0.0f, 1.0f, 1.0f, 1.0f);
 
-    // A key light from the front right and a fill light from behind: with the
-    // ambient light they add up to at most 1, so no colour saturates.
+    // A key light (0.45) from the front right and a fill light (0.25) from
+    // behind: with the ambient light (0.3) they add up to at most 1, so no
+    // colour saturates.
     D3DUtil_InitLight(m_Light[0], D3DLIGHT_DIRECTIONAL, -0.4f, -0.6f, 0.7f);
     D3DUtil_InitLight(m_Light[1], D3DLIGHT_DIRECTIONAL, 0.5f, -0.5f, -0.7f);
-    for (int i = 0; i < 2; i++)
-        m_Light[i].Diffuse.r = m_Light[i].Diffuse.g = m_Light[i].Diffuse.b = 0.35f;
+    m_Light[0].Diffuse.r = m_Light[0].Diffuse.g = m_Light[0].Diffuse.b = 0.45f;
+    m_Light[1].Diffuse.r = m_Light[1].Diffuse.g = m_Light[1].Diffuse.b = 0.25f;
 
     return S_OK;
 }

@@ -52,6 +52,12 @@ const double kBehindColour[3] = {0.0, 1.0, 1.0};
 const double kFloorX0 = -2.5, kFloorX1 = 2.5, kFloorZ0 = -3.0, kFloorZ1 = 0.0, kTile = 0.5;
 const double kFloorLight = 0x90, kFloorDark = 0x58;
 const double kBackground[3] = {0x00, 0x00, 0x60};
+// Lighting of the letters: ambient 0x4c plus two directional lights (the
+// direction the light travels, and its diffuse level); material ambient =
+// diffuse (CD3DMesh, D3DUtil_InitMaterial), no specular, no emissive.
+const double kAmbient = 0x4c / 255.0;
+const V3 kLightDir[2] = {{-0.4, -0.6, 0.7}, {0.5, -0.5, -0.7}};
+const double kLightDiffuse[2] = {0.45, 0.25};
 
 // ---- letter_f.x, read here ----
 struct Mesh {
@@ -144,6 +150,7 @@ struct Hit {
     double t = 1e30;
     int object = kNone;
     int material = 0; // the letter's material, or the floor tile's parity
+    V3 normal{0, 0, 0}; // a letter's face normal, world space
 };
 
 // Möller-Trumbore, both sides; t > 1e-9.
@@ -174,6 +181,7 @@ struct Scene {
         // World from object: x' = x c + z s, z' = -x s + z c (row vectors, D3DX's RotationY); invert.
         auto to_object = [&](V3 w) { return V3{w.x * c - w.z * s, w.y, w.x * s + w.z * c}; };
         const V3 oo = to_object(o - pos), od = to_object(d);
+        auto to_world = [&](V3 v) { return V3{v.x * c + v.z * s, v.y, -v.x * s + v.z * c}; };
         // Bounding box first.
         double t0 = 0, t1 = 1e30;
         const double lo[3] = {mesh.lo.x, mesh.lo.y, mesh.lo.z}, hi[3] = {mesh.hi.x, mesh.hi.y, mesh.hi.z};
@@ -196,6 +204,9 @@ struct Scene {
                 best->t = t;
                 best->object = object;
                 best->material = object == kLetter ? mesh.tri_material[k] : 0;
+                // Faces are clockwise seen from outside: (b - a) x (c - a) points out.
+                const V3 a0 = mesh.v[mesh.tri[k][0]];
+                best->normal = to_world(normalize(cross(mesh.v[mesh.tri[k][1]] - a0, mesh.v[mesh.tri[k][2]] - a0)));
             }
         }
     }
@@ -300,9 +311,11 @@ const double *material_colour(const Scene &scene, const Hit &h, double tmp[3])
     return kBehindColour;
 }
 
-// Does pixel p show what s says? The letters are lit (ambient 0.3 plus two
-// lights of 0.35): their colour is k * material with k in [0.29, 1]. The floor
-// and the background are exact. The mirror blends its tint over the reflection.
+// Does pixel p show what s says? A letter's colour is k * material, k the
+// lighting of the face computed here (in the mirror the same as for the face
+// itself: the reflection keeps the angles between normals and lights). The
+// floor and the background are exact. The mirror blends its tint over the
+// reflection.
 bool matches(const Scene &scene, const Sample &s, const unsigned char *p, std::string *why)
 {
     double q[3];
@@ -323,11 +336,11 @@ bool matches(const Scene &scene, const Sample &s, const unsigned char *p, std::s
     }
     double tmp[3];
     const double *c = material_colour(scene, s.hit, tmp);
-    const double cc = 255.0 * 255.0 * (c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
-    const double k = (q[0] * c[0] + q[1] * c[1] + q[2] * c[2]) * 255.0 / cc;
-    if (k < 0.27 || k > 1.02) return false;
+    double k = kAmbient;
+    for (int l = 0; l < 2; ++l)
+        k += kLightDiffuse[l] * std::max(0.0, -dot(s.hit.normal, normalize(kLightDir[l])));
     for (int i = 0; i < 3; ++i)
-        if (std::fabs(q[i] - k * 255.0 * c[i]) > tol + 2) return false;
+        if (std::fabs(q[i] - k * 255.0 * c[i]) > tol) return false;
     return true;
 }
 
@@ -452,9 +465,9 @@ protected:
 //  - the cull mode not swapped: the letter's far side (red front) shows in
 //    the mirror where its green back must;
 //  - the mirror drawn without writing depth: the letter behind it shows through;
+//  - the lights' directions not reflected for the mirror pass: the letter's
+//    back, lit by the fill light, would be lit by the key light;
 //  - the statistics not drawn (text_ink).
-// Not caught: the lights' directions left unreflected in the mirror pass (the
-// two lights are nearly symmetric in z, and brightness is not checked).
 TEST_P(ClipMirror, PictureMatchesRayTracedReflection)
 {
     Scene scene;
