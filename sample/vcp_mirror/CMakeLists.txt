@@ -1,18 +1,32 @@
 # sample/vcp_mirror - the article's "Virtual Camera Position" mirror.
 #   vcp_mirror_core : the pure parts, no GL (steps 2-10, scene + OBJ/MTL loader,
 #                     stability model); links d3dx_compat::math only.
+#                     and the .x loader (the GL-free .x parser D3DXLoadMeshFromX
+#                     runs, d3dx_compat_xfile: it keeps the frame names).
 #   stability_study : writes docs/stability.md.
+#   room_files      : writes the default room as data/room.{obj,mtl,x} +
+#                     room_floor.bmp (checked in; a test keeps them current).
 find_package(tinyobjloader CONFIG REQUIRED)
+if(NOT TARGET d3dx_compat_xfile)
+  include(${PROJECT_SOURCE_DIR}/d3dx_compat/src/d3dx/xfile.cmake)
+endif()
 
 add_library(vcp_mirror_core STATIC
+  file_write.cpp
   mirror_camera.cpp
+  room_files.cpp
   scene.cpp
+  scene_x.cpp
   stability.cpp)
 target_include_directories(vcp_mirror_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vcp_mirror_core
   PUBLIC d3dx_compat::math
-  PRIVATE tinyobjloader::tinyobjloader)
+  PRIVATE tinyobjloader::tinyobjloader d3dx_compat_xfile)
 d3dx_compat_project_options(vcp_mirror_core)
+
+add_executable(room_files room_files_main.cpp)
+target_link_libraries(room_files PRIVATE vcp_mirror_core)
+d3dx_compat_project_options(room_files)
 
 add_executable(stability_study stability_study.cpp)
 target_link_libraries(stability_study PRIVATE vcp_mirror_core)

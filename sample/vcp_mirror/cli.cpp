@@ -202,7 +202,7 @@ int run_vcp_mirror(const std::vector<std::string> &args)
     if (o.scene.empty()) {
         scene = default_scene();
     } else if (!builtin_scene(o.scene, &scene)) {
-        SceneLoad load = load_obj_scene(o.scene);
+        SceneLoad load = load_scene_file(o.scene); // FILE.x or FILE.obj
         if (!load.ok) {
             std::cerr << "vcp_mirror: " << load.error << "\n";
             return 1;

@@ -2,6 +2,7 @@
 #include "scene.h"
 
 #include "mirror_camera.h"
+#include "scene_detail.h"
 
 #include <tiny_obj_loader.h>
 
@@ -821,6 +822,22 @@ SceneLoad load_obj_scene_impl(const std::string &path, const std::string &text, 
         }
     }
     if (mirror_shapes == 0 || mirror_faces.empty()) return fail(path, "no object or group named 'mirror'");
+    D3DXVECTOR3 lo(1e30f, 1e30f, 1e30f), hi(-1e30f, -1e30f, -1e30f);
+    for (size_t i = 0; i < nv; ++i) {
+        D3DXVECTOR3 p = position(int(i));
+        D3DXVec3Minimize(&lo, &lo, &p);
+        D3DXVec3Maximize(&hi, &hi, &p);
+    }
+    return detail::finish_mirror_scene(path, std::move(scene), mirror_faces, mirror_face_lines, lo, hi);
+}
+
+} // namespace
+
+SceneLoad detail::finish_mirror_scene(const std::string &path, Scene scene,
+                                      const std::vector<std::vector<D3DXVECTOR3>> &mirror_faces,
+                                      const std::vector<std::string> &mirror_face_lines, const D3DXVECTOR3 &lo,
+                                      const D3DXVECTOR3 &hi)
+{
     std::vector<D3DXVECTOR3> all;
     for (const auto &f : mirror_faces) all.insert(all.end(), f.begin(), f.end());
     PolygonPlane plane = polygon_plane(mirror_faces.size() == 1 ? mirror_faces[0] : all);
@@ -868,12 +885,7 @@ SceneLoad load_obj_scene_impl(const std::string &path, const std::string &text, 
                               num(plane.size) + " at " + num(reach) +
                               "; float coordinates need a size of at least 1e-6 x that distance)");
     // Camera and light from the bounds: look at the mirror along its normal.
-    D3DXVECTOR3 lo(1e30f, 1e30f, 1e30f), hi(-1e30f, -1e30f, -1e30f), centre(0, 0, 0);
-    for (size_t i = 0; i < nv; ++i) {
-        D3DXVECTOR3 p = position(int(i));
-        D3DXVec3Minimize(&lo, &lo, &p);
-        D3DXVec3Maximize(&hi, &hi, &p);
-    }
+    D3DXVECTOR3 centre(0, 0, 0);
     for (const D3DXVECTOR3 &p : scene.mirror) centre += p / float(scene.mirror.size());
     scene.at = centre;
     // Along the normal; within 30 degrees of horizontal tilted toward -z so that
@@ -891,8 +903,6 @@ SceneLoad load_obj_scene_impl(const std::string &path, const std::string &text, 
     r.scene = std::move(scene);
     return r;
 }
-
-} // namespace
 
 namespace {
 // The hole in the back wall, closed (for the scenes whose mirror is elsewhere).

@@ -158,6 +158,29 @@ const char *file_kind(mode_t mode);
 using MtlReader = std::function<bool(const std::string &path, std::string *text, std::string *error)>;
 SceneLoad load_obj_scene_text(const std::string &path, const std::string &obj_text, const MtlReader &read_mtl);
 
+// DirectX .x import (text, binary or MSZIP-compressed; the project's .x parser,
+// the code D3DXLoadMeshFromX runs, so every Mesh is what D3DXLoadMeshFromX
+// would merge: MeshNormals split vertices, polygons as fans, the
+// FrameTransformMatrix chain applied). Each Mesh becomes one scene Mesh per
+// material, named after the Mesh object, else its innermost Frame. The mirror
+// is every Mesh named "mirror" or inside a Frame named "mirror" (case
+// ignored), its raw polygons transformed by the frame chain; then as for OBJ
+// (the same checks, default camera and light). Materials: faceColor ->
+// diffuse and ambient (the DX8 framework's CD3DMesh convention; the format has
+// no ambient), emissiveColor -> emissive, TextureFilename resolved against
+// the file's directory; specular, power, alpha and MeshVertexColors unused (the
+// renderer has no such state). A Mesh without MeshNormals gets face normals,
+// without MeshTextureCoords uv (0, 0).
+// REFUSES (SceneLoad::error names the file, and the line or byte offset where
+// there is one): what read_regular_file refuses, anything D3DXLoadMeshFromX
+// refuses (the parser's message), a file without a mesh, without a "mirror",
+// non-finite or beyond-1e18 positions, and the mirror problems listed above.
+SceneLoad load_x_scene(const std::string &path);
+SceneLoad load_x_scene_text(const std::string &path, const std::string &bytes);
+
+// --scene FILE: a name ending in ".x" (case ignored) -> load_x_scene, else load_obj_scene.
+SceneLoad load_scene_file(const std::string &path);
+
 } // namespace vcp
 
 #endif // VCP_MIRROR_SCENE_H

@@ -5,8 +5,9 @@ if(NOT D3DX_COMPAT_BUILD_SAMPLE)
 endif()
 d3dx_compat_add_gtest(vcp_mirror_core_test
   LABELS sample
-  SOURCES test_mirror_camera.cpp test_scene.cpp test_stability.cpp
+  SOURCES test_mirror_camera.cpp test_scene.cpp test_scene_x.cpp test_stability.cpp
   LIBS vcp_mirror_core)
+target_compile_definitions(vcp_mirror_core_test PRIVATE VCP_ROOM_DATA_DIR="${PROJECT_SOURCE_DIR}/sample/vcp_mirror/data")
 
 # The study itself: bounds hold (--check), bad arguments -> usage + exit 2,
 # --out writes atomically (no temp file left behind).
@@ -43,6 +44,14 @@ if(TARGET d3dx_compat_gl)
     SOURCES test_exactness.cpp
     LIBS vcp_mirror_app)
 
+  # The room from room.x against the room from room.obj, per pixel at the
+  # room's poses, and a dropped frame transform that must fail it.
+  d3dx_compat_add_gtest(vcp_mirror_xroom_test
+    LABELS sample
+    SOURCES test_xroom.cpp
+    LIBS vcp_mirror_app)
+  target_compile_definitions(vcp_mirror_xroom_test PRIVATE VCP_ROOM_DATA_DIR="${PROJECT_SOURCE_DIR}/sample/vcp_mirror/data")
+
   # The command line (exit 2 + usage for bad arguments, exit 1 + no file for scene errors, outputs).
   foreach(case help bad_args missing_scene no_mirror bent_mirror one_frame reference obj_scene frames compare
                floor_mirror egl behind output_fsize output_readonly output_full)
@@ -55,7 +64,7 @@ if(TARGET d3dx_compat_gl)
   # oversized files, strict numbers and indices, big / concave / tiny / horizontal
   # mirrors, unknown built-ins, strict x,y,z. Never hangs (timeout 60 per run).
   foreach(case not_regular too_big bad_numbers big_face concave_mirror tiny_mirror horizontal_mirror
-               unknown_builtin bad_vectors tiny_up)
+               unknown_builtin bad_vectors tiny_up x_scene x_refused)
     add_test(NAME vcp_mirror_cli_scene_${case}
              COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_cli_scene_test.sh $<TARGET_FILE:vcp_mirror> ${case})
     set_tests_properties(vcp_mirror_cli_scene_${case} PROPERTIES LABELS sample SKIP_RETURN_CODE 77)

@@ -123,6 +123,29 @@ tiny_up)
   run --up 1e-30,1e-30,0 --out "$d/b.png"
   [ $rc -eq 0 ] || fail "--up 1e-30,1e-30,0 exit $rc (want 0)"
   cmp -s "$d/a.png" "$d/b.png" || fail "--up 1e-30,1e-30,0 and --up 1,1,0 differ" ;;
+x_scene)
+  # The room as .x and as OBJ (sample/vcp_mirror/data): the same picture, byte for byte.
+  room=$(dirname "$0")/../../sample/vcp_mirror/data
+  run --scene "$room/room.x" --out "$d/x.png"
+  skip_if_no_drawing; [ $rc -eq 0 ] || fail "--scene room.x: exit $rc (want 0)"
+  run --scene "$room/room.obj" --out "$d/o.png"
+  [ $rc -eq 0 ] || fail "--scene room.obj: exit $rc (want 0)"
+  cmp -s "$d/x.png" "$d/o.png" || fail "room.x and room.obj draw different pictures" ;;
+x_refused)
+  # .x scene problems: exit 1, the file and the problem named, no picture.
+  x_floor='xof 0302txt 0032
+Frame floor { Mesh { 4; -2;0;-2;, 2;0;-2;, 2;0;2;, -2;0;2;; 1; 4;0,3,2,1;; } }'
+  printf '%s\n' "$x_floor" >"$d/none.x"
+  scene_refused "$d/none.x" "load_x_scene(): $d/none.x: no Frame or Mesh named 'mirror'"
+  printf '%s\nFrame mirror { Mesh { 4; 1;0;2;, -1;0;2;, -1;2;2;\n' "$x_floor" >"$d/cut.x"
+  scene_refused "$d/cut.x" "load_x_scene(): $d/cut.x: malformed .x file: $d/cut.x: line 4"
+  printf 'xof 0302txt 0032\nFrame mirror { Mesh { 4; 1;0;2;, -1;0;2;, -1;2;2;, 1;2;2;; 1; 4;0,1,2,3;; } }\nMesh { 1; nan;0;0;; 0;; }\n' >"$d/nan.x"
+  scene_refused "$d/nan.x" "$d/nan.x: line 3"
+  printf '%s\nMesh mirror { 4; 1;0;2;, -1;0;2;, -1;2;2;, 1;2;3;; 1; 4;0,1,2,3;; }\n' "$x_floor" >"$d/bent.x"
+  scene_refused "$d/bent.x" "line 3: Mesh 'mirror' face 0: the 'mirror' polygon is not planar"
+  scene_refused "$d/missing.x" "$d/missing.x: cannot open the file"
+  : >"$d/empty.x"; scene_refused "$d/empty.x" "malformed .x file"
+  mkfifo "$d/pipe.x" || fail "mkfifo"; scene_refused "$d/pipe.x" "not a regular file (a FIFO)" ;;
 *) echo "unknown case $case"; exit 1 ;;
 esac
 echo "ok: $case"

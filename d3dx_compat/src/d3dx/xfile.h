@@ -26,6 +26,7 @@
 #ifndef D3DX_COMPAT_SRC_D3DX_XFILE_H
 #define D3DX_COMPAT_SRC_D3DX_XFILE_H
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -162,6 +163,14 @@ struct MeshData {
     std::vector<Material> materials;   // at least one (default_material())
     // Per source mesh, in merge order: its first triangle and first vertex.
     std::vector<uint32_t> part_first_face, part_first_vertex;
+    // Per part, for callers that need the hierarchy D3DXLoadMeshFromX flattens
+    // (the sample's scene loader finds its mirror by name): the Mesh object
+    // (index into Document::objects), the names of the frames it sits in
+    // (outermost first) and its FrameTransformMatrix chain (world = local * m,
+    // row vectors; identity at the top level).
+    std::vector<int> part_object;
+    std::vector<std::vector<std::string>> part_frames;
+    std::vector<std::array<float, 16>> part_transform;
     size_t num_vertices() const { return positions.size() / 3; }
     size_t num_faces() const { return indices.size() / 3; }
 };

@@ -110,6 +110,7 @@ private:
         // vectors, world = local * parent. A later FrameTransformMatrix in the
         // same frame applies to the children after it, as a further level.
         D3DXMATRIX current = parent;
+        frames_.push_back(f.name);
         for (const Child &c : f.children) {
             if (c.object < 0) continue;
             const Guid &g = tmpl_guid(c.object);
@@ -128,6 +129,7 @@ private:
                 visit_frame(c.object, current, depth + 1);
             }
         }
+        frames_.pop_back();
     }
 
     void spend(uint64_t n, const Object &o)
@@ -367,6 +369,11 @@ private:
         part.num_materials = static_cast<uint32_t>(mats.size());
         for (Material &m : mats) part_materials.push_back(std::move(m));
         parts.push_back(part);
+        out_.part_object.push_back(obj);
+        out_.part_frames.push_back(frames_);
+        std::array<float, 16> m;
+        for (int i = 0; i < 16; ++i) m[i] = xf.m[i / 4][i % 4];
+        out_.part_transform.push_back(m);
     }
 
     Material read_material(int obj)
@@ -426,6 +433,7 @@ private:
 
     const Document &doc_;
     MeshData &out_;
+    std::vector<std::string> frames_;  // the frames being visited, outermost first
     uint64_t out_budget_ = 0, visit_budget_ = 0;
 };
 
