@@ -24,7 +24,7 @@ build=1
 keep_corpus=0
 dir=build/fuzz
 targets=()
-all_targets=(fuzz_math fuzz_mirror_setup fuzz_obj_loader fuzz_image_file fuzz_device_calls fuzz_surface_rects fuzz_xfile)
+all_targets=(fuzz_math fuzz_mirror_setup fuzz_obj_loader fuzz_image_file fuzz_device_calls fuzz_surface_rects fuzz_xfile fuzz_x_scene)
 while (($#)); do
   case "$1" in
     --seconds) seconds=${2:?--seconds needs a number}; shift 2 ;;

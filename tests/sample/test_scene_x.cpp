@@ -93,9 +93,10 @@ TEST(RoomFiles, CheckedInFilesAreTheGeneratorsOutput)
 // The comparison the render test builds on: both files load to the same
 // floats (positions, normals, uv, materials, mirror, camera, light).
 // Mutations caught (checked): dropping a frame's FrameTransformMatrix (the
-// tests below), the .x loader's ambient = diffuse left out, OBJ texture
-// coordinates written as 1 - v without room_files' exact pick (uv of the
-// floor differ), normals written without the fixed-point pick (normal differs).
+// tests below), the .x loader's ambient = diffuse left out ("ceiling:
+// materials differ"). (room_files' normal and vt picks change nothing in
+// today's room - its files are the same without them - so no mutation of
+// theirs shows here; this test is what would catch a room that needs them.)
 TEST(XScene, RoomFromXIsRoomFromObjFloatForFloat)
 {
     const vcp::Scene obj = load_or_fail(vcp::load_obj_scene(kDir + "/room.obj"));
