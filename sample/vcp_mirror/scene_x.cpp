@@ -171,16 +171,22 @@ SceneLoad load_x_scene_impl(const std::string &path, const std::string &bytes)
             for (int k = 0; k < 3; ++k)
                 corner[k] = D3DXVECTOR3(md.positions[3 * size_t(tri[k])], md.positions[3 * size_t(tri[k]) + 1],
                                         md.positions[3 * size_t(tri[k]) + 2]);
-            // Without MeshNormals: the face's own normal on vertices of its own (as for OBJ).
+            // A Mesh without MeshNormals (build_mesh gives it zero normals when
+            // another Mesh has them): the face's own normal on vertices of its
+            // own, as for OBJ.
             D3DXVECTOR3 face_n(0, 0, 0);
-            if (!has_normals) {
+            {
                 D3DXVECTOR3 e1 = corner[1] - corner[0], e2 = corner[2] - corner[0];
                 D3DXVec3Cross(&face_n, &e1, &e2);
                 D3DXVec3Normalize(&face_n, &face_n);
             }
             for (int k = 0; k < 3; ++k) {
                 const uint32_t v = tri[k];
-                if (has_normals) {
+                const D3DXVECTOR3 n = has_normals ? D3DXVECTOR3(md.normals[3 * size_t(v)], md.normals[3 * size_t(v) + 1],
+                                                                md.normals[3 * size_t(v) + 2])
+                                                  : D3DXVECTOR3(0, 0, 0);
+                const bool flat = n.x == 0 && n.y == 0 && n.z == 0;
+                if (!flat) {
                     auto found = index_of.find(v);
                     if (found != index_of.end()) {
                         m.indices.push_back(found->second);
@@ -190,9 +196,7 @@ SceneLoad load_x_scene_impl(const std::string &path, const std::string &bytes)
                 }
                 Vertex out;
                 out.position = corner[k];
-                out.normal = has_normals ? D3DXVECTOR3(md.normals[3 * size_t(v)], md.normals[3 * size_t(v) + 1],
-                                                       md.normals[3 * size_t(v) + 2])
-                                         : face_n;
+                out.normal = flat ? face_n : n;
                 out.uv = has_uv ? D3DXVECTOR2(md.texcoords[2 * size_t(v)], md.texcoords[2 * size_t(v) + 1])
                                 : D3DXVECTOR2(0, 0);
                 m.indices.push_back(uint32_t(m.vertices.size()));

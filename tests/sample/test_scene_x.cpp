@@ -179,6 +179,19 @@ TEST(XScene, MirrorIsAFrameOrAMeshNamedMirrorWithItsTransforms)
     ASSERT_EQ(a.scene.meshes.size(), 1u);
     EXPECT_EQ(a.scene.meshes[0].name, "floor");
     EXPECT_EQ(a.scene.meshes[0].indices.size(), 6u); // the quad as a fan
+    // Without MeshNormals: face normals (also when another Mesh has MeshNormals,
+    // where D3DXLoadMeshFromX gives this one zero normals).
+    const std::string with_normals = by_mesh + "Mesh post { 3; 0;0;0;, 0;1;0;, 0;0;1;; 1; 3;0,1,2;;\n"
+                                               " MeshNormals { 1; -1;0;0;; 1; 3;0,0,0;; } }\n";
+    for (const std::string &text : {by_mesh, with_normals}) {
+        vcp::SceneLoad l = vcp::load_x_scene_text("normals.x", text);
+        ASSERT_TRUE(l.ok) << l.error;
+        for (const vcp::Vertex &v : l.scene.meshes[0].vertices) EXPECT_TRUE(eq(v.normal, D3DXVECTOR3(0, 1, 0)));
+        if (l.scene.meshes.size() == 2) {
+            EXPECT_EQ(l.scene.meshes[1].vertices.size(), 3u); // shared by position/normal, as D3DX does
+            EXPECT_TRUE(eq(l.scene.meshes[1].vertices[0].normal, D3DXVECTOR3(-1, 0, 0)));
+        }
+    }
     // An unnamed Mesh in a Frame "mirror" inside a translated frame: the chain applies.
     const std::string by_frame = std::string(kFloor) +
                                  "Frame back {\n FrameTransformMatrix { 1,0,0,0,0,1,0,0,0,0,1,0,0,0,3,1;; }\n"
