@@ -114,6 +114,40 @@ TEST(XFileWine, FramedMeshesAreMergedWithTheTransformsSoFar)
     expect_default_material(m.materials[0], __LINE__);
     EXPECT_EQ(m.part_first_face, (std::vector<uint32_t>{0, 1, 2}));
     EXPECT_EQ(m.part_first_vertex, (std::vector<uint32_t>{0, 3, 6}));
+    // Per part: the (unnamed) frame and the chain; the second matrix of the
+    // frame applies to the third mesh on top of the first (z 2 + 3).
+    EXPECT_EQ(m.part_frames, (std::vector<std::vector<std::string>>{{""}, {""}, {""}}));
+    ASSERT_EQ(m.part_transform.size(), 3u);
+    EXPECT_EQ(m.part_transform[0][14], 0.0f);
+    EXPECT_EQ(m.part_transform[1][14], 2.0f);
+    EXPECT_EQ(m.part_transform[2][14], 5.0f);
+    EXPECT_EQ(m.part_transform[2][0], 1.0f);
+}
+
+// What the sample's scene loader needs from the merged mesh: each part's Mesh
+// object, its frames (outermost first) and its matrix chain.
+TEST(XFileParts, PartsNameTheirMeshAndFrames)
+{
+    const std::string text = "xof 0302txt 0032\n"
+                             "Frame outer { FrameTransformMatrix { 2,0,0,0,0,2,0,0,0,0,2,0,1,0,0,1;; }\n"
+                             " Frame inner { FrameTransformMatrix { 1,0,0,0,0,1,0,0,0,0,1,0,0,3,0,1;; }\n"
+                             "  Mesh m1 { 3; 0;0;0;, 0;1;0;, 1;1;0;; 1; 3;0,1,2;; } } }\n"
+                             "Mesh top { 3; 0;0;0;, 0;1;0;, 1;1;0;; 1; 3;0,1,2;; }\n";
+    Document doc;
+    ASSERT_TRUE(parse_xfile(text.data(), text.size(), "parts.x", &doc).ok());
+    MeshData m;
+    ASSERT_TRUE(build_mesh(doc, &m).ok());
+    ASSERT_EQ(m.part_object.size(), 2u);
+    EXPECT_EQ(doc.objects[size_t(m.part_object[0])].name, "m1");
+    EXPECT_EQ(doc.objects[size_t(m.part_object[1])].name, "top");
+    EXPECT_EQ(m.part_frames, (std::vector<std::vector<std::string>>{{"outer", "inner"}, {}}));
+    // world = local * inner * outer: (0,1,0) -> (0,4,0) -> (1,8,0).
+    EXPECT_EQ(m.part_transform[0][0], 2.0f);
+    EXPECT_EQ(m.part_transform[0][12], 1.0f);
+    EXPECT_EQ(m.part_transform[0][13], 6.0f);
+    EXPECT_EQ(m.positions[4], 8.0f);
+    EXPECT_EQ(m.part_transform[1][0], 1.0f);
+    EXPECT_EQ(m.part_transform[1][13], 0.0f);
 }
 
 TEST(XFileWine, HeaderOnlyFileHasNoMesh)

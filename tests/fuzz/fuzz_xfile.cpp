@@ -57,6 +57,9 @@ void check_mesh(const MeshData &m)
     for (uint32_t i : m.indices) CHECK(i < nv);
     for (uint32_t a : m.attributes) CHECK(a < m.materials.size());
     CHECK(m.part_first_face.size() == m.part_first_vertex.size() && !m.part_first_face.empty());
+    CHECK(m.part_object.size() == m.part_first_face.size() && m.part_frames.size() == m.part_first_face.size() &&
+          m.part_transform.size() == m.part_first_face.size());
+    for (int o : m.part_object) CHECK(o >= 0);
     for (size_t p = 0; p < m.part_first_face.size(); ++p) {
         CHECK(m.part_first_face[p] <= nf && m.part_first_vertex[p] < nv);
         if (p) CHECK(m.part_first_face[p] >= m.part_first_face[p - 1] && m.part_first_vertex[p] > m.part_first_vertex[p - 1]);
