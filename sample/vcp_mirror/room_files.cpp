@@ -94,6 +94,23 @@ float obj_vt(float v)
     return t0;
 }
 
+// A FrameTransformMatrix body: scale * r (3x3), w column (0,0,0,1). Entries
+// are 0, +-1, +-2, written with a decimal point ("2.000000"): assimp 5.2
+// reads a comma-separated "2,0" as one number (a decimal comma).
+std::string matrix_text(float scale, const Rot &r)
+{
+    std::string out;
+    for (int row = 0; row < 4; ++row)
+        for (int col = 0; col < 4; ++col) {
+            const float e = row < 3 && col < 3 ? scale * r.m[row][col] : (row == col ? 1.0f : 0.0f);
+            char b[32];
+            std::snprintf(b, sizeof b, "%.6f", double(e == 0 ? 0.0f : e));
+            out += b;
+            out += row == 3 && col == 3 ? ";;" : ",";
+        }
+    return out;
+}
+
 std::string bmp_24(const Texture &t)
 {
     const uint32_t row = (t.width * 3 + 3) & ~3u, data = row * t.height, size = 54 + data;
@@ -142,7 +159,7 @@ RoomFiles make_room_files()
     mtl = std::string("# ") + kRoomMtl + " - " + kNote + "\n";
     x = std::string("xof 0302txt 0032\n// ") + kRoomX + " - " + kNote +
         ".\n// Frame 'room' scales by 2; each object's frame turns it by a multiple of 90 degrees about y.\n\n"
-        "Frame room {\n FrameTransformMatrix {\n  2,0,0,0,0,2,0,0,0,0,2,0,0,0,0,1;;\n }\n";
+        "Frame room {\n FrameTransformMatrix {\n  " + matrix_text(2, rot_y(0)) + "\n }\n";
     size_t first = 1; // OBJ's next vertex number
     for (size_t i = 0; i <= s.meshes.size(); ++i) {
         const bool is_mirror = i == s.meshes.size();
@@ -188,12 +205,7 @@ RoomFiles make_room_files()
 
         // .x: the frame's matrix is R (world = local * R * 2).
         const Rot r = rot_y(k);
-        x += "\n Frame " + m.name + " {\n  FrameTransformMatrix {\n   ";
-        for (int row = 0; row < 4; ++row)
-            for (int col = 0; col < 4; ++col) {
-                const float e = row < 3 && col < 3 ? r.m[row][col] : (row == col ? 1.0f : 0.0f);
-                x += f9(e) + (row == 3 && col == 3 ? ";;\n" : ",");
-            }
+        x += "\n Frame " + m.name + " {\n  FrameTransformMatrix {\n   " + matrix_text(1, r) + "\n";
         x += "  }\n  Mesh {\n   " + std::to_string(m.vertices.size()) + ";\n";
         for (size_t v = 0; v < m.vertices.size(); ++v) {
             const D3DXVECTOR3 p = apply(m.vertices[v].position, to_local, 0.5f);

@@ -8,6 +8,16 @@ d3dx_compat_add_gtest(vcp_mirror_core_test
   SOURCES test_mirror_camera.cpp test_scene.cpp test_scene_x.cpp test_stability.cpp
   LIBS vcp_mirror_core)
 target_compile_definitions(vcp_mirror_core_test PRIVATE VCP_ROOM_DATA_DIR="${PROJECT_SOURCE_DIR}/sample/vcp_mirror/data")
+# room.x through assimp's importer (an independent .x reader), where Debian's
+# libassimp-dev is installed (scripts/deps.sh installs it).
+find_package(assimp CONFIG QUIET)
+if(TARGET assimp::assimp)
+  d3dx_compat_add_gtest(vcp_mirror_room_assimp_test
+    LABELS sample
+    SOURCES test_room_assimp.cpp
+    LIBS vcp_mirror_core assimp::assimp)
+  target_compile_definitions(vcp_mirror_room_assimp_test PRIVATE VCP_ROOM_DATA_DIR="${PROJECT_SOURCE_DIR}/sample/vcp_mirror/data")
+endif()
 
 # The study itself: bounds hold (--check), bad arguments -> usage + exit 2,
 # --out writes atomically (no temp file left behind).

@@ -154,13 +154,13 @@ TEST(XScene, ADroppedFrameTransformIsCaught)
 {
     const std::string text = slurp(kDir + "/room.x");
     const vcp::Scene obj = load_or_fail(vcp::load_obj_scene(kDir + "/room.obj"));
-    const std::string identity = "1,0,0,0,0,1,0,0,0,0,1,0,0,0,0,1;;";
+    const std::string identity = "1.000000,0.000000,0.000000,0.000000,0.000000,1.000000,0.000000,0.000000,0.000000,0.000000,1.000000,0.000000,0.000000,0.000000,0.000000,1.000000;;";
     // The room's own scale: everything half size (the mirror too).
-    const vcp::SceneLoad no_scale = vcp::load_x_scene_text(kDir + "/room.x", replaced(text, "2,0,0,0,0,2,0,0,0,0,2,0,0,0,0,1;;", identity));
+    const vcp::SceneLoad no_scale = vcp::load_x_scene_text(kDir + "/room.x", replaced(text, "2.000000,0.000000,0.000000,0.000000,0.000000,2.000000,0.000000,0.000000,0.000000,0.000000,2.000000,0.000000,0.000000,0.000000,0.000000,1.000000;;", identity));
     ASSERT_TRUE(no_scale.ok) << no_scale.error;
     EXPECT_NE(first_difference(obj, no_scale.scene), "");
     // The ceiling's quarter turn (the second object frame: k = 1).
-    const vcp::SceneLoad no_turn = vcp::load_x_scene_text(kDir + "/room.x", replaced(text, "0,0,-1,0,0,1,0,0,1,0,0,0,0,0,0,1;;", identity));
+    const vcp::SceneLoad no_turn = vcp::load_x_scene_text(kDir + "/room.x", replaced(text, "0.000000,0.000000,-1.000000,0.000000,0.000000,1.000000,0.000000,0.000000,1.000000,0.000000,0.000000,0.000000,0.000000,0.000000,0.000000,1.000000;;", identity));
     ASSERT_TRUE(no_turn.ok) << no_turn.error;
     EXPECT_EQ(first_difference(obj, no_turn.scene).rfind("ceiling", 0), 0u) << first_difference(obj, no_turn.scene);
 }

@@ -110,13 +110,13 @@ TEST(XRoom, ADroppedFrameTransformFailsTheComparison)
 {
     SKIP_WITHOUT_DRAWING();
     const std::string text = slurp(kDir + "/room.x");
-    const std::string identity = "1,0,0,0,0,1,0,0,0,0,1,0,0,0,0,1;;";
+    const std::string identity = "1.000000,0.000000,0.000000,0.000000,0.000000,1.000000,0.000000,0.000000,0.000000,0.000000,1.000000,0.000000,0.000000,0.000000,0.000000,1.000000;;";
     struct Mutation {
         const char *what, *from;
         size_t at_least;
     } const mutations[] = {
-        {"room scale", "2,0,0,0,0,2,0,0,0,0,2,0,0,0,0,1;;", kW * kH / 4},
-        {"red box turn", "Frame red_box {\n  FrameTransformMatrix {\n   0,0,1,0,0,1,0,0,-1,0,0,0,0,0,0,1;;", 100},
+        {"room scale", "2.000000,0.000000,0.000000,0.000000,0.000000,2.000000,0.000000,0.000000,0.000000,0.000000,2.000000,0.000000,0.000000,0.000000,0.000000,1.000000;;", kW * kH / 4},
+        {"red box turn", "Frame red_box {\n  FrameTransformMatrix {\n   0.000000,0.000000,1.000000,0.000000,0.000000,1.000000,0.000000,0.000000,-1.000000,0.000000,0.000000,0.000000,0.000000,0.000000,0.000000,1.000000;;", 100},
     };
     std::unique_ptr<vcp::MirrorApp> obj = app_of(vcp::load_obj_scene(kDir + "/room.obj"));
     ASSERT_TRUE(obj);
