@@ -1396,4 +1396,55 @@ TEST_F(WineDeviceTest, Wine_d3d8_device_test_ApplyStateBlock)
     ib->Release();
 }
 
+// Wine d3d8 device.c test_lockable_backbuffer: without
+// D3DPRESENTFLAG_LOCKABLE_BACKBUFFER a READONLY LockRect of the back buffer is
+// D3DERR_INVALIDCALL; after a Reset with the flag (640x480 A8R8G8B8, D24S8)
+// and on a device created with it, LockRect / UnlockRect succeed. Wine's
+// multisampled rows run only where CheckDeviceMultiSampleType accepts 4
+// samples; this device reports NOTAVAILABLE (multisampled swap chains are
+// refused by design), so those rows are skipped as on such a native driver.
+// Mutation caught: Reset not taking the new Flags (the lock after Reset
+// refused).
+TEST_F(WineDeviceTest, Wine_d3d8_device_test_lockable_backbuffer)
+{
+    wine_origin("device.c", "test_lockable_backbuffer");
+    IDirect3DSurface8 *bb = nullptr;
+    D3DLOCKED_RECT lr = {};
+    ASSERT_EQ(device_->GetBackBuffer(0, D3DBACKBUFFER_TYPE_MONO, &bb), D3D_OK);
+    EXPECT_EQ(bb->LockRect(&lr, nullptr, D3DLOCK_READONLY), D3DERR_INVALIDCALL) << "not lockable";
+    bb->Release();
+
+    D3DPRESENT_PARAMETERS pp = {};
+    pp.BackBufferWidth = 640;
+    pp.BackBufferHeight = 480;
+    pp.BackBufferFormat = D3DFMT_A8R8G8B8;
+    pp.SwapEffect = D3DSWAPEFFECT_DISCARD;
+    pp.Windowed = TRUE;
+    pp.EnableAutoDepthStencil = TRUE;
+    pp.AutoDepthStencilFormat = D3DFMT_D24S8;
+    pp.Flags = D3DPRESENTFLAG_LOCKABLE_BACKBUFFER;
+    ASSERT_EQ(device_->Reset(&pp), D3D_OK);
+    ASSERT_EQ(device_->GetBackBuffer(0, D3DBACKBUFFER_TYPE_MONO, &bb), D3D_OK);
+    EXPECT_EQ(bb->LockRect(&lr, nullptr, D3DLOCK_READONLY), D3D_OK) << "lockable after Reset";
+    EXPECT_EQ(bb->UnlockRect(), D3D_OK);
+    bb->Release();
+    EXPECT_EQ(device_->Release(), 0u);
+    device_ = nullptr;
+
+    D3DPRESENT_PARAMETERS created = default_present_parameters(640, 480);
+    created.Flags = D3DPRESENTFLAG_LOCKABLE_BACKBUFFER;
+    ASSERT_EQ(d3d_->CreateDevice(D3DADAPTER_DEFAULT, D3DDEVTYPE_HAL, nullptr, D3DCREATE_SOFTWARE_VERTEXPROCESSING,
+                                 &created, &device_),
+              D3D_OK);
+    ASSERT_EQ(device_->GetBackBuffer(0, D3DBACKBUFFER_TYPE_MONO, &bb), D3D_OK);
+    EXPECT_EQ(bb->LockRect(&lr, nullptr, D3DLOCK_READONLY), D3D_OK) << "lockable from CreateDevice";
+    EXPECT_EQ(bb->UnlockRect(), D3D_OK);
+    bb->Release();
+
+    EXPECT_EQ(d3d_->CheckDeviceMultiSampleType(D3DADAPTER_DEFAULT, D3DDEVTYPE_HAL, D3DFMT_A8R8G8B8, TRUE,
+                                               D3DMULTISAMPLE_4_SAMPLES),
+              D3DERR_NOTAVAILABLE);
+    wine_refused("multisampled back buffers (NOTAVAILABLE): the multisampled-lock rows are skipped, as Wine does");
+}
+
 } // namespace

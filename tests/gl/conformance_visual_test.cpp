@@ -762,4 +762,265 @@ TEST_F(WineVisualTest, Wine_d3d8_visual_add_dirty_rect_test)
     for (IDirect3DTexture8 *t : {src_red, src_green, dst1, dst2, managed}) t->Release();
 }
 
+// Wine d3d8 visual.c test_specular_lighting: a 5x5 grid of vertices at z 1
+// (x, y in [-1, 1], normal (0, 0, -1), identity transforms), material specular
+// white, light specular white (diffuse 0), SPECULARENABLE TRUE; the probes lie
+// on grid vertices (D3D's pixel centres at integer coordinates: pixel 16 of 64
+// is NDC -0.5), so the values are Wine's per-vertex ones, tolerance 1. Each
+// case is a corner / edge / centre triple (Wine's nine probes are symmetric).
+// Worked example, point light at the eye (att2 1), non-local viewer, vertex
+// (-0.5, 0.5): d 1.2247, L (0.408, -0.408, -0.816), H = normalize(L + (0, 0,
+// -1)), N.H 0.953, 0.953^30 / d^2 = 0.157 -> 0x28.
+// Mutations caught: LOCALVIEWER ignored (directional local corner 0xff, not
+// 0x3c); specular not attenuated (point corner 0x3c, not 0x28); the range test
+// on the Manhattan distance (point_range corner lit); pow(N.H, 0) not 1
+// (power-0 rows); specular for a light behind the surface (point_side lit).
+TEST_F(WineVisualTest, Wine_d3d8_visual_test_specular_lighting)
+{
+    wine_origin("visual.c", "test_specular_lighting");
+    const int side = 5;
+    NormalVertex grid[side * side];
+    for (int y = 0, i = 0; y < side; ++y)
+        for (int x = 0; x < side; ++x, ++i)
+            grid[i] = {x * 2.0f / (side - 1) - 1.0f, y * 2.0f / (side - 1) - 1.0f, 1.0f, 0.0f, 0.0f, -1.0f};
+    std::vector<WORD> idx;
+    for (int y = 0; y < side - 1; ++y)
+        for (int x = 0; x < side - 1; ++x) {
+            const WORD a = WORD(y * side + x);
+            for (WORD v : {WORD(a + 1), a, WORD(a + side), WORD(a + 1), WORD(a + side), WORD(a + side + 1)})
+                idx.push_back(v);
+        }
+    auto light = [](D3DLIGHTTYPE type, D3DVECTOR pos, float range, float falloff, float theta, float phi) {
+        D3DLIGHT8 l = {};
+        l.Type = type;
+        l.Specular.r = l.Specular.g = l.Specular.b = 1.0f;
+        l.Position = pos;
+        l.Direction.z = 1.0f;
+        l.Range = range;
+        l.Falloff = falloff;
+        l.Attenuation2 = type == D3DLIGHT_DIRECTIONAL ? 0.0f : 1.0f;
+        l.Theta = theta;
+        l.Phi = phi;
+        if (type == D3DLIGHT_POINT) l.Direction.z = 0.0f;
+        return l;
+    };
+    const float pi = 3.14159265358979323846f;
+    const D3DLIGHT8 directional = light(D3DLIGHT_DIRECTIONAL, {0, 0, 0}, 0, 0, 0, 0);
+    const D3DLIGHT8 point = light(D3DLIGHT_POINT, {0, 0, 0}, 100.0f, 0, 0, 0);
+    const D3DLIGHT8 spot = light(D3DLIGHT_SPOT, {0, 0, 0}, 100.0f, 1.0f, pi / 12.0f, pi / 3.0f);
+    // Wine: "the chosen range value makes the test fail when using a manhattan
+    // distance metric vs the correct euclidean distance".
+    const D3DLIGHT8 point_range = light(D3DLIGHT_POINT, {0, 0, 0}, 1.2f, 0, 0, 0);
+    const D3DLIGHT8 point_side = light(D3DLIGHT_POINT, {-1.1f, 0.0f, 1.1f}, 100.0f, 0, 0, 0);
+    const struct {
+        const D3DLIGHT8 *light;
+        BOOL local_viewer;
+        float power;
+        int corner, edge, centre;  // grey levels
+        const char *what;
+    } cases[] = {
+        {&directional, FALSE, 30.0f, 0xff, 0xff, 0xff, "directional"},
+        {&directional, TRUE, 30.0f, 0x3c, 0x71, 0xff, "directional, local viewer"},
+        {&point, FALSE, 30.0f, 0x28, 0x5a, 0xff, "point"},
+        {&point, TRUE, 30.0f, 0x00, 0x07, 0xff, "point, local viewer"},
+        {&spot, FALSE, 30.0f, 0x00, 0x14, 0xff, "spot"},
+        {&spot, TRUE, 30.0f, 0x00, 0x02, 0xff, "spot, local viewer"},
+        {&point_range, FALSE, 30.0f, 0x00, 0x5a, 0xff, "point, range 1.2"},
+        {&point_side, TRUE, 0.0f, 0x00, 0x00, 0x00, "point behind the surface, power 0"},
+        {&directional, FALSE, 0.0f, 0xff, 0xff, 0xff, "directional, power 0"},
+        {&directional, TRUE, 0.0f, 0xff, 0xff, 0xff, "directional, local viewer, power 0"},
+        {&point, FALSE, 0.0f, 0xaa, 0xcc, 0xff, "point, power 0"},
+        {&point, TRUE, 0.0f, 0xaa, 0xcc, 0xff, "point, local viewer, power 0"},
+        {&spot, FALSE, 0.0f, 0x00, 0x2e, 0xff, "spot, power 0"},
+        {&spot, TRUE, 0.0f, 0x00, 0x2e, 0xff, "spot, local viewer, power 0"},
+        {&point_range, FALSE, 0.0f, 0x00, 0xcc, 0xff, "point, range 1.2, power 0"},
+    };
+    rs(D3DRS_LIGHTING, TRUE);
+    rs(D3DRS_CLIPPING, FALSE);
+    rs(D3DRS_ZENABLE, FALSE);
+    rs(D3DRS_FOGENABLE, FALSE);
+    ASSERT_EQ(device_->SetVertexShader(kFvfNormal), D3D_OK);
+    ASSERT_EQ(device_->LightEnable(0, TRUE), D3D_OK);
+    rs(D3DRS_SPECULARENABLE, TRUE);
+    for (const auto &c : cases) {
+        ASSERT_EQ(device_->SetLight(0, c.light), D3D_OK) << c.what;
+        rs(D3DRS_LOCALVIEWER, c.local_viewer);
+        D3DMATERIAL8 m = {};
+        m.Specular.r = m.Specular.g = m.Specular.b = m.Specular.a = 1.0f;
+        m.Power = c.power;
+        ASSERT_EQ(device_->SetMaterial(&m), D3D_OK);
+        clear(kGreen);
+        ASSERT_EQ(device_->DrawIndexedPrimitiveUP(D3DPT_TRIANGLELIST, 0, side * side, UINT(idx.size() / 3),
+                                                  idx.data(), D3DFMT_INDEX16, grid, sizeof grid[0]),
+                  D3D_OK)
+            << c.what;
+        const Image img = grab();
+        for (int py : {120, 240, 360})
+            for (int px : {160, 320, 480}) {
+                const int kind = (px == 320) + (py == 240);  // 0 corner, 1 edge, 2 centre
+                const int g = kind == 0 ? c.corner : kind == 1 ? c.edge : c.centre;
+                EXPECT_COLOR_NEAR(img.at(UINT(px * 64 / 640), UINT(py * 64 / 480)), rgb(g, g, g), 1)
+                    << " " << c.what << " at Wine's (" << px << ", " << py << ")";
+            }
+    }
+}
+
+// Wine d3d8 visual.c depth_buffer_test: one depth buffer shared by render
+// targets of different sizes (Wine's 320x240, 480x360, 640x480 are 32x32,
+// 48x48, 64x64 here: the same fractions of each axis). A depth clear through
+// the small target clears only the part it covers (the top-left, in D3D's row
+// order, as the target's own pixels), a draw through the middle one writes
+// depth 0.5 into its part; back on the back buffer (cleared blue, depth 1,
+// ZWRITEENABLE FALSE, LESSEQUAL) a green quad at 0.33 and a red one at 0.66
+// leave blue / green / red in the three regions (tolerance 0, as Wine).
+// Mutations caught: a clear through a smaller target clearing the whole depth
+// buffer (everything blue); the depth buffer addressed bottom-up against a
+// smaller target (the blue and green regions at the bottom).
+TEST_F(WineVisualTest, Wine_d3d8_visual_depth_buffer_test)
+{
+    wine_origin("visual.c", "depth_buffer_test");
+    const ColorVertex quad1[] = {{-1, 1, 0.33f, kGreen}, {1, 1, 0.33f, kGreen}, {-1, -1, 0.33f, kGreen},
+                                 {1, -1, 0.33f, kGreen}};
+    const ColorVertex quad2[] = {{-1, 1, 0.5f, kMagenta}, {1, 1, 0.5f, kMagenta}, {-1, -1, 0.5f, kMagenta},
+                                 {1, -1, 0.5f, kMagenta}};
+    const ColorVertex quad3[] = {{-1, 1, 0.66f, kRed}, {1, 1, 0.66f, kRed}, {-1, -1, 0.66f, kRed},
+                                 {1, -1, 0.66f, kRed}};
+    const DWORD expected[4][4] = {{kBlue, kBlue, kGreen, kRed},
+                                  {kBlue, kBlue, kGreen, kRed},
+                                  {kGreen, kGreen, kGreen, kRed},
+                                  {kRed, kRed, kRed, kRed}};
+    const D3DVIEWPORT8 vp = {0, 0, 64, 64, 0.0f, 1.0f};
+    ASSERT_EQ(device_->SetViewport(&vp), D3D_OK);
+    rs(D3DRS_ZENABLE, D3DZB_TRUE);
+    rs(D3DRS_ZWRITEENABLE, TRUE);
+    rs(D3DRS_ZFUNC, D3DCMP_LESSEQUAL);
+    ASSERT_EQ(device_->SetVertexShader(kFvfColor), D3D_OK);
+    IDirect3DSurface8 *ds = nullptr, *bb = nullptr, *rt1 = nullptr, *rt2 = nullptr, *rt3 = nullptr;
+    ASSERT_EQ(device_->GetDepthStencilSurface(&ds), D3D_OK);
+    ASSERT_EQ(device_->GetRenderTarget(&bb), D3D_OK);
+    ASSERT_EQ(device_->CreateRenderTarget(32, 32, D3DFMT_A8R8G8B8, D3DMULTISAMPLE_NONE, FALSE, &rt1), D3D_OK);
+    ASSERT_EQ(device_->CreateRenderTarget(48, 48, D3DFMT_A8R8G8B8, D3DMULTISAMPLE_NONE, FALSE, &rt2), D3D_OK);
+    ASSERT_EQ(device_->CreateRenderTarget(64, 64, D3DFMT_A8R8G8B8, D3DMULTISAMPLE_NONE, FALSE, &rt3), D3D_OK);
+
+    ASSERT_EQ(device_->SetRenderTarget(rt3, ds), D3D_OK);
+    ASSERT_EQ(device_->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, kBlue, 0.0f, 0), D3D_OK);
+    ASSERT_EQ(device_->SetRenderTarget(bb, ds), D3D_OK);
+    ASSERT_EQ(device_->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, kBlue, 1.0f, 0), D3D_OK);
+    ASSERT_EQ(device_->SetRenderTarget(rt1, ds), D3D_OK);
+    ASSERT_EQ(device_->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, kWhite, 0.0f, 0), D3D_OK);
+    ASSERT_EQ(device_->SetRenderTarget(rt2, ds), D3D_OK);
+    ASSERT_EQ(device_->DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 2, quad2, sizeof quad2[0]), D3D_OK);
+    ASSERT_EQ(device_->SetRenderTarget(bb, ds), D3D_OK);
+    rs(D3DRS_ZWRITEENABLE, FALSE);
+    ASSERT_EQ(device_->DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 2, quad1, sizeof quad1[0]), D3D_OK);
+    ASSERT_EQ(device_->DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 2, quad3, sizeof quad3[0]), D3D_OK);
+    const Image img = grab();
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) {
+            const int x = 80 * (2 * j + 1), y = 60 * (2 * i + 1);
+            EXPECT_COLOR_NEAR(img.at(UINT(x * 64 / 640), UINT(y * 64 / 480)), expected[i][j], 0)
+                << " at Wine's (" << x << ", " << y << ")";
+        }
+    for (IDirect3DSurface8 *s : {ds, bb, rt1, rt2, rt3}) s->Release();
+}
+
+// Wine d3d8 visual.c depth_buffer2_test: the depth buffer cleared to 1 through
+// a full-size target, to 0.5 through the back buffer (green), to 0 through a
+// 48x48 target; back on the back buffer a red quad at 0.66 (LESSEQUAL,
+// ZWRITEENABLE FALSE) fails everywhere: depth 0 in the 48x48 part, 0.5 outside
+// it. All sixteen probes green (tolerance 0).
+// Mutation caught: a back-buffer depth clear that does not reach the depth
+// buffer after it was bound to another target (depth 1 stays outside the
+// 48x48 part: red there).
+TEST_F(WineVisualTest, Wine_d3d8_visual_depth_buffer2_test)
+{
+    wine_origin("visual.c", "depth_buffer2_test");
+    const ColorVertex quad[] = {{-1, 1, 0.66f, kRed}, {1, 1, 0.66f, kRed}, {-1, -1, 0.66f, kRed},
+                                {1, -1, 0.66f, kRed}};
+    const D3DVIEWPORT8 vp = {0, 0, 64, 64, 0.0f, 1.0f};
+    ASSERT_EQ(device_->SetViewport(&vp), D3D_OK);
+    rs(D3DRS_ZENABLE, D3DZB_TRUE);
+    rs(D3DRS_ZWRITEENABLE, TRUE);
+    rs(D3DRS_ZFUNC, D3DCMP_LESSEQUAL);
+    ASSERT_EQ(device_->SetVertexShader(kFvfColor), D3D_OK);
+    IDirect3DSurface8 *ds = nullptr, *bb = nullptr, *rt1 = nullptr, *rt2 = nullptr;
+    ASSERT_EQ(device_->CreateRenderTarget(64, 64, D3DFMT_A8R8G8B8, D3DMULTISAMPLE_NONE, FALSE, &rt1), D3D_OK);
+    ASSERT_EQ(device_->CreateRenderTarget(48, 48, D3DFMT_A8R8G8B8, D3DMULTISAMPLE_NONE, FALSE, &rt2), D3D_OK);
+    ASSERT_EQ(device_->GetDepthStencilSurface(&ds), D3D_OK);
+    ASSERT_EQ(device_->GetRenderTarget(&bb), D3D_OK);
+    ASSERT_EQ(device_->SetRenderTarget(rt1, ds), D3D_OK);
+    ASSERT_EQ(device_->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, kBlue, 1.0f, 0), D3D_OK);
+    ASSERT_EQ(device_->SetRenderTarget(bb, ds), D3D_OK);
+    ASSERT_EQ(device_->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, kGreen, 0.5f, 0), D3D_OK);
+    ASSERT_EQ(device_->SetRenderTarget(rt2, ds), D3D_OK);
+    ASSERT_EQ(device_->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, kWhite, 0.0f, 0), D3D_OK);
+    ASSERT_EQ(device_->SetRenderTarget(bb, ds), D3D_OK);
+    rs(D3DRS_ZWRITEENABLE, FALSE);
+    ASSERT_EQ(device_->DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 2, quad, sizeof quad[0]), D3D_OK);
+    const Image img = grab();
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) {
+            const int x = 80 * (2 * j + 1), y = 60 * (2 * i + 1);
+            EXPECT_COLOR_NEAR(img.at(UINT(x * 64 / 640), UINT(y * 64 / 480)), kGreen, 0)
+                << " at Wine's (" << x << ", " << y << ")";
+        }
+    for (IDirect3DSurface8 *s : {ds, bb, rt1, rt2}) s->Release();
+}
+
+// Wine d3d8 visual.c depth_clamp_test, all of it (Wine's pixel rectangles
+// scaled to 64x64): with no D3DPMISCCAPS_CLIPTLVERTS, pre-transformed quads at
+// z 5 and 10 are clamped to depth 1 and pass LESSEQUAL against a clear of 1,
+// with CLIPPING FALSE and TRUE alike (the full-screen 0x002b7f quad, the
+// 0xf9e814 band, the two small white quads); a transformed quad at z 10 is
+// clipped whatever CLIPPING says (hardware vertex processing), so the centre
+// keeps 0x002b7f. Wine sets the viewport's MaxZ to 7.5 and notes that
+// MinZ/MaxZ are irrelevant here: this device refuses depth ranges outside
+// [0, 1] (GL clamps the range itself where native maps and then clamps, so
+// the pictures would differ), and the test goes on with the range [0, 1].
+// Mutations caught: CLIPPING FALSE turning depth clipping off for transformed
+// vertices (the centre 0x14f914); XYZRHW depth clipped instead of clamped (the
+// probes green).
+TEST_F(WineVisualTest, Wine_d3d8_visual_depth_clamp_test)
+{
+    wine_origin("visual.c", "depth_clamp_test");
+    D3DCAPS8 caps = {};
+    ASSERT_EQ(device_->GetDeviceCaps(&caps), D3D_OK);
+    ASSERT_EQ(caps.PrimitiveMiscCaps & D3DPMISCCAPS_CLIPTLVERTS, 0u) << "the test expects no CLIPTLVERTS";
+    const D3DVIEWPORT8 wide = {0, 0, 64, 64, 0.0f, 7.5f};
+    EXPECT_EQ(device_->SetViewport(&wide), D3DERR_INVALIDCALL);
+    D3DVIEWPORT8 vp = {};
+    ASSERT_EQ(device_->GetViewport(&vp), D3D_OK);
+    EXPECT_EQ(vp.MaxZ, 1.0f) << "a refused viewport changed the state";
+    wine_refused("SetViewport MaxZ 7.5: depth ranges outside [0, 1] (GL clamps the range, native maps then clamps)");
+
+    clear(kGreen, 1.0f);
+    rs(D3DRS_CLIPPING, FALSE);
+    rs(D3DRS_ZENABLE, D3DZB_TRUE);
+    rs(D3DRS_ZWRITEENABLE, TRUE);
+    rs(D3DRS_ZFUNC, D3DCMP_LESSEQUAL);
+    const float sx = 64.0f / 640.0f, sy = 64.0f / 480.0f;
+    auto quad = [&](float x0, float y0, float x1, float y1, float z, DWORD c) {
+        rhw_quad(x0 * sx, y0 * sy, x1 * sx, y1 * sy, z, c);
+    };
+    quad(0, 0, 640, 480, 5.0f, 0xff002b7f);
+    quad(0, 300, 640, 360, 10.0f, 0xfff9e814);
+    rs(D3DRS_CLIPPING, TRUE);
+    quad(112, 108, 208, 204, 5.0f, kWhite);
+    quad(42, 41, 112, 108, 10.0f, kWhite);
+    rs(D3DRS_CLIPPING, FALSE);
+    const ColorVertex quad5[] = {{-0.5f, 0.5f, 10.0f, 0xff14f914}, {0.5f, 0.5f, 10.0f, 0xff14f914},
+                                 {-0.5f, -0.5f, 10.0f, 0xff14f914}, {0.5f, -0.5f, 10.0f, 0xff14f914}};
+    const ColorVertex quad6[] = {{-1.0f, 0.5f, 10.0f, 0xfff91414}, {1.0f, 0.5f, 10.0f, 0xfff91414},
+                                 {-1.0f, 0.25f, 10.0f, 0xfff91414}, {1.0f, 0.25f, 10.0f, 0xfff91414}};
+    ASSERT_EQ(device_->SetVertexShader(kFvfColor), D3D_OK);
+    ASSERT_EQ(device_->DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 2, quad5, sizeof quad5[0]), D3D_OK);
+    rs(D3DRS_CLIPPING, TRUE);
+    ASSERT_EQ(device_->DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 2, quad6, sizeof quad6[0]), D3D_OK);
+    EXPECT_COLOR_NEAR(wine_pixel(75, 75), kWhite, 1) << " (z 10, CLIPPING TRUE: clamped)";
+    EXPECT_COLOR_NEAR(wine_pixel(150, 150), kWhite, 1) << " (z 5, CLIPPING TRUE: clamped)";
+    EXPECT_COLOR_NEAR(wine_pixel(320, 240), 0xff002b7f, 1) << " (transformed z 10: clipped)";
+    EXPECT_COLOR_NEAR(wine_pixel(320, 330), 0xfff9e814, 1) << " (z 10, CLIPPING FALSE: clamped)";
+    EXPECT_COLOR_NEAR(wine_pixel(320, 150), 0xff002b7f, 1) << " (transformed band at z 10, CLIPPING TRUE: clipped; a probe Wine does not have)";
+}
+
 } // namespace
