@@ -1403,8 +1403,8 @@ TEST_F(WineDeviceTest, Wine_d3d8_device_test_ApplyStateBlock)
 // multisampled rows run only where CheckDeviceMultiSampleType accepts 4
 // samples; this device reports NOTAVAILABLE (multisampled swap chains are
 // refused by design), so those rows are skipped as on such a native driver.
-// Mutation caught: Reset not taking the new Flags (the lock after Reset
-// refused).
+// Mutation caught (checked): Reset not taking the new Flags (the lock after
+// Reset refused).
 TEST_F(WineDeviceTest, Wine_d3d8_device_test_lockable_backbuffer)
 {
     wine_origin("device.c", "test_lockable_backbuffer");

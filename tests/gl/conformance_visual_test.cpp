@@ -771,10 +771,10 @@ TEST_F(WineVisualTest, Wine_d3d8_visual_add_dirty_rect_test)
 // Worked example, point light at the eye (att2 1), non-local viewer, vertex
 // (-0.5, 0.5): d 1.2247, L (0.408, -0.408, -0.816), H = normalize(L + (0, 0,
 // -1)), N.H 0.953, 0.953^30 / d^2 = 0.157 -> 0x28.
-// Mutations caught: LOCALVIEWER ignored (directional local corner 0xff, not
-// 0x3c); specular not attenuated (point corner 0x3c, not 0x28); the range test
-// on the Manhattan distance (point_range corner lit); pow(N.H, 0) not 1
-// (power-0 rows); specular for a light behind the surface (point_side lit).
+// Mutations caught (each checked): LOCALVIEWER ignored (the local-viewer rows);
+// specular not attenuated (point corner 0x3c, not 0x28); the range test on the
+// Manhattan distance (the range-1.2 edges black); the power clamped to >= 1
+// (the power-0 rows); lighting a light behind the surface (point_side lit).
 TEST_F(WineVisualTest, Wine_d3d8_visual_test_specular_lighting)
 {
     wine_origin("visual.c", "test_specular_lighting");
@@ -873,9 +873,9 @@ TEST_F(WineVisualTest, Wine_d3d8_visual_test_specular_lighting)
 // depth 0.5 into its part; back on the back buffer (cleared blue, depth 1,
 // ZWRITEENABLE FALSE, LESSEQUAL) a green quad at 0.33 and a red one at 0.66
 // leave blue / green / red in the three regions (tolerance 0, as Wine).
-// Mutations caught: a clear through a smaller target clearing the whole depth
-// buffer (everything blue); the depth buffer addressed bottom-up against a
-// smaller target (the blue and green regions at the bottom).
+// Mutation caught (checked): the depth-stencil surface left unattached while
+// the colour target has another size (the rt1 clear and the rt2 draw never
+// reach the depth buffer: red where blue and green belong).
 TEST_F(WineVisualTest, Wine_d3d8_visual_depth_buffer_test)
 {
     wine_origin("visual.c", "depth_buffer_test");
@@ -929,9 +929,12 @@ TEST_F(WineVisualTest, Wine_d3d8_visual_depth_buffer_test)
 // 48x48 target; back on the back buffer a red quad at 0.66 (LESSEQUAL,
 // ZWRITEENABLE FALSE) fails everywhere: depth 0 in the 48x48 part, 0.5 outside
 // it. All sixteen probes green (tolerance 0).
-// Mutation caught: a back-buffer depth clear that does not reach the depth
-// buffer after it was bound to another target (depth 1 stays outside the
-// 48x48 part: red there).
+// In this device a depth clear is a scissored glClear of the shared buffer, so
+// Wine's concern (partial copies between on- and off-screen depth) does not
+// arise; the test still guards the depth test across target switches.
+// Mutation caught (checked): D3DCMP_LESSEQUAL translated as GL_ALWAYS (red
+// everywhere); it does not catch a depth attachment dropped for targets of
+// another size (depth_buffer_test does).
 TEST_F(WineVisualTest, Wine_d3d8_visual_depth_buffer2_test)
 {
     wine_origin("visual.c", "depth_buffer2_test");
@@ -977,9 +980,8 @@ TEST_F(WineVisualTest, Wine_d3d8_visual_depth_buffer2_test)
 // MinZ/MaxZ are irrelevant here: this device refuses depth ranges outside
 // [0, 1] (GL clamps the range itself where native maps and then clamps, so
 // the pictures would differ), and the test goes on with the range [0, 1].
-// Mutations caught: CLIPPING FALSE turning depth clipping off for transformed
-// vertices (the centre 0x14f914); XYZRHW depth clipped instead of clamped (the
-// probes green).
+// Mutation caught (checked): CLIPPING FALSE turning depth clipping off for
+// transformed vertices (the z-10 quad drawn over the centre: 0x14f914).
 TEST_F(WineVisualTest, Wine_d3d8_visual_depth_clamp_test)
 {
     wine_origin("visual.c", "depth_clamp_test");
