@@ -12,7 +12,10 @@
  * FrameMove and Render with m_fTime = i * step and m_fElapsedTime = step
  * (--fixed-step, default 1/60 s), updates m_fFPS / m_strFrameStats and
  * Presents; with --out-dir every presented frame is saved as
- * DIR/frame_NNNN.png, all or none. Then it calls InvalidateDeviceObjects,
+ * DIR/frame_NNNN.png, all or none (an existing frame file keeps its mode and
+ * owner; a symbolic link to a regular file on the same file system is written
+ * through, as D3DXSaveSurfaceToFile does; anything else is refused before the
+ * first frame). Then it calls InvalidateDeviceObjects,
  * DeleteDeviceObjects, releases the device (a reference left over is
  * D3DAPPERR_NONZEROREFCOUNT) and calls FinalCleanup.
  * A failed Create undoes what succeeded and, once OneTimeSceneInit was
@@ -31,6 +34,9 @@
 
 #include "dx8_win32.h"
 #include <d3dx_compat/d3d8.h>
+
+#include <string>
+#include <vector>
 
 enum APPMSGTYPE { MSG_NONE, MSGERR_APPMUSTEXIT, MSGWARN_SWITCHEDTOREF };
 
@@ -95,14 +101,13 @@ class CD3DApplication
     BOOL m_bDeviceObjectsRestored;
     BOOL m_bOneTimeInited;
     TCHAR m_strErrorDetail[512]; /* appended to the next DisplayErrorMsg */
-    VOID SetErrorDetail(const TCHAR *strFormat, ...);
 
     HRESULT DisplayErrorMsg(HRESULT hr, DWORD dwType);
     HRESULT BuildDeviceList();
     BOOL FindDepthStencilFormat(UINT iAdapter, D3DDEVTYPE DeviceType, D3DFORMAT TargetFormat,
                                 D3DFORMAT *pDepthStencilFormat);
     HRESULT Initialize3DEnvironment();
-    VOID Cleanup3DEnvironment();
+    HRESULT Cleanup3DEnvironment();
     HRESULT Render3DEnvironment(UINT frame, class FrameSink *sink);
     VOID UpdateStats(UINT frame);
 
@@ -145,11 +150,28 @@ protected:
     virtual HRESULT DeleteDeviceObjects() { return S_OK; }
     virtual HRESULT FinalCleanup() { return S_OK; }
 
+    /* d3dx_compat extension (not in the SDK): the text appended to the next
+     * error the framework reports ("<title>: <error>: <detail>"), for example
+     * set by an overridable before it returns a failure. A detail set by the
+     * program is kept; the framework's own ("Render failed at frame 3 ...")
+     * only fills an empty one. */
+    VOID SetErrorDetail(const TCHAR *strFormat, ...);
+
 public:
     virtual HRESULT Create(HINSTANCE hInstance);
     virtual INT Run();
     virtual LRESULT MsgProc(HWND hWnd, UINT uMsg, WPARAM wParam, LPARAM lParam);
     virtual VOID Pause(BOOL bPause);
+
+    /* d3dx_compat extension (not in the SDK), for programs, tests and
+     * benchmarks that call Create() and then drive the device themselves
+     * instead of Run(): what Run() does after its last frame -
+     * InvalidateDeviceObjects, DeleteDeviceObjects, releasing the device (a
+     * reference left over is D3DAPPERR_NONZEROREFCOUNT, reported on stderr and
+     * returned) and FinalCleanup. Does nothing (S_OK) when there is nothing to
+     * clean up: after Run(), after a failed Create, or called twice. A derived
+     * class calls it from its destructor when it may own device objects. */
+    HRESULT D3DXCompatCleanup();
 
     CD3DApplication();
     virtual ~CD3DApplication();
@@ -162,7 +184,16 @@ struct D3DXCompatFrameworkSettings {
     FLOAT fixedStep;    /* --fixed-step S (default 1/60) */
     UINT width, height; /* --size WxH (0 x 0 when not given) */
     const char *outDir; /* --out-dir DIR ("" when not given) */
+    BOOL framesGiven;   /* --frames was on the command line (frames is 1 either way when not) */
 };
 const D3DXCompatFrameworkSettings *D3DXCompatGetFrameworkSettings();
+
+/* d3dx_compat extension (not in the SDK): lpCmdLine split back into the
+ * arguments it was built from, by CommandLineToArgvW's rules (white space
+ * separates; "..." groups; 2n backslashes before a quote are n backslashes,
+ * 2n+1 are n and a literal quote; other backslashes are literal) - the inverse
+ * of the quoting main() applies to each argument it passes through. NULL or
+ * blank: no arguments. */
+std::vector<std::string> D3DXCompatSplitCommandLine(const char *lpCmdLine);
 
 #endif /* D3DX_COMPAT_D3DAPP_H */

@@ -11,6 +11,8 @@
 #include <cerrno>
 #include <cstdarg>
 #include <cstdio>
+#include <climits>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <sys/stat.h>
@@ -28,6 +30,7 @@ const D3DXCompatFrameworkSettings *D3DXCompatGetFrameworkSettings()
     s.width = in.width;
     s.height = in.height;
     s.outDir = in.out_dir.c_str();
+    s.framesGiven = in.frames_given ? TRUE : FALSE;
     return &s;
 }
 
@@ -51,7 +54,10 @@ const char *behavior_name(DWORD b)
 } // namespace
 
 // --out-dir DIR: frames are saved into a staging directory inside DIR and
-// renamed into place only when every frame of the run succeeded.
+// renamed into place only when every frame of the run succeeded. A frame file
+// that exists keeps its mode and owner; a symbolic link to a regular file on
+// the same file system is written through (the link stays), the rules of
+// D3DXSaveSurfaceToFile; anything else is refused before the first frame.
 class FrameSink
 {
 public:
@@ -71,19 +77,19 @@ public:
             staging_.clear();
             return fail(error, "cannot create a staging directory in '" + dir_ + "': " + why);
         }
+        if (::stat(staging_.c_str(), &st) != 0) return fail(error, "cannot stat '" + staging_ + "': " + std::strerror(errno));
+        staging_dev_ = st.st_dev;
         return true;
     }
 
-    // A destination that exists and is not a regular file would only fail at
-    // the end, after every frame was rendered: refuse it first.
+    // A destination that exists and is not a regular file (or a link to one on
+    // this file system) would only fail at the end, after every frame was
+    // rendered: refuse it first.
     bool check_destinations(UINT frames, std::string *error)
     {
-        for (UINT i = 0; i < frames; ++i) {
-            struct stat st;
-            const std::string p = final_path(i);
-            if (::lstat(p.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
-                return fail(error, "cannot write '" + p + "': it exists and is not a regular file");
-        }
+        targets_.assign(frames, Target());
+        for (UINT i = 0; i < frames; ++i)
+            if (!resolve(final_path(i), &targets_[i], error)) return false;
         return true;
     }
 
@@ -96,13 +102,22 @@ public:
             return fail(error, "cannot write '" + final_path(i) + "': D3DXSaveSurfaceToFile failed (" + hr_hex(hr) + ")");
         }
         staged_.push_back(tmp);
+        if (i < targets_.size() && targets_[i].exists) { // an existing frame file keeps its mode and owner
+            const struct stat &was = targets_[i].old;
+            struct stat now;
+            if (::stat(tmp.c_str(), &now) != 0 ||
+                ((now.st_uid != was.st_uid || now.st_gid != was.st_gid) &&
+                 ::chown(tmp.c_str(), was.st_uid, was.st_gid) != 0) ||
+                ::chmod(tmp.c_str(), was.st_mode & 07777) != 0)
+                return fail(error, "cannot keep the mode and owner of '" + final_path(i) + "': " + std::strerror(errno));
+        }
         return true;
     }
 
     bool commit(std::string *error)
     {
         for (size_t i = 0; i < staged_.size(); ++i) {
-            const std::string dest = final_path(static_cast<UINT>(i));
+            const std::string dest = i < targets_.size() ? targets_[i].dest : final_path(static_cast<UINT>(i));
             if (::rename(staged_[i].c_str(), dest.c_str()) != 0) {
                 const std::string why = std::strerror(errno);
                 // Frames 0..i-1 are in place already: say exactly what is where.
@@ -131,6 +146,54 @@ public:
     }
 
 private:
+    struct Target {
+        std::string dest; // where the frame is renamed to
+        bool exists = false;
+        struct stat old;  // what is there now (exists)
+    };
+
+    static const char *kind(mode_t m)
+    {
+        if (S_ISDIR(m)) return "a directory";
+        if (S_ISFIFO(m)) return "a FIFO";
+        if (S_ISCHR(m)) return "a character device";
+        if (S_ISBLK(m)) return "a block device";
+        if (S_ISSOCK(m)) return "a socket";
+        if (S_ISLNK(m)) return "a symbolic link";
+        return "not a regular file";
+    }
+
+    bool resolve(const std::string &path, Target *t, std::string *error)
+    {
+        t->dest = path;
+        t->exists = false;
+        struct stat lst;
+        if (::lstat(path.c_str(), &lst) != 0) {
+            if (errno == ENOENT) return true;
+            return fail(error, "cannot write '" + path + "': " + std::strerror(errno));
+        }
+        if (S_ISLNK(lst.st_mode)) {
+            char resolved[PATH_MAX];
+            if (!::realpath(path.c_str(), resolved) || ::stat(resolved, &t->old) != 0)
+                return fail(error, "cannot write '" + path + "': it is a symbolic link whose target cannot be resolved (" +
+                                       std::strerror(errno) + ")");
+            if (!S_ISREG(t->old.st_mode))
+                return fail(error, "cannot write '" + path + "' (-> '" + resolved + "'): it is " + kind(t->old.st_mode) +
+                                       ", not a regular file");
+            if (t->old.st_dev != staging_dev_)
+                return fail(error, "cannot write '" + path + "': it links to '" + resolved +
+                                       "' on another file system (a frame is moved into place by rename)");
+            t->dest = resolved;
+            t->exists = true;
+            return true;
+        }
+        if (!S_ISREG(lst.st_mode))
+            return fail(error, "cannot write '" + path + "': it is " + kind(lst.st_mode) + ", not a regular file");
+        t->old = lst;
+        t->exists = true;
+        return true;
+    }
+
     static std::string name(UINT i)
     {
         char b[32];
@@ -145,6 +208,8 @@ private:
     }
 
     std::string dir_, staging_;
+    dev_t staging_dev_ = 0;
+    std::vector<Target> targets_;
     std::vector<std::string> staged_;
     bool created_ = false;
 };
@@ -397,7 +462,7 @@ HRESULT CD3DApplication::Create(HINSTANCE)
     // failed OneTimeSceneInit).
     m_bOneTimeInited = TRUE;
     if (FAILED(hr = OneTimeSceneInit())) {
-        SetErrorDetail("OneTimeSceneInit failed (%s)", hr_hex(hr).c_str());
+        if (!m_strErrorDetail[0]) SetErrorDetail("OneTimeSceneInit failed (%s)", hr_hex(hr).c_str());
         DisplayErrorMsg(hr, MSGERR_APPMUSTEXIT);
         Cleanup3DEnvironment();
         return hr;
@@ -492,14 +557,14 @@ HRESULT CD3DApplication::Render3DEnvironment(UINT frame, FrameSink *sink)
         m_fElapsedTime = step;
         ++m_uMovingFrames;
         if (FAILED(hr = FrameMove())) {
-            SetErrorDetail("FrameMove failed at frame %u (%s)", frame, hr_hex(hr).c_str());
+            if (!m_strErrorDetail[0]) SetErrorDetail("FrameMove failed at frame %u (%s)", frame, hr_hex(hr).c_str());
             return hr;
         }
     } else {
         m_fElapsedTime = 0.0f;
     }
     if (FAILED(hr = Render())) {
-        SetErrorDetail("Render failed at frame %u (%s)", frame, hr_hex(hr).c_str());
+        if (!m_strErrorDetail[0]) SetErrorDetail("Render failed at frame %u (%s)", frame, hr_hex(hr).c_str());
         return hr;
     }
     UpdateStats(frame);
@@ -582,8 +647,11 @@ INT CD3DApplication::Run()
     return 0;
 }
 
-VOID CD3DApplication::Cleanup3DEnvironment()
+HRESULT CD3DApplication::D3DXCompatCleanup() { return Cleanup3DEnvironment(); }
+
+HRESULT CD3DApplication::Cleanup3DEnvironment()
 {
+    HRESULT result = S_OK;
     m_bActive = FALSE;
     m_bReady = FALSE;
     if (m_pd3dDevice) {
@@ -596,11 +664,13 @@ VOID CD3DApplication::Cleanup3DEnvironment()
         if (left > 0) {
             SetErrorDetail("the device has %u references left", static_cast<unsigned>(left));
             DisplayErrorMsg(D3DAPPERR_NONZEROREFCOUNT, MSGERR_APPMUSTEXIT);
+            result = D3DAPPERR_NONZEROREFCOUNT;
         }
     }
     SAFE_RELEASE(m_pD3D);
     if (m_bOneTimeInited) FinalCleanup();
     m_bOneTimeInited = FALSE;
+    return result;
 }
 
 LRESULT CD3DApplication::MsgProc(HWND hWnd, UINT uMsg, WPARAM wParam, LPARAM lParam)
@@ -616,4 +686,46 @@ VOID CD3DApplication::Pause(BOOL bPause)
         if (--m_dwPauseCount == 0) DXUtil_Timer(TIMER_START);
     }
     m_bFrameMoving = m_dwPauseCount == 0;
+}
+
+std::vector<std::string> D3DXCompatSplitCommandLine(const char *cmdline)
+{
+    std::vector<std::string> args;
+    if (!cmdline) return args;
+    const char *p = cmdline;
+    for (;;) {
+        while (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\v') ++p;
+        if (!*p) break;
+        std::string arg;
+        bool quoted = false;
+        for (; *p && (quoted || (*p != ' ' && *p != '\t' && *p != '\n' && *p != '\v'));) {
+            if (*p == '\\') {
+                size_t n = 0;
+                while (*p == '\\') ++n, ++p;
+                if (*p == '"') { // 2n -> n and a quote that toggles; 2n+1 -> n and a literal quote
+                    arg.append(n / 2, '\\');
+                    if (n % 2) {
+                        arg += '"';
+                        ++p;
+                    }
+                } else {
+                    arg.append(n, '\\');
+                }
+                continue;
+            }
+            if (*p == '"') {
+                if (quoted && p[1] == '"') { // "" inside quotes: a literal quote (as msvcrt since 2008)
+                    arg += '"';
+                    p += 2;
+                    continue;
+                }
+                quoted = !quoted;
+                ++p;
+                continue;
+            }
+            arg += *p++;
+        }
+        args.push_back(arg);
+    }
+    return args;
 }

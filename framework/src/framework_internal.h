@@ -11,6 +11,7 @@ namespace d3dx_compat_framework {
 
 struct Settings {
     unsigned frames = 1;
+    bool frames_given = false; // --frames was on the command line
     float fixed_step = 1.0f / 60.0f;
     unsigned width = 0, height = 0; // 0: the program's m_dwCreationWidth/Height
     std::string out_dir;

@@ -109,6 +109,7 @@ int main(int argc, char **argv)
             if (!parse_uint(value, 1000000, &n) || n == 0)
                 return usage(prog, "--frames: '" + value + "' is not a whole number from 1 to 1000000");
             s.frames = static_cast<unsigned>(n);
+            s.frames_given = true;
         } else if (name == "--fixed-step") {
             errno = 0;
             char *end = nullptr;

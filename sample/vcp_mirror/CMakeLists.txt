@@ -18,17 +18,18 @@ add_executable(stability_study stability_study.cpp)
 target_link_libraries(stability_study PRIVATE vcp_mirror_core)
 d3dx_compat_project_options(stability_study)
 
-# vcp_mirror_app : the renderer (DX8 common-framework structure, the article's
-#                  steps 1-11, the reference method), the command line and image
-#                  helpers; the verification tests link it.
-# vcp_mirror     : the executable (main.cpp forwards to run_vcp_mirror()).
+# vcp_mirror_app : the renderer (MirrorApp, a CD3DApplication of the DX8.1 SDK
+#                  framework: the article's steps 1-11, the reference method),
+#                  the command line (CMyD3DApplication) and image helpers; the
+#                  verification tests and benchmarks link it.
+# vcp_mirror     : the executable: main.cpp's WinMain, called by the framework's main().
 if(TARGET d3dx_compat_gl)
   add_library(vcp_mirror_app STATIC app.cpp cli.cpp image.cpp options.cpp)
   target_include_directories(vcp_mirror_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(vcp_mirror_app PUBLIC vcp_mirror_core d3dx_compat::d3dx_compat)
+  target_link_libraries(vcp_mirror_app PUBLIC vcp_mirror_core d3dx_compat::d3dx_compat d3dx_compat::dx8_framework_core)
   d3dx_compat_project_options(vcp_mirror_app)
 
   add_executable(vcp_mirror main.cpp)
-  target_link_libraries(vcp_mirror PRIVATE vcp_mirror_app)
+  target_link_libraries(vcp_mirror PRIVATE vcp_mirror_app d3dx_compat::dx8_framework)
   d3dx_compat_project_options(vcp_mirror)
 endif()

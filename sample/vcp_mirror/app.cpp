@@ -186,7 +186,17 @@ ViewSettings fly_through_pose(const Scene &scene, const ViewSettings &base, int 
     return v;
 }
 
-MirrorApp::MirrorApp(Scene scene) : scene_(std::move(scene)) {}
+MirrorApp::MirrorApp(Scene scene)
+    : scene_(std::move(scene)), device_(m_pd3dDevice), width_(m_d3dsdBackBuffer.Width),
+      height_(m_d3dsdBackBuffer.Height)
+{
+    m_strWindowTitle = _T("vcp_mirror");
+    m_dwCreationWidth = 640;
+    m_dwCreationHeight = 480;
+    m_bUseDepthBuffer = TRUE;
+    m_dwMinDepthBits = 24;
+    m_dwMinStencilBits = 8; // the reference method's stencil mask: D3DFMT_D24S8
+}
 MirrorApp::~MirrorApp() { destroy(); }
 
 bool MirrorApp::fail(const std::string &what, HRESULT hr)
@@ -207,50 +217,17 @@ bool MirrorApp::create(const std::string &backend, UINT width, UINT height)
     error_.clear();
     if (backend == "osmesa") D3DXCompatSetBackend(D3DX_COMPAT_BACKEND_OSMESA);
     else if (backend == "egl") D3DXCompatSetBackend(D3DX_COMPAT_BACKEND_EGL);
-    HRESULT hr = OneTimeSceneInit();
-    if (FAILED(hr)) return false;
-    d3d_ = Direct3DCreate8(D3D_SDK_VERSION);
-    if (!d3d_) {
-        error_ = "Direct3DCreate8 failed";
-        return false;
-    }
-    D3DPRESENT_PARAMETERS pp = {};
-    pp.BackBufferWidth = width;
-    pp.BackBufferHeight = height;
-    pp.BackBufferFormat = D3DFMT_X8R8G8B8;
-    pp.BackBufferCount = 1;
-    pp.SwapEffect = D3DSWAPEFFECT_DISCARD;
-    pp.Windowed = TRUE;
-    pp.EnableAutoDepthStencil = TRUE;
-    pp.AutoDepthStencilFormat = D3DFMT_D24S8; // the reference method's stencil mask
-    hr = d3d_->CreateDevice(D3DADAPTER_DEFAULT, D3DDEVTYPE_HAL, nullptr, D3DCREATE_SOFTWARE_VERTEXPROCESSING, &pp,
-                            &device_);
-    if (FAILED(hr)) {
-        error_ = std::string("IDirect3D8::CreateDevice failed: ") + D3DXCompatGetLastError();
-        release(d3d_);
-        return false;
-    }
-    width_ = width;
-    height_ = height;
-    if (FAILED(InitDeviceObjects()) || FAILED(RestoreDeviceObjects())) {
-        const std::string why = error_;
-        destroy();
-        error_ = why;
-        return false;
-    }
-    return true;
+    m_dwCreationWidth = width;
+    m_dwCreationHeight = height;
+    static int module_marker;
+    const HRESULT hr = Create(reinterpret_cast<HINSTANCE>(&module_marker));
+    if (SUCCEEDED(hr)) return true;
+    const std::string why = error_;
+    error_ = "CD3DApplication::Create failed (" + hex(hr) + ")" + (why.empty() ? std::string() : ": " + why);
+    return false;
 }
 
-void MirrorApp::destroy()
-{
-    if (device_) {
-        InvalidateDeviceObjects();
-        DeleteDeviceObjects();
-    }
-    FinalCleanup();
-    release(device_);
-    release(d3d_);
-}
+void MirrorApp::destroy() { D3DXCompatCleanup(); }
 
 // ---- the DX8 common framework ----
 
@@ -469,6 +446,8 @@ HRESULT MirrorApp::FrameMove(const ViewSettings &view)
     for (const GpuMesh &g : meshes_) stats_.scene_meshes += g.vb && g.ib ? 1 : 0;
     return S_OK;
 }
+
+HRESULT MirrorApp::FrameMove() { return FrameMove(view_); }
 
 HRESULT MirrorApp::Render()
 {
@@ -967,7 +946,7 @@ bool MirrorApp::render_view(const ViewSettings &view, FrameStats *stats)
     }
     error_.clear();
     FrameMove(view);
-    if (FAILED(Render())) return false;
+    if (FAILED(MirrorApp::Render())) return false;
     if (stats) *stats = stats_;
     return true;
 }

@@ -1,7 +1,10 @@
-// app.h - vcp_mirror's renderer, structured like a DirectX 8 common-framework
-// sample (CD3DApplication's OneTimeSceneInit, InitDeviceObjects,
-// RestoreDeviceObjects, FrameMove, Render, InvalidateDeviceObjects,
-// DeleteDeviceObjects, FinalCleanup), using only the shim's D3D8/D3DX API.
+// app.h - vcp_mirror's renderer, a DirectX 8.1 SDK-framework application:
+// MirrorApp derives from the framework's CD3DApplication (d3dapp.h), which
+// creates the device offscreen and calls its OneTimeSceneInit,
+// InitDeviceObjects, RestoreDeviceObjects, FrameMove, Render,
+// InvalidateDeviceObjects, DeleteDeviceObjects and FinalCleanup; the program
+// itself (CMyD3DApplication and WinMain, cli.h / main.cpp) derives from it.
+// Only the shim's D3D8/D3DX API and the framework.
 //
 // STEP BY STEP: MirrorApp::RenderMirror() (app.cpp) is the article's mirror
 // pass, steps 1-11 in order; the pure steps 2-10 come from mirror_camera.h.
@@ -9,9 +12,10 @@
 // world, swapped culling, a clip plane at the mirror, a stencil mask) and
 // shares none of steps 4-10 (RenderReference()).
 //
-// The library vcp_mirror_app is this class plus the command line (options.h)
-// and image helpers (image.h); main.cpp is a thin wrapper, and tests call
-// render_view() directly.
+// The library vcp_mirror_app is this class plus the command line (options.h,
+// cli.h) and image helpers (image.h); main.cpp is the program's WinMain, and
+// tests and benchmarks call create() (the framework's Create) and
+// render_view() directly, without the framework's main() and Run().
 //
 // DOES NOT: open a window, animate objects, or draw more than one mirror.
 #ifndef VCP_MIRROR_APP_H
@@ -22,6 +26,7 @@
 #include "scene.h"
 
 #include <d3d8.h>
+#include <d3dapp.h>
 #include <d3dx8core.h>
 #include <headless.h>
 
@@ -104,17 +109,24 @@ struct FrameStats {
     std::string line() const;   // one line for stdout
 };
 
-class MirrorApp {
+class MirrorApp : public CD3DApplication {
 public:
+    // m_strWindowTitle "vcp_mirror", 640 x 480, a depth buffer with 24 depth
+    // and 8 stencil bits (D3DFMT_D24S8: the reference method's stencil mask).
     explicit MirrorApp(Scene scene);
-    ~MirrorApp();
+    ~MirrorApp() override;
     MirrorApp(const MirrorApp &) = delete;
     MirrorApp &operator=(const MirrorApp &) = delete;
 
-    // Creates the device (backend: "" = default, "osmesa", "egl") and runs
-    // OneTimeSceneInit, InitDeviceObjects, RestoreDeviceObjects. false + error().
+    // The framework's device creation without its main() (tests, benchmarks):
+    // selects the backend ("" = default, "osmesa", "egl"), sets
+    // m_dwCreationWidth x m_dwCreationHeight and calls CD3DApplication::Create,
+    // which creates the device and runs OneTimeSceneInit, InitDeviceObjects,
+    // RestoreDeviceObjects. false + error() (the framework also reports it on stderr).
     bool create(const std::string &backend, UINT width, UINT height);
-    void destroy(); // InvalidateDeviceObjects, DeleteDeviceObjects, FinalCleanup; releases the device
+    // CD3DApplication::D3DXCompatCleanup: InvalidateDeviceObjects,
+    // DeleteDeviceObjects, the device released, FinalCleanup.
+    void destroy();
 
     // One frame with these settings (size must match create()); the picture
     // stays in the back buffer. false + error() on a D3D failure.
@@ -138,14 +150,15 @@ public:
     std::string renderer() const;
 
     // ---- the DX8 common framework (CD3DApplication's overridables) ----
-    HRESULT OneTimeSceneInit();
-    HRESULT InitDeviceObjects();
-    HRESULT RestoreDeviceObjects();
-    HRESULT FrameMove(const ViewSettings &view);
-    HRESULT Render();
-    HRESULT InvalidateDeviceObjects();
-    HRESULT DeleteDeviceObjects();
-    HRESULT FinalCleanup();
+    HRESULT OneTimeSceneInit() override;
+    HRESULT InitDeviceObjects() override;
+    HRESULT RestoreDeviceObjects() override;
+    HRESULT FrameMove(const ViewSettings &view); // this frame's camera and settings
+    HRESULT FrameMove() override;                // the framework's per-frame call: the view set last
+    HRESULT Render() override;
+    HRESULT InvalidateDeviceObjects() override;
+    HRESULT DeleteDeviceObjects() override;
+    HRESULT FinalCleanup() override;
 
 private:
     struct GpuMesh {
@@ -185,9 +198,10 @@ private:
     Scene scene_;
     Mesh mirror_mesh_;
     std::string error_;
-    IDirect3D8 *d3d_ = nullptr;
-    IDirect3DDevice8 *device_ = nullptr;
-    UINT width_ = 0, height_ = 0;
+    // The framework's device and back-buffer size (CD3DApplication's
+    // m_pd3dDevice and m_d3dsdBackBuffer), under the names the renderer uses.
+    IDirect3DDevice8 *&device_;
+    const UINT &width_, &height_;
 
     std::vector<IDirect3DTexture8 *> textures_;
     std::vector<GpuMesh> meshes_;

@@ -1,21 +1,15 @@
-// cli.cpp - what the vcp_mirror executable does with its options (main.cpp
-// only forwards argv here). Exit status: 0 success, 1 scene / device / file
-// errors (nothing written), 2 bad arguments (usage on stderr).
+// cli.cpp - what the vcp_mirror program does with its options: the scene and
+// camera, then CMyD3DApplication's Create and Run (the framework creates the
+// device, runs the frames and writes --out-dir's frame files). Exit status: 0
+// success, 1 scene / device / file errors (nothing written), 2 bad arguments
+// (usage on stderr; the framework's own flags: its usage line).
 #include "cli.h"
 
 #include "options.h"
 
-#include <cerrno>
-#include <climits>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
-#include <functional>
 #include <iostream>
-#include <vector>
-
-#include <sys/stat.h>
-#include <unistd.h>
+#include <string>
 
 namespace vcp {
 
@@ -52,145 +46,101 @@ void print_metrics(const char *what, const ImageDifference &d)
                 d.within16, d.max_difference);
 }
 
-// Where frame file `path` is finally renamed to: itself, or an existing
-// symlink's regular-file target on the same file system as the staging
-// directory (the same rules as D3DXSaveSurfaceToFileA). False + message for
-// anything that is not a regular file.
-bool frame_destination(const std::string &path, dev_t staging_dev, std::string *dest, struct stat *old,
-                       bool *exists, std::string *error)
+} // namespace
+
+// ---- CMyD3DApplication: the framework application the command line drives ----
+
+CMyD3DApplication::CMyD3DApplication(Scene scene, const Options &options) : MirrorApp(std::move(scene)), o_(options)
 {
-    *dest = path;
-    *exists = false;
-    struct stat lst;
-    if (::lstat(path.c_str(), &lst) != 0) {
-        if (errno == ENOENT) return true;
-        *error = "cannot write '" + path + "': " + std::strerror(errno);
-        return false;
-    }
-    if (S_ISLNK(lst.st_mode)) {
-        char resolved[PATH_MAX];
-        if (!::realpath(path.c_str(), resolved) || ::stat(resolved, old) != 0) {
-            *error = "cannot write '" + path + "': it is a symbolic link whose target cannot be resolved (" +
-                     std::strerror(errno) + ")";
-            return false;
-        }
-        if (!S_ISREG(old->st_mode)) {
-            *error = "'" + path + "' (-> '" + resolved + "') is " + file_kind(old->st_mode) +
-                     ", not a regular file; refusing to replace it";
-            return false;
-        }
-        if (old->st_dev != staging_dev) {
-            *error = "cannot write '" + path + "': it links to '" + resolved +
-                     "' on another file system (a frame is moved into place by rename)";
-            return false;
-        }
-        *dest = resolved;
-        *exists = true;
-        return true;
-    }
-    if (!S_ISREG(lst.st_mode)) {
-        *error = "'" + path + "' is " + file_kind(lst.st_mode) + ", not a regular file; refusing to replace it";
-        return false;
-    }
-    *old = lst;
-    *exists = true;
+    m_dwCreationWidth = o_.view.width;
+    m_dwCreationHeight = o_.view.height;
+}
+
+HRESULT CMyD3DApplication::report(HRESULT hr)
+{
+    if (!error().empty()) SetErrorDetail("%s", error().c_str());
+    return FAILED(hr) ? hr : E_FAIL;
+}
+
+HRESULT CMyD3DApplication::OneTimeSceneInit()
+{
+    const HRESULT hr = MirrorApp::OneTimeSceneInit();
+    return FAILED(hr) ? report(hr) : hr;
+}
+
+HRESULT CMyD3DApplication::InitDeviceObjects()
+{
+    const HRESULT hr = MirrorApp::InitDeviceObjects();
+    return FAILED(hr) ? report(hr) : hr;
+}
+
+HRESULT CMyD3DApplication::RestoreDeviceObjects()
+{
+    const HRESULT hr = MirrorApp::RestoreDeviceObjects();
+    return FAILED(hr) ? report(hr) : hr;
+}
+
+// The animation: --frames N is a fly-through, frame i at pose i of N
+// (fly_through_pose); otherwise the one view of the options.
+HRESULT CMyD3DApplication::FrameMove()
+{
+    frame_view_ = o_.frames > 0 ? fly_through_pose(scene(), o_.view, frame_, o_.frames) : o_.view;
+    label_ = "frame " + std::to_string(frame_);
+    ++frame_;
+    return MirrorApp::FrameMove(frame_view_);
+}
+
+bool CMyD3DApplication::render(const ViewSettings &v)
+{
+    FrameStats stats;
+    if (!render_view(v, &stats)) return false;
+    std::printf("%s %s: %s\n", label_.c_str(), to_string(v.method), stats.line().c_str());
     return true;
 }
 
-// --frames N --out-dir DIR: all frames or none. Every frame is rendered and
-// saved into a hidden staging directory made inside DIR (same file system);
-// only when all N succeeded are they renamed over DIR/frame_NNNN.png (existing
-// frame files keep their mode and owner). On any failure the staging directory
-// - and DIR, if this run created it - is removed, existing frame files are
-// untouched, and the message names the failing path.
-int write_frames(MirrorApp &app, const Scene &scene, const Options &o,
-                 const std::function<bool(const ViewSettings &, const char *, FrameStats *)> &render, FrameStats *stats)
+// The frame the framework presents (and, with --out-dir, writes). With
+// --compare / --metrics the frame is the comparison: the reference and the
+// VCP method over the mirror's mask, then the picture or the --out frame.
+HRESULT CMyD3DApplication::Render()
 {
-    bool created = false;
-    if (::mkdir(o.out_dir.c_str(), 0777) == 0) {
-        created = true;
-    } else if (errno != EEXIST) {
-        std::cerr << "vcp_mirror: cannot create --out-dir '" << o.out_dir << "': " << std::strerror(errno) << "\n";
-        return 1;
+    if (o_.compare.empty() && !o_.metrics) {
+        if (!render(frame_view_)) return report(E_FAIL);
+        if (o_.frames > 0) return S_OK; // the framework writes DIR/frame_NNNN.png
+        if (!save_back_buffer(o_.out)) return report(E_FAIL);
+        std::printf("wrote %s\n", o_.out.c_str());
+        return S_OK;
     }
-    auto frame_path = [&](int i) {
-        char name[32];
-        std::snprintf(name, sizeof name, "/frame_%04d.png", i);
-        return o.out_dir + name;
-    };
-    std::string staging = o.out_dir + "/.vcp_mirror-frames-XXXXXX";
-    if (!::mkdtemp(&staging[0])) {
-        std::cerr << "vcp_mirror: cannot write '" << frame_path(0) << "': cannot create the staging directory '"
-                  << staging << "': " << std::strerror(errno) << "\n";
-        if (created) ::rmdir(o.out_dir.c_str());
-        return 1;
+    Image vcp_image, reference_image, mask;
+    ViewSettings v = frame_view_;
+    v.method = Method::reference;
+    if (!render(v) || !read_back_buffer(&reference_image)) return report(E_FAIL);
+    v.method = Method::vcp;
+    if (!render(v) || !read_back_buffer(&vcp_image)) return report(E_FAIL);
+    if (!render_mirror_mask(v, &mask)) return report(E_FAIL);
+    print_metrics("vcp-vs-reference", compare_images(vcp_image, reference_image, mask));
+    if (!o_.compare.empty()) {
+        if (!save_image(side_by_side(vcp_image, reference_image), o_.compare)) return report(E_FAIL);
+        std::printf("wrote %s (vcp | reference | |difference| x 8)\n", o_.compare.c_str());
+        return S_OK;
     }
-    std::vector<std::string> staged;
-    auto give_up = [&](const std::string &why) {
-        for (const std::string &f : staged) ::unlink(f.c_str());
-        ::rmdir(staging.c_str());
-        if (created) ::rmdir(o.out_dir.c_str());
-        std::cerr << "vcp_mirror: " << why << "; no frame written to '" << o.out_dir << "'\n";
-        return 1;
-    };
-    struct stat sst;
-    if (::stat(staging.c_str(), &sst) != 0) return give_up("cannot stat '" + staging + "': " + std::strerror(errno));
-    // Targets first: a frame name that is a directory, device node, FIFO, ...
-    // would fail at the end, after every frame was rendered.
-    std::vector<std::string> dests(o.frames);
-    std::vector<struct stat> olds(o.frames);
-    std::vector<char> existed(o.frames, 0);
-    for (int i = 0; i < o.frames; ++i) {
-        std::string error;
-        bool exists = false;
-        if (!frame_destination(frame_path(i), sst.st_dev, &dests[i], &olds[i], &exists, &error)) return give_up(error);
-        existed[i] = exists;
-    }
-    for (int i = 0; i < o.frames; ++i) {
-        const ViewSettings v = fly_through_pose(scene, o.view, i, o.frames);
-        char label[32], name[32];
-        std::snprintf(label, sizeof label, "frame %d", i);
-        std::snprintf(name, sizeof name, "/frame_%04d.png", i);
-        if (!render(v, label, stats)) return give_up("frame " + std::to_string(i) + " failed");
-        const std::string tmp = staging + name;
-        if (!app.save_back_buffer(tmp)) {
-            ::unlink(tmp.c_str());
-            return give_up("cannot write '" + frame_path(i) + "': " + app.error());
-        }
-        staged.push_back(tmp);
-        // An existing frame file keeps its mode and owner.
-        if (existed[i]) {
-            struct stat now;
-            const struct stat &was = olds[i];
-            if (::stat(tmp.c_str(), &now) != 0 ||
-                ((now.st_uid != was.st_uid || now.st_gid != was.st_gid) &&
-                 ::chown(tmp.c_str(), was.st_uid, was.st_gid) != 0) ||
-                ::chmod(tmp.c_str(), was.st_mode & 07777) != 0)
-                return give_up("cannot keep the mode and owner of '" + frame_path(i) + "': " + std::strerror(errno));
-        }
-    }
-    for (int i = 0; i < o.frames; ++i) {
-        if (::rename(staged[i].c_str(), dests[i].c_str()) != 0) {
-            // Only a change to DIR while we ran gets here: say exactly what is where.
-            const int err = errno;
-            std::cerr << "vcp_mirror: cannot rename '" << staged[i] << "' to '" << dests[i] << "': "
-                      << std::strerror(err) << "; frames 0.." << i - 1 << " are in place, " << i << ".."
-                      << o.frames - 1 << " are in '" << staging << "'\n";
-            return 1;
-        }
-    }
-    ::rmdir(staging.c_str());
-    std::printf("wrote %d frames to %s\n", o.frames, o.out_dir.c_str());
-    return 0;
+    if (!render(frame_view_) || !save_back_buffer(o_.out)) return report(E_FAIL);
+    std::printf("wrote %s\n", o_.out.c_str());
+    return S_OK;
 }
 
-} // namespace
-
-int run_vcp_mirror(const std::vector<std::string> &args)
+int run_vcp_mirror(HINSTANCE instance, const char *cmdline)
 {
+    // The framework's flags, as main() parsed them.
+    const D3DXCompatFrameworkSettings *fw = D3DXCompatGetFrameworkSettings();
     Options o;
+    if (fw->framesGiven) o.frames = int(fw->frames);
+    o.out_dir = fw->outDir;
+    if (fw->width && fw->height) {
+        o.view.width = fw->width;
+        o.view.height = fw->height;
+    }
     std::string error;
-    if (!parse_options(args, &o, &error)) {
+    if (!parse_options(D3DXCompatSplitCommandLine(cmdline), &o, &error)) {
         std::cerr << "vcp_mirror: " << error << "\n" << usage();
         return 2;
     }
@@ -215,53 +165,11 @@ int run_vcp_mirror(const std::vector<std::string> &args)
         if (status == 2) std::cerr << usage();
         return status;
     }
-    MirrorApp app(scene);
-    if (!app.create(o.backend, o.view.width, o.view.height)) {
-        std::cerr << "vcp_mirror: " << app.error() << "\n";
-        return 1;
-    }
-    auto render = [&](const ViewSettings &v, const char *label, FrameStats *stats) {
-        if (!app.render_view(v, stats)) {
-            std::cerr << "vcp_mirror: " << app.error() << "\n";
-            return false;
-        }
-        std::printf("%s %s: %s\n", label, to_string(v.method), stats->line().c_str());
-        return true;
-    };
-
-    FrameStats stats;
-    if (o.frames > 0) return write_frames(app, scene, o, render, &stats);
-
-    const bool both = !o.compare.empty() || o.metrics;
-    Image vcp_image, reference_image, mask;
-    ViewSettings v = o.view;
-    if (both) {
-        v.method = Method::reference;
-        if (!render(v, "frame 0", &stats) || !app.read_back_buffer(&reference_image)) return 1;
-        v.method = Method::vcp;
-        if (!render(v, "frame 0", &stats) || !app.read_back_buffer(&vcp_image)) return 1;
-        if (!app.render_mirror_mask(v, &mask)) {
-            std::cerr << "vcp_mirror: " << app.error() << "\n";
-            return 1;
-        }
-        const ImageDifference d = compare_images(vcp_image, reference_image, mask);
-        print_metrics("vcp-vs-reference", d);
-    }
-    if (!o.compare.empty()) {
-        if (!app.save_image(side_by_side(vcp_image, reference_image), o.compare)) {
-            std::cerr << "vcp_mirror: " << app.error() << "\n";
-            return 1;
-        }
-        std::printf("wrote %s (vcp | reference | |difference| x 8)\n", o.compare.c_str());
-        return 0;
-    }
-    if (!render(o.view, "frame 0", &stats)) return 1;
-    if (!app.save_back_buffer(o.out)) {
-        std::cerr << "vcp_mirror: " << app.error() << "\n";
-        return 1;
-    }
-    std::printf("wrote %s\n", o.out.c_str());
-    return 0;
+    // The SDK sample's WinMain: Create, then Run (the framework reports a
+    // failure on stderr and main() exits non-zero).
+    CMyD3DApplication app(std::move(scene), o);
+    if (FAILED(app.Create(instance))) return 1;
+    return app.Run();
 }
 
 } // namespace vcp

@@ -87,7 +87,7 @@ std::string usage()
            "  --at x,y,z            point looked at (default: the scene's)\n"
            "  --up x,y,z            camera up (default 0,1,0; the reflection always uses world up)\n"
            "  --fov DEG             vertical field of view in degrees, aspect = W/H (default: the scene's)\n"
-           "  --size WxH            image size (default 640x480)\n"
+           "  --size WxH            image size (default 640x480; the framework's flag)\n"
            "  --frustum screen|fitted  the virtual camera: the reflected real camera cropped to the mirror's\n"
            "                        pixels, one texel each (default), or the article's frustum fitted to the\n"
            "                        mirror's corners (steps 5-10)\n"
@@ -102,11 +102,13 @@ std::string usage()
            "                        (default d24s8; d32f-reversed: reversed-Z, GREATEREQUAL)\n"
            "  --no-mirror           draw the scene without the mirror (no reflection pass, no mirror polygon)\n"
            "  --out FILE.png        one frame (default vcp_mirror.png)\n"
-           "  --frames N --out-dir DIR  N frames of a fly-through into DIR/frame_NNNN.png\n"
+           "  --frames N --out-dir DIR  N frames of a fly-through into DIR/frame_NNNN.png (the framework's\n"
+           "                        flags: all frames or none)\n"
            "  --compare FILE.png    vcp | reference | amplified difference, side by side\n"
            "  --scene FILE.obj      a Wavefront OBJ (+MTL); the mirror is the object/group 'mirror'\n"
            "  --scene :room|:floor-mirror|:tilted-mirror  a built-in scene (default :room)\n"
-           "  --backend osmesa|egl  GL backend (default: $D3DX_COMPAT_BACKEND, else osmesa)\n"
+           "  --backend osmesa|egl  GL backend (default: $D3DX_COMPAT_BACKEND, else osmesa; the framework's flag)\n"
+           "  --fixed-step S        the framework's frame time step (the scene does not move)\n"
            "  --help                this text\n"
            "Prints one line per frame: frame time, reflection-pass time, its draw calls, texture size, mirror footprint.\n";
 }
@@ -132,9 +134,9 @@ bool parse_options(const std::vector<std::string> &args, Options *o, std::string
             o->view.draw_mirror = false;
             continue;
         }
-        static const char *const with_value[] = {"--eye", "--at", "--up", "--fov", "--size", "--rt-size",
-                                                 "--method", "--rotation", "--out", "--frames", "--out-dir",
-                                                 "--compare", "--scene", "--backend", "--reflection-culling",
+        static const char *const with_value[] = {"--eye",   "--at",      "--up",      "--fov",
+                                                 "--rt-size", "--method", "--rotation", "--out",
+                                                 "--compare", "--scene", "--reflection-culling",
                                                  "--reflection-msaa", "--reflection-depth", "--frustum"};
         bool known = false;
         for (const char *w : with_value) known = known || a == w;
@@ -156,14 +158,6 @@ bool parse_options(const std::vector<std::string> &args, Options *o, std::string
             if (!parse_float(v, &o->view.fov_y_deg) || !(o->view.fov_y_deg > 0.5f && o->view.fov_y_deg < 179.5f))
                 return bad("--fov wants degrees in (0.5, 179.5), got '" + v + "'");
             o->fov_given = true;
-        } else if (a == "--size") {
-            const size_t x = v.find('x');
-            unsigned long w = 0, h = 0;
-            if (x == std::string::npos || !parse_uint(v.substr(0, x), 8192, &w) ||
-                !parse_uint(v.substr(x + 1), 8192, &h) || w < 1 || h < 1)
-                return bad("--size wants WxH (1..8192), got '" + v + "'");
-            o->view.width = UINT(w);
-            o->view.height = UINT(h);
         } else if (a == "--frustum") {
             if (!parse_frustum(v, &o->view.frustum)) return bad("--frustum wants screen or fitted, got '" + v + "'");
             frustum_given = true;
@@ -187,13 +181,6 @@ bool parse_options(const std::vector<std::string> &args, Options *o, std::string
             if (v.empty()) return bad("--out wants a file name");
             o->out = v;
             out_given = true;
-        } else if (a == "--frames") {
-            unsigned long n = 0;
-            if (!parse_uint(v, 100000, &n) || n < 1) return bad("--frames wants N >= 1, got '" + v + "'");
-            o->frames = int(n);
-        } else if (a == "--out-dir") {
-            if (v.empty()) return bad("--out-dir wants a directory");
-            o->out_dir = v;
         } else if (a == "--compare") {
             if (v.empty()) return bad("--compare wants a file name");
             o->compare = v;
@@ -220,9 +207,6 @@ bool parse_options(const std::vector<std::string> &args, Options *o, std::string
         } else if (a == "--reflection-depth") {
             if (!parse_depth_format(v, &o->view.reflection_depth))
                 return bad("--reflection-depth wants d16, d24s8, d32f or d32f-reversed, got '" + v + "'");
-        } else if (a == "--backend") {
-            if (v != "osmesa" && v != "egl") return bad("--backend wants osmesa or egl, got '" + v + "'");
-            o->backend = v;
         }
     }
     if (rt_size_given) {

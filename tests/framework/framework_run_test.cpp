@@ -205,6 +205,33 @@ TEST_P(FrameworkLogic, FrameNameThatIsADirectoryIsRefused)
     EXPECT_TRUE(lines_starting(read_text(log()), "frame ").empty());
 }
 
+// Existing frame files: a regular one is replaced keeping its mode (0600), a
+// symbolic link to a regular file is written through (the link stays, its
+// target becomes the PNG), as D3DXSaveSurfaceToFile does; no staging
+// directory is left. Mutations caught: dropping the chmod (mode 0644), renaming
+// onto the link's own path (the link becomes a file).
+TEST_P(FrameworkLogic, ExistingFramesKeepModeAndLinks)
+{
+    ASSERT_EQ(::mkdir(out().c_str(), 0777), 0);
+    { std::ofstream(frame(0)) << "old"; }
+    ASSERT_EQ(::chmod(frame(0).c_str(), 0600), 0);
+    const std::string target = tmp.path + "/target.png";
+    { std::ofstream(target) << "old"; }
+    ASSERT_EQ(::symlink(target.c_str(), frame(1).c_str()), 0);
+    RunResult r = run({"--frames", "2", "--out-dir", out()});
+    SKIP_IF_NO_DEVICE(r);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    struct stat st;
+    ASSERT_EQ(::stat(frame(0).c_str(), &st), 0);
+    EXPECT_EQ(st.st_mode & 07777, 0600u);
+    Image img;
+    EXPECT_TRUE(read_png(frame(0), &img));
+    ASSERT_EQ(::lstat(frame(1).c_str(), &st), 0);
+    EXPECT_TRUE(S_ISLNK(st.st_mode)) << "the link was replaced";
+    EXPECT_TRUE(read_png(target, &img)) << "the link's target is not the PNG";
+    EXPECT_EQ(std::system(("test \"$(ls -A " + shell_quote(out()) + " | tr '\\n' ' ')\" = 'frame_0000.png frame_0001.png '").c_str()), 0);
+}
+
 // PostQuitMessage ends Run after the frame: frames 0 and 1 of 5 are written.
 TEST_P(FrameworkLogic, PostQuitMessageEndsTheRun)
 {

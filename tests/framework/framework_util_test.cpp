@@ -1,5 +1,6 @@
 // framework_util_test.cpp - D3DUtil_*, CD3DArcBall, CD3DCamera, DXUtil_*, the
 // Win32 subset, and CD3DFont / D3DUtil_SetColorKey on a device.
+#include "D3DApp.h"
 #include "D3DFont.h"
 #include "D3DUtil.h"
 #include "DXUtil.h"
@@ -517,6 +518,129 @@ TEST(D3DUtil, RefusedCallsSayE_NOTIMPL)
     EXPECT_EQ(D3DUtil_CreateVertexShader(NULL, _T("x.vsh"), NULL, NULL), E_NOTIMPL);
     EXPECT_EQ(D3DUtil_SetDeviceCursor(NULL, NULL, FALSE), E_NOTIMPL);
     EXPECT_EQ(DXUtil_ReadIntRegKey(NULL, _T("k"), NULL, 0), E_NOTIMPL);
+}
+
+// ---- d3dx_compat extensions of CD3DApplication ----
+
+// lpCmdLine back into arguments: white space, quotes, backslashes before a
+// quote (2n -> n, 2n+1 -> n and a quote), other backslashes literal, "" empty.
+// Mutation caught: treating every backslash as an escape (a\\b -> a\b).
+TEST(FrameworkApi, SplitCommandLineReadsWindowsQuoting)
+{
+    typedef std::vector<std::string> V;
+    EXPECT_EQ(D3DXCompatSplitCommandLine(NULL), V());
+    EXPECT_EQ(D3DXCompatSplitCommandLine(" \t "), V());
+    EXPECT_EQ(D3DXCompatSplitCommandLine("--out a.png  -x"), (V{"--out", "a.png", "-x"}));
+    EXPECT_EQ(D3DXCompatSplitCommandLine("\"with space.png\" \"\""), (V{"with space.png", ""}));
+    EXPECT_EQ(D3DXCompatSplitCommandLine("a\\\\b c\\"), (V{"a\\\\b", "c\\"}));
+    EXPECT_EQ(D3DXCompatSplitCommandLine("\"q\\\"x\" \"t\\\\\""), (V{"q\"x", "t\\"}));
+    EXPECT_EQ(D3DXCompatSplitCommandLine("ab\"c d\"e"), (V{"abc de"}));
+}
+
+// A program that calls Create() and drives the device itself (tests,
+// benchmarks) cleans up with D3DXCompatCleanup: InvalidateDeviceObjects,
+// DeleteDeviceObjects, FinalCleanup in that order, the device released; a
+// second call does nothing; a device reference left over is
+// D3DAPPERR_NONZEROREFCOUNT. A program's SetErrorDetail survives the
+// framework's own ("Render failed at frame 0").
+class ProgrammaticApp : public CD3DApplication
+{
+public:
+    std::string calls;
+    bool leak = false, fail_render = false;
+    IDirect3DVertexBuffer8 *vb = NULL;
+    IDirect3DDevice8 *device() const { return m_pd3dDevice; }
+    ProgrammaticApp()
+    {
+        m_dwCreationWidth = 32;
+        m_dwCreationHeight = 16;
+        m_strWindowTitle = _T("programmatic");
+    }
+    ~ProgrammaticApp() { D3DXCompatCleanup(); }
+
+protected:
+    HRESULT InitDeviceObjects()
+    {
+        calls += "init ";
+        if (leak) m_pd3dDevice->AddRef();
+        return m_pd3dDevice->CreateVertexBuffer(64, 0, D3DFVF_XYZ, D3DPOOL_MANAGED, &vb);
+    }
+    HRESULT RestoreDeviceObjects()
+    {
+        calls += "restore ";
+        return S_OK;
+    }
+    HRESULT Render()
+    {
+        if (!fail_render) return S_OK;
+        SetErrorDetail("the program's own detail");
+        return E_FAIL;
+    }
+    HRESULT InvalidateDeviceObjects()
+    {
+        calls += "invalidate ";
+        return S_OK;
+    }
+    HRESULT DeleteDeviceObjects()
+    {
+        calls += "delete ";
+        SAFE_RELEASE(vb);
+        return S_OK;
+    }
+    HRESULT FinalCleanup()
+    {
+        calls += "final ";
+        return S_OK;
+    }
+};
+
+TEST(FrameworkApi, CleanupWithoutRun)
+{
+    static int marker;
+    ProgrammaticApp app;
+    ::testing::internal::CaptureStderr();
+    const HRESULT created = app.Create(reinterpret_cast<HINSTANCE>(&marker));
+    const std::string err = ::testing::internal::GetCapturedStderr();
+    if (FAILED(created)) GTEST_SKIP() << "no device: " << err;
+    ASSERT_NE(app.device(), (IDirect3DDevice8 *)NULL);
+    EXPECT_EQ(app.calls, "init restore ");
+    EXPECT_EQ(app.D3DXCompatCleanup(), S_OK);
+    EXPECT_EQ(app.calls, "init restore invalidate delete final ");
+    EXPECT_EQ(app.device(), (IDirect3DDevice8 *)NULL);
+    EXPECT_EQ(app.D3DXCompatCleanup(), S_OK);
+    EXPECT_EQ(app.calls, "init restore invalidate delete final ");
+}
+
+TEST(FrameworkApi, CleanupReportsALeakedDevice)
+{
+    static int marker;
+    ProgrammaticApp app;
+    app.leak = true;
+    ::testing::internal::CaptureStderr();
+    const HRESULT created = app.Create(reinterpret_cast<HINSTANCE>(&marker));
+    IDirect3DDevice8 *held = app.device();
+    HRESULT cleaned = S_OK;
+    if (SUCCEEDED(created)) cleaned = app.D3DXCompatCleanup();
+    const std::string err = ::testing::internal::GetCapturedStderr();
+    if (FAILED(created)) GTEST_SKIP() << "no device: " << err;
+    EXPECT_EQ(cleaned, (HRESULT)D3DAPPERR_NONZEROREFCOUNT);
+    EXPECT_NE(err.find("programmatic: D3DAPPERR_NONZEROREFCOUNT"), std::string::npos) << err;
+    EXPECT_EQ(held->Release(), 0u);
+}
+
+TEST(FrameworkApi, ProgramErrorDetailIsKept)
+{
+    static int marker;
+    ProgrammaticApp app;
+    app.fail_render = true;
+    ::testing::internal::CaptureStderr();
+    const HRESULT created = app.Create(reinterpret_cast<HINSTANCE>(&marker));
+    if (SUCCEEDED(created)) app.Run();
+    const std::string err = ::testing::internal::GetCapturedStderr();
+    if (FAILED(created)) GTEST_SKIP() << "no device: " << err;
+    EXPECT_NE(err.find("programmatic: error 0x80004005: the program's own detail"), std::string::npos) << err;
+    EXPECT_EQ(err.find("Render failed at frame"), std::string::npos) << err;
+    EXPECT_EQ(app.device(), (IDirect3DDevice8 *)NULL); // Run cleaned up
 }
 
 } // namespace
