@@ -75,7 +75,8 @@ public:
         if (!::mkdtemp(&staging_[0])) {
             const std::string why = std::strerror(errno);
             staging_.clear();
-            return fail(error, "cannot create a staging directory in '" + dir_ + "': " + why);
+            return fail(error, "cannot write '" + final_path(0) + "': cannot create a staging directory in '" + dir_ +
+                                   "': " + why);
         }
         if (::stat(staging_.c_str(), &st) != 0) return fail(error, "cannot stat '" + staging_ + "': " + std::strerror(errno));
         staging_dev_ = st.st_dev;
@@ -160,7 +161,7 @@ private:
         if (S_ISBLK(m)) return "a block device";
         if (S_ISSOCK(m)) return "a socket";
         if (S_ISLNK(m)) return "a symbolic link";
-        return "not a regular file";
+        return "not a file";
     }
 
     bool resolve(const std::string &path, Target *t, std::string *error)
@@ -178,8 +179,8 @@ private:
                 return fail(error, "cannot write '" + path + "': it is a symbolic link whose target cannot be resolved (" +
                                        std::strerror(errno) + ")");
             if (!S_ISREG(t->old.st_mode))
-                return fail(error, "cannot write '" + path + "' (-> '" + resolved + "'): it is " + kind(t->old.st_mode) +
-                                       ", not a regular file");
+                return fail(error, "cannot write '" + path + "' (-> '" + resolved +
+                                       "'): its target is not a regular file (" + kind(t->old.st_mode) + ")");
             if (t->old.st_dev != staging_dev_)
                 return fail(error, "cannot write '" + path + "': it links to '" + resolved +
                                        "' on another file system (a frame is moved into place by rename)");
@@ -188,7 +189,8 @@ private:
             return true;
         }
         if (!S_ISREG(lst.st_mode))
-            return fail(error, "cannot write '" + path + "': it is " + kind(lst.st_mode) + ", not a regular file");
+            return fail(error, "cannot write '" + path + "': it exists and is not a regular file (" + kind(lst.st_mode) +
+                                   ")");
         t->old = lst;
         t->exists = true;
         return true;
