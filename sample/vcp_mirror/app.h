@@ -155,6 +155,10 @@ public:
     HRESULT RestoreDeviceObjects() override;
     HRESULT FrameMove(const ViewSettings &view); // this frame's camera and settings
     HRESULT FrameMove() override;                // the framework's per-frame call: the view set last
+    // The pass for view_ (RenderMirror, RenderReference or RenderNoMirror).
+    // The passes end with their own Present, so that render_view() alone
+    // leaves a presented frame; under Run() the framework's Present follows,
+    // a second copy of the same back buffer.
     HRESULT Render() override;
     HRESULT InvalidateDeviceObjects() override;
     HRESULT DeleteDeviceObjects() override;
