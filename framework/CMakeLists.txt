@@ -30,7 +30,11 @@ add_library(d3dx_compat::dx8_framework ALIAS d3dx_compat_dx8_framework)
 set_target_properties(d3dx_compat_dx8_framework PROPERTIES EXPORT_NAME dx8_framework
                       OUTPUT_NAME d3dx_compat_dx8_framework POSITION_INDEPENDENT_CODE ON)
 target_include_directories(d3dx_compat_dx8_framework PRIVATE ${_fw_dir}/src)
-target_link_libraries(d3dx_compat_dx8_framework PUBLIC d3dx_compat_dx8_framework_core)
+# CLI11 (header-only) parses the flags inside main.cpp only: build-time, not
+# exported, so consumers of the installed package do not need it.
+find_package(CLI11 CONFIG REQUIRED)
+target_link_libraries(d3dx_compat_dx8_framework PUBLIC d3dx_compat_dx8_framework_core
+                      PRIVATE $<BUILD_INTERFACE:CLI11::CLI11>)
 target_compile_features(d3dx_compat_dx8_framework PRIVATE cxx_std_17)
 d3dx_compat_project_options(d3dx_compat_dx8_framework)
 

@@ -1,11 +1,13 @@
 // main.cpp - the headless entry point of a DX8.1 SDK-framework program: takes
-// the framework's flags out of argv, builds lpCmdLine from the rest and calls
-// the program's WinMain. Kept alone in its object file so that only a program
+// the framework's flags out of argv (CLI11, unknown arguments allowed through),
+// builds lpCmdLine from the rest and calls the program's WinMain. Kept alone in its object file so that only a program
 // without main() pulls it from the static library.
 #include "dx8_win32.h"
 #include "framework_internal.h"
 
 #include <d3dx_compat/headless.h>
+
+#include <CLI/CLI.hpp>
 
 #include <cerrno>
 #include <cmath>
@@ -13,6 +15,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -65,74 +68,129 @@ std::string quote_arg(const std::string &a)
     return q;
 }
 
+// The framework's flags. Each check returns the problem ("" when the value is
+// good); each apply sets the value (run for every occurrence, in order: the
+// last one wins).
+struct FrameworkFlag {
+    const char *name;
+    std::string (*check)(const std::string &);
+    void (*apply)(const std::string &);
+};
+
+std::string check_frames(const std::string &v)
+{
+    unsigned long n = 0;
+    return parse_uint(v, 1000000, &n) && n > 0 ? "" : "--frames: '" + v + "' is not a whole number from 1 to 1000000";
+}
+void apply_frames(const std::string &v)
+{
+    unsigned long n = 0;
+    parse_uint(v, 1000000, &n);
+    d3dx_compat_framework::settings().frames = static_cast<unsigned>(n);
+    d3dx_compat_framework::settings().frames_given = true;
+}
+
+bool parse_step(const std::string &v, double *out)
+{
+    errno = 0;
+    char *end = nullptr;
+    const double d = v.empty() ? NAN : std::strtod(v.c_str(), &end);
+    if (v.empty() || errno != 0 || *end != '\0' || !std::isfinite(d) || d < 0.0 || d > 3600.0) return false;
+    *out = d;
+    return true;
+}
+std::string check_step(const std::string &v)
+{
+    double d = 0;
+    return parse_step(v, &d) ? "" : "--fixed-step: '" + v + "' is not a finite number of seconds from 0 to 3600";
+}
+void apply_step(const std::string &v)
+{
+    double d = 0;
+    parse_step(v, &d);
+    d3dx_compat_framework::settings().fixed_step = static_cast<float>(d);
+}
+
+bool parse_size(const std::string &v, unsigned long *w, unsigned long *h)
+{
+    const size_t x = v.find('x');
+    return x != std::string::npos && parse_uint(v.substr(0, x), 16384, w) && parse_uint(v.substr(x + 1), 16384, h) &&
+           *w > 0 && *h > 0;
+}
+std::string check_size(const std::string &v)
+{
+    unsigned long w = 0, h = 0;
+    return parse_size(v, &w, &h) ? "" : "--size: '" + v + "' is not WxH with W and H from 1 to 16384";
+}
+void apply_size(const std::string &v)
+{
+    unsigned long w = 0, h = 0;
+    parse_size(v, &w, &h);
+    d3dx_compat_framework::settings().width = static_cast<unsigned>(w);
+    d3dx_compat_framework::settings().height = static_cast<unsigned>(h);
+}
+
+std::string check_out_dir(const std::string &v) { return v.empty() ? "--out-dir: empty directory name" : ""; }
+void apply_out_dir(const std::string &v) { d3dx_compat_framework::settings().out_dir = v; }
+
+std::string check_backend(const std::string &v)
+{
+    return v == "osmesa" || v == "egl" ? "" : "--backend: '" + v + "' is not osmesa or egl";
+}
+void apply_backend(const std::string &v)
+{
+    D3DXCompatSetBackend(v == "egl" ? D3DX_COMPAT_BACKEND_EGL : D3DX_COMPAT_BACKEND_OSMESA);
+}
+
+const FrameworkFlag kFlags[] = {
+    {"--frames", check_frames, apply_frames},    {"--fixed-step", check_step, apply_step},
+    {"--size", check_size, apply_size},          {"--out-dir", check_out_dir, apply_out_dir},
+    {"--backend", check_backend, apply_backend},
+};
+
 } // namespace
 
 int main(int argc, char **argv)
 {
-    using d3dx_compat_framework::settings;
     const char *prog = program_name(argc > 0 ? argv[0] : nullptr);
-    d3dx_compat_framework::Settings &s = settings();
+    const std::vector<std::string> args(argv + (argc > 0 ? 1 : 0), argv + argc);
+    // CLI11 reads "--out-dir=" (nothing after '=') as "--out-dir" and takes
+    // the next argument as its value: an empty value is the flag's problem.
+    for (const std::string &a : args) {
+        if (a == "--") break;
+        for (const FrameworkFlag &f : kFlags)
+            if (a == std::string(f.name) + "=") return usage(prog, f.check(""));
+    }
+    // The framework's flags out, everything else (unknown options, their
+    // values, positionals, all after "--") into CLI11's remaining() in order.
+    CLI::App app(prog);
+    app.set_help_flag(); // --help is the program's
+    app.allow_extras();
+    std::vector<std::vector<std::string>> values(sizeof kFlags / sizeof kFlags[0]);
+    for (size_t i = 0; i < sizeof kFlags / sizeof kFlags[0]; ++i)
+        app.add_option(kFlags[i].name, values[i])->allow_extra_args(false); // one value per occurrence
+    try {
+        app.parse(std::vector<std::string>(args.rbegin(), args.rend())); // CLI11 takes them last first
+    } catch (const CLI::ParseError &e) {
+        return usage(prog, e.what()); // a flag without its value: "--frames: 1 required TEXT missing"
+    }
+    // Every value checked before any takes effect (--backend selects the GL backend).
+    for (size_t i = 0; i < values.size(); ++i)
+        for (const std::string &v : values[i]) {
+            const std::string why = kFlags[i].check(v);
+            if (!why.empty()) return usage(prog, why);
+        }
+    for (size_t i = 0; i < values.size(); ++i)
+        for (const std::string &v : values[i]) kFlags[i].apply(v);
     std::string cmdline;
-    bool passthrough_only = false;
-    for (int i = 1; i < argc; ++i) {
-        std::string arg = argv[i];
-        if (passthrough_only || arg.compare(0, 2, "--") != 0) {
-            if (!cmdline.empty()) cmdline += ' ';
-            cmdline += quote_arg(arg);
+    bool marker_dropped = false;
+    for (const std::string &a : app.remaining()) {
+        if (a == "--" && !marker_dropped) { // the first "--" is CLI11's end-of-options mark: dropped
+            marker_dropped = true;
             continue;
         }
-        if (arg == "--") { // everything after is the program's, unchanged
-            passthrough_only = true;
-            continue;
-        }
-        std::string name = arg, value;
-        bool has_value = false;
-        const size_t eq = arg.find('=');
-        if (eq != std::string::npos) {
-            name = arg.substr(0, eq);
-            value = arg.substr(eq + 1);
-            has_value = true;
-        }
-        const bool ours = name == "--frames" || name == "--fixed-step" || name == "--size" || name == "--out-dir" ||
-                          name == "--backend";
-        if (!ours) { // the program's own flag
-            if (!cmdline.empty()) cmdline += ' ';
-            cmdline += quote_arg(arg);
-            continue;
-        }
-        if (!has_value) {
-            if (i + 1 >= argc) return usage(prog, name + " needs a value");
-            value = argv[++i];
-        }
-        if (name == "--frames") {
-            unsigned long n = 0;
-            if (!parse_uint(value, 1000000, &n) || n == 0)
-                return usage(prog, "--frames: '" + value + "' is not a whole number from 1 to 1000000");
-            s.frames = static_cast<unsigned>(n);
-            s.frames_given = true;
-        } else if (name == "--fixed-step") {
-            errno = 0;
-            char *end = nullptr;
-            const double v = value.empty() ? NAN : std::strtod(value.c_str(), &end);
-            if (value.empty() || errno != 0 || *end != '\0' || !std::isfinite(v) || v < 0.0 || v > 3600.0)
-                return usage(prog, "--fixed-step: '" + value + "' is not a finite number of seconds from 0 to 3600");
-            s.fixed_step = static_cast<float>(v);
-        } else if (name == "--size") {
-            const size_t x = value.find('x');
-            unsigned long w = 0, h = 0;
-            if (x == std::string::npos || !parse_uint(value.substr(0, x), 16384, &w) ||
-                !parse_uint(value.substr(x + 1), 16384, &h) || w == 0 || h == 0)
-                return usage(prog, "--size: '" + value + "' is not WxH with W and H from 1 to 16384");
-            s.width = static_cast<unsigned>(w);
-            s.height = static_cast<unsigned>(h);
-        } else if (name == "--out-dir") {
-            if (value.empty()) return usage(prog, "--out-dir: empty directory name");
-            s.out_dir = value;
-        } else { // --backend
-            if (value == "osmesa") D3DXCompatSetBackend(D3DX_COMPAT_BACKEND_OSMESA);
-            else if (value == "egl") D3DXCompatSetBackend(D3DX_COMPAT_BACKEND_EGL);
-            else return usage(prog, "--backend: '" + value + "' is not osmesa or egl");
-        }
+        if (!cmdline.empty()) cmdline += ' ';
+        cmdline += quote_arg(a);
     }
     static int module_marker;
     HINSTANCE instance = reinterpret_cast<HINSTANCE>(&module_marker);

@@ -24,9 +24,11 @@ d3dx_compat_project_options(stability_study)
 #                  verification tests and benchmarks link it.
 # vcp_mirror     : the executable: main.cpp's WinMain, called by the framework's main().
 if(TARGET d3dx_compat_gl)
+  find_package(CLI11 CONFIG REQUIRED)
   add_library(vcp_mirror_app STATIC app.cpp cli.cpp image.cpp options.cpp)
   target_include_directories(vcp_mirror_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(vcp_mirror_app PUBLIC vcp_mirror_core d3dx_compat::d3dx_compat d3dx_compat::dx8_framework_core)
+  target_link_libraries(vcp_mirror_app PUBLIC vcp_mirror_core d3dx_compat::d3dx_compat d3dx_compat::dx8_framework_core
+                                       PRIVATE CLI11::CLI11)
   d3dx_compat_project_options(vcp_mirror_app)
 
   add_executable(vcp_mirror main.cpp)

@@ -1,5 +1,7 @@
 #include "options.h"
 
+#include <CLI/CLI.hpp>
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -113,6 +115,24 @@ std::string usage()
            "Prints one line per frame: frame time, reflection-pass time, its draw calls, texture size, mirror footprint.\n";
 }
 
+namespace {
+
+// An option with a value; every occurrence's value goes to `apply` in command
+// order (the last one wins), which throws CLI::ValidationError with the
+// problem. One value per occurrence: "--eye 1,2,3 extra" leaves "extra" for
+// the extras check.
+template <class F> CLI::Option *value_option(CLI::App &app, const std::string &name, F apply)
+{
+    return app
+        .add_option_function<std::vector<std::string>>(
+            name, [apply](const std::vector<std::string> &values) { for (const std::string &v : values) apply(v); })
+        ->allow_extra_args(false);
+}
+
+[[noreturn]] void refuse(const std::string &why) { throw CLI::ValidationError(why); }
+
+} // namespace
+
 bool parse_options(const std::vector<std::string> &args, Options *o, std::string *error)
 {
     auto bad = [error](const std::string &why) {
@@ -120,94 +140,93 @@ bool parse_options(const std::vector<std::string> &args, Options *o, std::string
         return false;
     };
     bool out_given = false, frustum_given = false, rt_size_given = false;
-    for (size_t i = 0; i < args.size(); ++i) {
-        const std::string &a = args[i];
-        if (a == "--help" || a == "-h") {
-            o->help = true;
-            continue;
+    CLI::App app("vcp_mirror");
+    app.set_help_flag(); // --help / -h are an option of ours (the usage text is usage())
+    app.add_flag("--help,-h", o->help);
+    app.add_flag("--metrics", o->metrics)->group(""); // hidden
+    app.add_flag_callback("--no-mirror", [o] { o->view.draw_mirror = false; });
+    value_option(app, "--eye", [o](const std::string &v) {
+        if (!parse_vec3(v, &o->view.eye)) refuse("--eye wants x,y,z, got '" + v + "'");
+        o->eye_given = true;
+    });
+    value_option(app, "--at", [o](const std::string &v) {
+        if (!parse_vec3(v, &o->view.at)) refuse("--at wants x,y,z, got '" + v + "'");
+        o->at_given = true;
+    });
+    value_option(app, "--up", [o](const std::string &v) {
+        D3DXVECTOR3 up;
+        if (!parse_vec3(v, &up)) refuse("--up wants x,y,z, got '" + v + "'");
+        if (!parse_direction(v, &o->view.up)) refuse("--up wants a non-zero x,y,z, got '" + v + "'");
+        o->up_given = true;
+    });
+    value_option(app, "--fov", [o](const std::string &v) {
+        if (!parse_float(v, &o->view.fov_y_deg) || !(o->view.fov_y_deg > 0.5f && o->view.fov_y_deg < 179.5f))
+            refuse("--fov wants degrees in (0.5, 179.5), got '" + v + "'");
+        o->fov_given = true;
+    });
+    value_option(app, "--frustum", [o, &frustum_given](const std::string &v) {
+        if (!parse_frustum(v, &o->view.frustum)) refuse("--frustum wants screen or fitted, got '" + v + "'");
+        frustum_given = true;
+    });
+    value_option(app, "--rt-size", [o, &rt_size_given](const std::string &v) {
+        rt_size_given = true;
+        unsigned long n = 0;
+        if (v == "auto") o->view.rt_size = 0;
+        else if (parse_uint(v, 8192, &n) && n >= 1) o->view.rt_size = UINT(n);
+        else refuse("--rt-size wants N (1..8192) or auto, got '" + v + "'");
+    });
+    value_option(app, "--method", [o](const std::string &v) {
+        if (v == "vcp") o->view.method = Method::vcp;
+        else if (v == "reference") o->view.method = Method::reference;
+        else refuse("--method wants vcp or reference, got '" + v + "'");
+    });
+    value_option(app, "--rotation", [o](const std::string &v) {
+        if (!parse_rotation(v, &o->view.rotation)) refuse("--rotation wants article or basis, got '" + v + "'");
+    });
+    value_option(app, "--out", [o, &out_given](const std::string &v) {
+        if (v.empty()) refuse("--out wants a file name");
+        o->out = v;
+        out_given = true;
+    });
+    value_option(app, "--compare", [o](const std::string &v) {
+        if (v.empty()) refuse("--compare wants a file name");
+        o->compare = v;
+    });
+    value_option(app, "--scene", [o](const std::string &v) {
+        if (v.empty()) refuse("--scene wants a file name");
+        const std::vector<std::string> &names = builtin_scene_names();
+        if (v[0] == ':' && std::find(names.begin(), names.end(), v) == names.end()) {
+            std::string list;
+            for (const std::string &n : names) list += (list.empty() ? "" : ", ") + n;
+            refuse("--scene: unknown built-in scene '" + v + "' (the built-ins: " + list +
+                   "; a file whose name starts with ':' is ./" + v + ")");
         }
-        if (a == "--metrics") {
-            o->metrics = true;
-            continue;
-        }
-        if (a == "--no-mirror") {
-            o->view.draw_mirror = false;
-            continue;
-        }
-        static const char *const with_value[] = {"--eye",   "--at",      "--up",      "--fov",
-                                                 "--rt-size", "--method", "--rotation", "--out",
-                                                 "--compare", "--scene", "--reflection-culling",
-                                                 "--reflection-msaa", "--reflection-depth", "--frustum"};
-        bool known = false;
-        for (const char *w : with_value) known = known || a == w;
-        if (!known) return bad("unknown option '" + a + "'");
-        if (i + 1 >= args.size()) return bad(a + " needs a value");
-        const std::string &v = args[++i];
-        if (a == "--eye") {
-            if (!parse_vec3(v, &o->view.eye)) return bad("--eye wants x,y,z, got '" + v + "'");
-            o->eye_given = true;
-        } else if (a == "--at") {
-            if (!parse_vec3(v, &o->view.at)) return bad("--at wants x,y,z, got '" + v + "'");
-            o->at_given = true;
-        } else if (a == "--up") {
-            D3DXVECTOR3 up;
-            if (!parse_vec3(v, &up)) return bad("--up wants x,y,z, got '" + v + "'");
-            if (!parse_direction(v, &o->view.up)) return bad("--up wants a non-zero x,y,z, got '" + v + "'");
-            o->up_given = true;
-        } else if (a == "--fov") {
-            if (!parse_float(v, &o->view.fov_y_deg) || !(o->view.fov_y_deg > 0.5f && o->view.fov_y_deg < 179.5f))
-                return bad("--fov wants degrees in (0.5, 179.5), got '" + v + "'");
-            o->fov_given = true;
-        } else if (a == "--frustum") {
-            if (!parse_frustum(v, &o->view.frustum)) return bad("--frustum wants screen or fitted, got '" + v + "'");
-            frustum_given = true;
-        } else if (a == "--rt-size") {
-            rt_size_given = true;
-            unsigned long n = 0;
-            if (v == "auto") {
-                o->view.rt_size = 0;
-            } else if (parse_uint(v, 8192, &n) && n >= 1) {
-                o->view.rt_size = UINT(n);
-            } else {
-                return bad("--rt-size wants N (1..8192) or auto, got '" + v + "'");
-            }
-        } else if (a == "--method") {
-            if (v == "vcp") o->view.method = Method::vcp;
-            else if (v == "reference") o->view.method = Method::reference;
-            else return bad("--method wants vcp or reference, got '" + v + "'");
-        } else if (a == "--rotation") {
-            if (!parse_rotation(v, &o->view.rotation)) return bad("--rotation wants article or basis, got '" + v + "'");
-        } else if (a == "--out") {
-            if (v.empty()) return bad("--out wants a file name");
-            o->out = v;
-            out_given = true;
-        } else if (a == "--compare") {
-            if (v.empty()) return bad("--compare wants a file name");
-            o->compare = v;
-        } else if (a == "--scene") {
-            if (v.empty()) return bad("--scene wants a file name");
-            const std::vector<std::string> &names = builtin_scene_names();
-            if (v[0] == ':' && std::find(names.begin(), names.end(), v) == names.end()) {
-                std::string list;
-                for (const std::string &n : names) list += (list.empty() ? "" : ", ") + n;
-                return bad("--scene: unknown built-in scene '" + v + "' (the built-ins: " + list +
-                           "; a file whose name starts with ':' is ./" + v + ")");
-            }
-            o->scene = v;
-        } else if (a == "--reflection-culling") {
-            if (v == "on") o->view.reflection_culling = true;
-            else if (v == "off") o->view.reflection_culling = false;
-            else return bad("--reflection-culling wants on or off, got '" + v + "'");
-        } else if (a == "--reflection-msaa") {
-            if (v == "off") o->view.reflection_multisample = D3DMULTISAMPLE_NONE;
-            else if (v == "2x") o->view.reflection_multisample = D3DMULTISAMPLE_2_SAMPLES;
-            else if (v == "4x") o->view.reflection_multisample = D3DMULTISAMPLE_4_SAMPLES;
-            else if (v == "8x") o->view.reflection_multisample = D3DMULTISAMPLE_8_SAMPLES;
-            else return bad("--reflection-msaa wants off, 2x, 4x or 8x, got '" + v + "'");
-        } else if (a == "--reflection-depth") {
-            if (!parse_depth_format(v, &o->view.reflection_depth))
-                return bad("--reflection-depth wants d16, d24s8, d32f or d32f-reversed, got '" + v + "'");
-        }
+        o->scene = v;
+    });
+    value_option(app, "--reflection-culling", [o](const std::string &v) {
+        if (v == "on") o->view.reflection_culling = true;
+        else if (v == "off") o->view.reflection_culling = false;
+        else refuse("--reflection-culling wants on or off, got '" + v + "'");
+    });
+    value_option(app, "--reflection-msaa", [o](const std::string &v) {
+        if (v == "off") o->view.reflection_multisample = D3DMULTISAMPLE_NONE;
+        else if (v == "2x") o->view.reflection_multisample = D3DMULTISAMPLE_2_SAMPLES;
+        else if (v == "4x") o->view.reflection_multisample = D3DMULTISAMPLE_4_SAMPLES;
+        else if (v == "8x") o->view.reflection_multisample = D3DMULTISAMPLE_8_SAMPLES;
+        else refuse("--reflection-msaa wants off, 2x, 4x or 8x, got '" + v + "'");
+    });
+    value_option(app, "--reflection-depth", [o](const std::string &v) {
+        if (!parse_depth_format(v, &o->view.reflection_depth))
+            refuse("--reflection-depth wants d16, d24s8, d32f or d32f-reversed, got '" + v + "'");
+    });
+    try {
+        std::vector<std::string> reversed(args.rbegin(), args.rend()); // CLI11 takes them last first
+        app.parse(reversed);
+    } catch (const CLI::ParseError &e) {
+        // A value refused above, an option without its value ("--eye: 1
+        // required TEXT missing"), an unknown option or a stray argument
+        // ("The following argument was not expected: --bogus").
+        return bad(e.what());
     }
     if (rt_size_given) {
         if (frustum_given && o->view.frustum == Frustum::screen)

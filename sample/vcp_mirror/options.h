@@ -1,7 +1,8 @@
-// options.h - vcp_mirror's own command line (no GL); the framework's flags
-// (--frames, --out-dir, --size, --backend, --fixed-step) are the framework's.
-// Bad arguments -> parse_options() returns false with a one-line reason; main
-// prints it and usage() to stderr and exits with status 2.
+// options.h - vcp_mirror's own command line (CLI11, no GL); the framework's
+// flags (--frames, --out-dir, --size, --backend, --fixed-step) are the
+// framework's. Bad arguments -> parse_options() returns false with a one-line
+// reason naming the option; WinMain prints it and usage() to stderr and exits
+// with status 2.
 #ifndef VCP_MIRROR_OPTIONS_H
 #define VCP_MIRROR_OPTIONS_H
 
