@@ -45,7 +45,7 @@ if(TARGET d3dx_compat_gl)
 
   # The command line (exit 2 + usage for bad arguments, exit 1 + no file for scene errors, outputs).
   foreach(case help bad_args missing_scene no_mirror bent_mirror one_frame reference obj_scene frames compare
-               floor_mirror egl behind output_fsize output_readonly output_full)
+               floor_mirror egl behind output_fsize output_readonly output_full spaced_path)
     add_test(NAME vcp_mirror_cli_${case}
              COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_cli_test.sh $<TARGET_FILE:vcp_mirror> ${case})
     set_tests_properties(vcp_mirror_cli_${case} PROPERTIES LABELS sample SKIP_RETURN_CODE 77)

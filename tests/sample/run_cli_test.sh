@@ -78,6 +78,15 @@ one_frame)
   skip_if_no_drawing; [ $rc -eq 0 ] || fail "exit $rc"
   [ -s "$d/one.png" ] || fail "no PNG"; [ "$(ls "$d" | grep -c tmp)" -eq 0 ] || fail "temp file left"
   grep -q "frame .* ms, reflection .* ms, [1-9][0-9]* draws, texture [0-9]*x[0-9]*, mirror [0-9.]* px, ok" "$d/out" || fail "per-frame line" ;;
+spaced_path)
+  # Arguments reach WinMain through lpCmdLine: one with a space (quoted by the
+  # framework's main(), split back by D3DXCompatSplitCommandLine) stays one
+  # argument, and --opt=value is the same as --opt value. Mutation: splitting
+  # lpCmdLine at every blank -> "not expected: .../with" and exit 2.
+  "$exe" --size 160x120 --eye=0,1.7,-3 --out "$d/with space.png" >"$d/out" 2>"$d/err"; rc=$?
+  skip_if_no_drawing; [ $rc -eq 0 ] || fail "exit $rc"
+  [ -s "$d/with space.png" ] || fail "no PNG at '$d/with space.png'"
+  grep -q -F "wrote $d/with space.png" "$d/out" || fail "'wrote' line" ;;
 knobs)
   # Culling on (default) draws fewer meshes into the reflection than off at the default view.
   "$exe" --size 160x120 --out "$d/on.png" >"$d/out" 2>"$d/err"; rc=$?
