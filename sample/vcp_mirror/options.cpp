@@ -108,6 +108,7 @@ std::string usage()
            "                        flags: all frames or none)\n"
            "  --compare FILE.png    vcp | reference | amplified difference, side by side\n"
            "  --scene FILE.obj      a Wavefront OBJ (+MTL); the mirror is the object/group 'mirror'\n"
+           "  --scene FILE.x        a DirectX .x file (text, binary or compressed); the mirror is the Frame or Mesh 'mirror'\n"
            "  --scene :room|:floor-mirror|:tilted-mirror  a built-in scene (default :room)\n"
            "  --backend osmesa|egl  GL backend (default: $D3DX_COMPAT_BACKEND, else osmesa; the framework's flag)\n"
            "  --fixed-step S        the framework's frame time step (the scene does not move)\n"
