@@ -6,6 +6,7 @@ find_package(tinyobjloader CONFIG REQUIRED)
 
 add_library(vcp_mirror_core STATIC
   mirror_camera.cpp
+  multi_mirror.cpp
   scene.cpp
   stability.cpp)
 target_include_directories(vcp_mirror_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -74,6 +74,13 @@ D3DXMATRIX reversed_z_projection(const D3DXMATRIX &p, float zn, float zf)
     return r;
 }
 
+D3DXMATRIX identity_matrix()
+{
+    D3DXMATRIX m;
+    D3DXMatrixIdentity(&m);
+    return m;
+}
+
 } // namespace
 
 const char *to_string(Method m) { return m == Method::vcp ? "vcp" : "reference"; }
@@ -119,7 +126,14 @@ std::string FrameStats::line() const
     std::snprintf(b, sizeof b, "frame %.2f ms, reflection %.2f ms, %u draws, texture %s, mirror %.*f px, %s", frame_ms,
                   reflection_ms, reflection_draw_calls, texture, footprint_px < 10 ? 2 : 0, footprint_px,
                   mirror.c_str());
-    return b;
+    std::string out = b;
+    if (mirrors > 1) {
+        char more[96];
+        std::snprintf(more, sizeof more, ", %u reflection passes%s, targets %.2f MiB", reflection_passes,
+                      passes_capped ? " (capped)" : "", double(target_bytes) / (1024.0 * 1024.0));
+        out += more;
+    }
+    return out;
 }
 
 PolygonPlane world_mirror_plane(const Scene &scene) { return polygon_plane(scene.mirror); }
@@ -262,6 +276,13 @@ HRESULT MirrorApp::OneTimeSceneInit()
         return E_FAIL;
     }
     mirror_mesh_ = mirror_mesh(scene_);
+    // Several mirrors: Scene::mirror and the meshes named as mirrors (by name,
+    // whatever loaded the scene); a named mesh that is no usable mirror stays
+    // scene geometry (its status says why).
+    mirrors_ = scene_mirrors(scene_);
+    mesh_is_mirror_.assign(scene_.meshes.size(), false);
+    for (const SceneMirror &m : mirrors_)
+        if (m.mesh >= 0 && m.problem.empty()) mesh_is_mirror_[size_t(m.mesh)] = true;
     return S_OK;
 }
 
@@ -418,11 +439,8 @@ HRESULT MirrorApp::RestoreDeviceObjects()
 
 HRESULT MirrorApp::InvalidateDeviceObjects()
 {
-    // D3DPOOL_DEFAULT objects: the reflection target and its render-to-surface.
-    release(render_to_surface_);
-    release(reflection_surface_);
-    release(reflection_texture_);
-    reflection_size_ = 0;
+    // D3DPOOL_DEFAULT objects: the reflection targets and their render-to-surfaces.
+    ReleaseReflectionTargets();
     return S_OK;
 }
 
@@ -556,6 +574,7 @@ HRESULT MirrorApp::DrawScene(const D3DXMATRIX &world, const D3DXMATRIX *reflect,
     for (size_t i = 0; i < meshes_.size(); ++i) {
         const GpuMesh &g = meshes_[i];
         if (cull && (*cull)[i]) continue;
+        if (i < mesh_is_mirror_.size() && mesh_is_mirror_[i]) continue; // drawn as a mirror (DrawMirrorsInPass)
         if (FAILED(hr = SetMeshStates(g))) return hr;
         if (FAILED(hr = DrawMesh(g))) return hr;
     }
@@ -563,15 +582,15 @@ HRESULT MirrorApp::DrawScene(const D3DXMATRIX &world, const D3DXMATRIX *reflect,
     return S_OK;
 }
 
-HRESULT MirrorApp::DrawMirror(const D3DXMATRIX &world)
+HRESULT MirrorApp::DrawMirror(const D3DXMATRIX &world, int mirror)
 {
     HRESULT hr;
     if (FAILED(hr = device_->SetTransform(D3DTS_WORLD, &world))) return fail("SetTransform(WORLD)", hr), hr;
     if (FAILED(hr = device_->SetVertexShader(kSceneFvf))) return fail("SetVertexShader(FVF)", hr), hr;
-    return DrawMesh(mirror_gpu_);
+    return DrawMesh(MirrorGpu(mirror));
 }
 
-HRESULT MirrorApp::DrawMirrorBack(const D3DXMATRIX &world)
+HRESULT MirrorApp::DrawMirrorBack(const D3DXMATRIX &world, int mirror)
 {
     // Seen from behind (or edge-on): the mirror's dark back, unlit, both faces.
     device_->SetRenderState(D3DRS_LIGHTING, FALSE);
@@ -580,7 +599,7 @@ HRESULT MirrorApp::DrawMirrorBack(const D3DXMATRIX &world)
     device_->SetTexture(0, nullptr);
     device_->SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_SELECTARG1);
     device_->SetTextureStageState(0, D3DTSS_COLORARG1, D3DTA_TFACTOR);
-    HRESULT hr = DrawMirror(world);
+    HRESULT hr = DrawMirror(world, mirror);
     device_->SetTextureStageState(0, D3DTSS_COLORARG1, D3DTA_TEXTURE);
     device_->SetRenderState(D3DRS_CULLMODE, D3DCULL_CCW);
     device_->SetRenderState(D3DRS_LIGHTING, TRUE);
@@ -588,31 +607,76 @@ HRESULT MirrorApp::DrawMirrorBack(const D3DXMATRIX &world)
 }
 
 // Step 1: a D3DUSAGE_RENDERTARGET texture and an ID3DXRenderToSurface of its
-// size, with the requested depth format and multisampling.
+// size, with the requested depth format and multisampling: a free one of
+// the pool (this frame's passes each take their own; a size that repeats
+// from the frame before creates nothing), else a new one. It becomes
+// reflection_texture_ / reflection_surface_ / render_to_surface_.
 HRESULT MirrorApp::EnsureReflectionTarget(UINT width, UINT height, bool mips, DepthFormat depth,
                                           D3DMULTISAMPLE_TYPE samples)
 {
-    if (reflection_texture_ && reflection_size_ == width && reflection_height_ == height && reflection_mips_ == mips &&
-        reflection_depth_ == depth && reflection_samples_ == samples)
-        return S_OK;
-    InvalidateDeviceObjects();
-    HRESULT hr = device_->CreateTexture(width, height, mips ? 0 : 1, D3DUSAGE_RENDERTARGET, D3DFMT_X8R8G8B8,
-                                        D3DPOOL_DEFAULT, &reflection_texture_);
-    if (FAILED(hr)) return fail("CreateTexture(D3DUSAGE_RENDERTARGET)", hr), hr;
-    if (FAILED(hr = reflection_texture_->GetSurfaceLevel(0, &reflection_surface_)))
-        return fail("GetSurfaceLevel", hr), hr;
-    if (FAILED(hr = D3DXCreateRenderToSurface(device_, width, height, D3DFMT_X8R8G8B8, TRUE, d3d_format(depth),
-                                              &render_to_surface_)))
-        return fail(std::string("D3DXCreateRenderToSurface(depth ") + to_string(depth) + ")", hr), hr;
-    if (mips) D3DXCompatRenderToSurfaceAutoGenMips(render_to_surface_, TRUE); // D3DX8 leaves lower levels stale
-    if (samples != D3DMULTISAMPLE_NONE && FAILED(hr = D3DXCompatRenderToSurfaceMultiSample(render_to_surface_, samples)))
-        return fail("D3DXCompatRenderToSurfaceMultiSample(" + std::to_string(int(samples)) + " samples)", hr), hr;
+    PooledTarget *slot = nullptr;
+    for (PooledTarget &t : pool_)
+        if (!t.used && t.width == width && t.height == height && t.mips == mips && t.depth == depth &&
+            t.samples == samples) {
+            slot = &t;
+            break;
+        }
+    if (!slot) {
+        PooledTarget t;
+        HRESULT hr = device_->CreateTexture(width, height, mips ? 0 : 1, D3DUSAGE_RENDERTARGET, D3DFMT_X8R8G8B8,
+                                            D3DPOOL_DEFAULT, &t.texture);
+        if (FAILED(hr)) return fail("CreateTexture(D3DUSAGE_RENDERTARGET)", hr), hr;
+        if (FAILED(hr = t.texture->GetSurfaceLevel(0, &t.surface))) {
+            release(t.texture);
+            return fail("GetSurfaceLevel", hr), hr;
+        }
+        if (FAILED(hr = D3DXCreateRenderToSurface(device_, width, height, D3DFMT_X8R8G8B8, TRUE, d3d_format(depth),
+                                                  &t.render_to_surface))) {
+            release(t.surface);
+            release(t.texture);
+            return fail(std::string("D3DXCreateRenderToSurface(depth ") + to_string(depth) + ")", hr), hr;
+        }
+        if (mips) D3DXCompatRenderToSurfaceAutoGenMips(t.render_to_surface, TRUE); // D3DX8 leaves lower levels stale
+        if (samples != D3DMULTISAMPLE_NONE &&
+            FAILED(hr = D3DXCompatRenderToSurfaceMultiSample(t.render_to_surface, samples))) {
+            release(t.render_to_surface);
+            release(t.surface);
+            release(t.texture);
+            return fail("D3DXCompatRenderToSurfaceMultiSample(" + std::to_string(int(samples)) + " samples)", hr), hr;
+        }
+        t.width = width;
+        t.height = height;
+        t.mips = mips;
+        t.depth = depth;
+        t.samples = samples;
+        pool_.push_back(t);
+        slot = &pool_.back();
+    }
+    slot->used = true;
+    reflection_texture_ = slot->texture;
+    reflection_surface_ = slot->surface;
+    render_to_surface_ = slot->render_to_surface;
     reflection_size_ = width;
     reflection_height_ = height;
     reflection_mips_ = mips;
     reflection_depth_ = depth;
     reflection_samples_ = samples;
     return S_OK;
+}
+
+void MirrorApp::ReleaseReflectionTargets()
+{
+    for (PooledTarget &t : pool_) {
+        release(t.render_to_surface);
+        release(t.surface);
+        release(t.texture);
+    }
+    pool_.clear();
+    node_targets_.clear();
+    reflection_texture_ = nullptr;
+    reflection_surface_ = nullptr;
+    render_to_surface_ = nullptr;
+    reflection_size_ = 0;
 }
 
 // Reflection-pass culling. A mesh is skipped when its world-space box (moved
@@ -702,153 +766,368 @@ HRESULT MirrorApp::RenderMirror(IDirect3DTexture8 *given)
     // min/max, 9 off-centre projection (near = step 4's distance, far = near +
     // the real view's far), 10 LookAt from the VCP with world up. Screen:
     // steps 2-4, then the reflected real camera cropped to the mirror's pixels.
-    camera_ = compute_mirror_camera(mirror_setup_input(scene_, view_));
-    const MirrorCamera &camera = camera_;
-    bool reflect = camera.status == MirrorStatus::ok && footprint_.visibility != Visibility::off_screen;
-    switch (camera.status) {
-    case MirrorStatus::ok: stats_.mirror = reflect ? "ok" : "skipped: mirror off screen"; break;
-    case MirrorStatus::off_screen: stats_.mirror = "skipped: mirror off screen"; break;
-    case MirrorStatus::camera_behind: stats_.mirror = "skipped: camera behind the mirror"; break;
-    case MirrorStatus::camera_in_plane: stats_.mirror = "skipped: camera in the mirror plane"; break;
-    case MirrorStatus::degenerate_polygon:
-    case MirrorStatus::non_planar_polygon: stats_.mirror = "skipped: degenerate mirror polygon"; break;
-    default: stats_.mirror = "skipped: no finite virtual camera"; break;
-    }
-
-    // Step 1: the render target. Screen: the mirror's screen rectangle, one
-    // texel per pixel. Fitted: the requested size or, for --rt-size auto,
-    // auto_oversample texels per screen pixel along each of its axes (the
-    // virtual camera's x and y in the mirror plane, step 10's up).
-    UINT size = 1, size_h = 1;
-    double texels_per_pixel = 1;
-    if (reflect && screen) {
-        size = camera.rect.width();
-        size_h = camera.rect.height();
-    } else if (reflect) {
-        const D3DXVECTOR3 normal(camera.plane.a, camera.plane.b, camera.plane.c);
-        const D3DXVECTOR3 eye =
-            to_d3dx(Vec3d{view_.eye.x - origin_.x, view_.eye.y - origin_.y, view_.eye.z - origin_.z});
-        const UINT oversample = std::max(1u, view_.auto_oversample);
-        const TextureFit fit = fit_texture_to_footprint(
-            camera.mirror, normal,
-            choose_view_up(eye, eye - normal, D3DXVECTOR3(0, 1, 0), mirror_up_vector(camera.mirror, normal)).up,
-            real_view_, real_projection_, width_, height_, oversample, 4096);
-        size = size_h = view_.rt_size;
-        if (!view_.rt_size && fit.valid) size = fit.width, size_h = fit.height;
-        else if (!view_.rt_size) { // no grid point visible (a sliver on screen): the bounding box's larger side
-            const float side =
-                std::max(1.0f, std::max(footprint_.max_x - footprint_.min_x, footprint_.max_y - footprint_.min_y));
-            size = size_h = std::min(4096u, UINT(std::ceil(oversample * side)));
+    // Several mirrors: the same call once per visible mirror per level, on
+    // the mirror as the levels above reflect it (build_reflection_tree).
+    const int depth = given ? 1 : std::max(0, std::min(kMaxMirrorDepth, view_.mirror_depth));
+    tree_ = build_reflection_tree(mirrors_, mirror_setup_input(scene_, view_), real_view_, real_projection_, depth);
+    camera_ = tree_.direct[0];
+    auto status_of = [&](size_t m) -> std::string {
+        const MirrorCamera &camera = tree_.direct[m];
+        const bool reflect = tree_.child(-1, int(m)) >= 0;
+        if (!mirrors_[m].problem.empty()) return "skipped: degenerate mirror polygon (" + mirrors_[m].problem + ")";
+        std::string s;
+        switch (camera.status) {
+        case MirrorStatus::ok: s = reflect || depth == 0 ? "ok" : "skipped: mirror off screen"; break;
+        case MirrorStatus::off_screen: s = "skipped: mirror off screen"; break;
+        case MirrorStatus::camera_behind: s = "skipped: camera behind the mirror"; break;
+        case MirrorStatus::camera_in_plane: s = "skipped: camera in the mirror plane"; break;
+        case MirrorStatus::degenerate_polygon:
+        case MirrorStatus::non_planar_polygon: s = "skipped: degenerate mirror polygon"; break;
+        default: s = "skipped: no finite virtual camera"; break;
         }
-        texels_per_pixel = fit.valid ? std::sqrt(size / fit.pixels_x * (size_h / fit.pixels_y)) : oversample;
-    }
-    if (given) {
-        D3DSURFACE_DESC desc;
-        if (FAILED(hr = given->GetLevelDesc(0, &desc))) return fail("GetLevelDesc(given texture)", hr), hr;
-        size = desc.Width, size_h = desc.Height;
-    }
-    if (reflect && !given &&
-        FAILED(hr = EnsureReflectionTarget(size, size_h, view_.reflection_mips, view_.reflection_depth,
-                                           view_.reflection_multisample)))
-        return hr;
-
-    // Step 11: the scene through the virtual camera into the texture, then
-    // the whole scene with the mirror textured by projective texturing.
-    if (reflect && !given) {
-        const auto t_reflection = std::chrono::steady_clock::now();
-        const UINT draws_before = D3DXCompatGetDrawCallCount(device_);
-        // Reversed-Z: the same frustum, near and far swapped; depth cleared
-        // to 0 (far) and the nearer fragment wins with GREATEREQUAL.
-        const bool reversed = view_.reflection_depth == DepthFormat::d32f_reversed;
-        D3DXMATRIX projection = camera.draw_projection;
-        if (reversed) projection = reversed_z_projection(projection, camera.near_plane, camera.far_plane);
-        // Culling: only the meshes the virtual camera can see through the mirror.
-        std::vector<bool> cull;
-        if (view_.reflection_culling)
-            cull = CullReflection(camera.plane, camera.draw_view, projection, camera.vcp,
-                                  1e-4 * (camera.polygon.size + std::fabs(double(camera.distance.distance))));
-        D3DVIEWPORT8 vp = {0, 0, size, size_h, 0.0f, 1.0f};
-        if (FAILED(hr = render_to_surface_->BeginScene(reflection_surface_, &vp)))
-            return fail("ID3DXRenderToSurface::BeginScene", hr), hr;
-        device_->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, kClearColor, reversed ? 0.0f : 1.0f, 0);
-        if (reversed)
-            device_->SetRenderState(D3DRS_ZFUNC, view_.hooks.reversed_z_lessequal ? D3DCMP_LESSEQUAL
-                                                                                 : D3DCMP_GREATEREQUAL);
-        device_->SetTransform(D3DTS_VIEW, &camera.draw_view);
-        device_->SetTransform(D3DTS_PROJECTION, &projection);
-        // Screen frustum: the view mirrors (det -1), so front faces wind the
-        // other way; its near plane is not the mirror's, so a user clip plane
-        // (setup space, the space after D3DTS_WORLD) keeps what lies in front
-        // of the mirror. The fitted frustum's near plane is the mirror plane.
-        if (camera.mirrored) device_->SetRenderState(D3DRS_CULLMODE, D3DCULL_CW);
-        if (camera.clip_at_plane) {
-            const float keep_front[4] = {camera.plane.a, camera.plane.b, camera.plane.c, camera.plane.d};
-            device_->SetClipPlane(0, keep_front);
-            device_->SetRenderState(D3DRS_CLIPPLANEENABLE, D3DCLIPPLANE0);
+        if (reflect) {
+            const MirrorFootprint &f = tree_.direct_footprint[m];
+            if (f.pixel_area < 1) s = "ok (mirror smaller than a pixel)";
+            else if (f.visibility == Visibility::partial) s = "ok (mirror partly off screen)";
+        } else if (depth == 0 && camera.status == MirrorStatus::ok) {
+            s = "ok (material: mirror depth 0)";
         }
-        // A texel covers 1/texels_per_pixel of a screen pixel: the LOD bias
-        // makes the scene textures take the mip level the real view would
-        // (screen: 1, no bias).
-        const float lod_bias = view_.reflection_lod_match && texels_per_pixel > 0
-                                   ? float(std::min(16.0, std::max(-16.0, std::log2(texels_per_pixel))))
-                                   : 0.0f; // clamped: a degenerate density never gives inf
-        DWORD bias_bits, zero_bits = 0;
-        std::memcpy(&bias_bits, &lod_bias, sizeof bias_bits);
-        device_->SetTextureStageState(0, D3DTSS_MIPMAPLODBIAS, bias_bits);
-        in_reflection_ = true;
-        hr = DrawScene(world_, nullptr, cull.empty() ? nullptr : &cull);
-        in_reflection_ = false;
-        device_->SetRenderState(D3DRS_CLIPPLANEENABLE, 0);
-        device_->SetRenderState(D3DRS_CULLMODE, D3DCULL_CCW);
-        if (reversed) device_->SetRenderState(D3DRS_ZFUNC, D3DCMP_LESSEQUAL);
-        device_->SetTextureStageState(0, D3DTSS_MIPMAPLODBIAS, zero_bits);
-        const HRESULT end = render_to_surface_->EndScene();
-        if (FAILED(hr)) return hr;
-        if (FAILED(end)) return fail("ID3DXRenderToSurface::EndScene", end), end;
-        stats_.reflection_ms = ms_since(t_reflection);
-        stats_.reflection_draw_calls = D3DXCompatGetDrawCallCount(device_) - draws_before;
+        return s;
+    };
+
+    // Step 1: the render targets (pool_), one per node, sizes from
+    // ReflectionSize; step 11 for every node, the deepest first (a pass
+    // samples its children's targets). With `given`, the first mirror's
+    // texture is the caller's (the test seam), its pass skipped.
+    node_targets_.assign(tree_.nodes.size(), NodeTarget{});
+    for (PooledTarget &t : pool_) t.used = false;
+    for (size_t i = tree_.nodes.size(); i-- > 0;) {
+        if (given && tree_.nodes[i].mirror == 0 && tree_.nodes[i].level == 1) {
+            D3DSURFACE_DESC desc;
+            if (FAILED(hr = given->GetLevelDesc(0, &desc))) return fail("GetLevelDesc(given texture)", hr), hr;
+            node_targets_[i] = NodeTarget{given, desc.Width, desc.Height};
+            continue;
+        }
+        if (FAILED(hr = RenderReflectionPass(int(i)))) return hr;
     }
-    if (reflect) {
-        stats_.texture_size = size;
-        stats_.texture_height = size_h;
-        if (footprint_.pixel_area < 1) stats_.mirror = "ok (mirror smaller than a pixel)";
-        else if (footprint_.visibility == Visibility::partial) stats_.mirror = "ok (mirror partly off screen)";
+    for (size_t i = 0; i < pool_.size();) { // targets unused for a while go back
+        PooledTarget &t = pool_[i];
+        t.idle_frames = t.used ? 0 : t.idle_frames + 1;
+        if (t.idle_frames > 8) {
+            release(t.render_to_surface);
+            release(t.surface);
+            release(t.texture);
+            pool_.erase(pool_.begin() + long(i));
+            continue;
+        }
+        if (t.used) stats_.target_bytes += size_t(t.width) * t.height * (4 + (t.depth == DepthFormat::d16 ? 2 : 4));
+        ++i;
     }
+    stats_.mirrors = UINT(mirrors_.size());
+    stats_.reflection_passes = UINT(tree_.nodes.size()) - (given ? 1 : 0);
+    stats_.passes_capped = tree_.capped;
+    if (mirrors_.size() == 1) {
+        stats_.mirror = status_of(0);
+    } else {
+        for (size_t m = 0; m < mirrors_.size(); ++m)
+            stats_.mirror += (m ? "; " : "") + mirrors_[m].name + ": " + status_of(m);
+    }
+    for (size_t i = 0; i < tree_.nodes.size() && tree_.nodes[i].level == 1; ++i)
+        if (!stats_.texture_size) {
+            stats_.texture_size = node_targets_[i].width;
+            stats_.texture_height = node_targets_[i].height;
+        }
 
     if (FAILED(hr = device_->BeginScene())) return fail("BeginScene", hr), hr;
     device_->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER | D3DCLEAR_STENCIL, kClearColor, 1.0f, 0);
     device_->SetTransform(D3DTS_VIEW, &real_view_);
     device_->SetTransform(D3DTS_PROJECTION, &real_projection_);
     if (FAILED(hr = DrawScene(world_, nullptr))) return device_->EndScene(), hr;
-    if (reflect) {
-        // The mirror, textured through the virtual camera: camera-space
-        // position x D3DTS_TEXTURE0, divided by w (D3D8 projective texturing).
-        const bool bias = !view_.hooks.no_texel_bias; // the device emulates D3D8 pixel centres (docs/fixed-function.md)
-        const D3DXMATRIX tex = camera_space_texture_transform(camera, real_view_, bias ? size : 0, bias ? size_h : 0);
-        device_->SetRenderState(D3DRS_LIGHTING, FALSE);
-        device_->SetTexture(0, given ? given : reflection_texture_);
-        device_->SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_SELECTARG1);
-        device_->SetTextureStageState(0, D3DTSS_ADDRESSU, D3DTADDRESS_CLAMP);
-        device_->SetTextureStageState(0, D3DTSS_ADDRESSV, D3DTADDRESS_CLAMP);
-        device_->SetTextureStageState(0, D3DTSS_MIPFILTER, view_.reflection_mips ? D3DTEXF_LINEAR : D3DTEXF_NONE);
-        const DWORD filter = view_.reflection_bilinear ? D3DTEXF_LINEAR : D3DTEXF_POINT;
-        const bool aniso = view_.reflection_mips && view_.scene_anisotropy > 1;
-        device_->SetTextureStageState(0, D3DTSS_MINFILTER, aniso ? DWORD(D3DTEXF_ANISOTROPIC) : filter);
-        if (aniso) device_->SetTextureStageState(0, D3DTSS_MAXANISOTROPY, view_.scene_anisotropy);
-        device_->SetTextureStageState(0, D3DTSS_MAGFILTER, filter);
-        device_->SetTextureStageState(0, D3DTSS_TEXCOORDINDEX, D3DTSS_TCI_CAMERASPACEPOSITION);
-        device_->SetTextureStageState(0, D3DTSS_TEXTURETRANSFORMFLAGS, D3DTTFF_COUNT4 | D3DTTFF_PROJECTED);
-        device_->SetTransform(D3DTS_TEXTURE0, &tex);
-        hr = DrawMirror(world_);
-        device_->SetTextureStageState(0, D3DTSS_TEXTURETRANSFORMFLAGS, D3DTTFF_DISABLE);
-        device_->SetTextureStageState(0, D3DTSS_TEXCOORDINDEX, 0);
-        device_->SetTextureStageState(0, D3DTSS_MIPFILTER, D3DTEXF_LINEAR);
-        device_->SetTextureStageState(0, D3DTSS_MINFILTER, D3DTEXF_LINEAR);
-        device_->SetTextureStageState(0, D3DTSS_MAGFILTER, D3DTEXF_LINEAR);
-        device_->SetTexture(0, nullptr);
-        device_->SetRenderState(D3DRS_LIGHTING, TRUE);
+    hr = DrawMirrorsInPass(-1, world_, real_view_, D3DCULL_CCW);
+    device_->EndScene();
+    if (FAILED(hr)) return hr;
+    device_->Present(nullptr, nullptr, nullptr, nullptr);
+    stats_.frame_ms = ms_since(t_frame);
+    return S_OK;
+}
+
+// Step 1's size for a node. Screen: the mirror's screen rectangle (cropped to
+// the parent's), one texel per pixel. Fitted: the requested size or, for
+// --rt-size auto, auto_oversample texels per screen pixel along each of its
+// axes (the virtual camera's x and y in the mirror plane, step 10's up).
+bool MirrorApp::ReflectionSize(const ReflectionNode &node, UINT *size, UINT *size_h, double *texels_per_pixel) const
+{
+    const MirrorCamera &camera = node.camera;
+    *texels_per_pixel = 1;
+    if (view_.frustum == Frustum::screen) {
+        *size = camera.rect.width();
+        *size_h = camera.rect.height();
+        return *size && *size_h;
+    }
+    const D3DXVECTOR3 normal(camera.plane.a, camera.plane.b, camera.plane.c);
+    const D3DXVECTOR3 eye = to_d3dx(Vec3d{view_.eye.x - origin_.x, view_.eye.y - origin_.y, view_.eye.z - origin_.z});
+    const UINT oversample = std::max(1u, view_.auto_oversample);
+    const TextureFit fit = fit_texture_to_footprint(
+        camera.mirror, normal,
+        choose_view_up(eye, eye - normal, D3DXVECTOR3(0, 1, 0), mirror_up_vector(camera.mirror, normal)).up,
+        real_view_, real_projection_, width_, height_, oversample, 4096);
+    *size = *size_h = view_.rt_size;
+    if (!view_.rt_size && fit.valid) *size = fit.width, *size_h = fit.height;
+    else if (!view_.rt_size) { // no grid point visible (a sliver on screen): the bounding box's larger side
+        const MirrorFootprint &f = node.footprint;
+        const float side = std::max(1.0f, std::max(f.max_x - f.min_x, f.max_y - f.min_y));
+        *size = *size_h = std::min(4096u, UINT(std::ceil(oversample * side)));
+    }
+    *texels_per_pixel = fit.valid ? std::sqrt(*size / fit.pixels_x * (*size_h / fit.pixels_y)) : oversample;
+    return true;
+}
+
+// Reflection-pass culling for a node: CullReflection with the node's camera,
+// moved back through the node's world W (level 1: W = identity, as is).
+std::vector<bool> MirrorApp::CullForNode(const ReflectionNode &node, const D3DXMATRIX &projection) const
+{
+    const MirrorCamera &c = node.camera;
+    const double tolerance = 1e-4 * (c.polygon.size + std::fabs(double(c.distance.distance)));
+    if (node.level == 1) return CullReflection(c.plane, c.draw_view, projection, c.vcp, tolerance);
+    const D3DXMATRIX w = mat4d_to_setup(node.world, origin_); // setup -> the pass's setup space
+    D3DXMATRIX view, inverse;
+    D3DXMatrixMultiply(&view, &w, &c.draw_view);
+    const D3DXPLANE &p = c.plane; // plane(p w) as a plane of p
+    const D3DXPLANE plane(w._11 * p.a + w._12 * p.b + w._13 * p.c, w._21 * p.a + w._22 * p.b + w._23 * p.c,
+                          w._31 * p.a + w._32 * p.b + w._33 * p.c, w._41 * p.a + w._42 * p.b + w._43 * p.c + p.d);
+    D3DXVECTOR3 eye = c.vcp;
+    if (D3DXMatrixInverse(&inverse, nullptr, &w)) D3DXVec3TransformCoord(&eye, &c.vcp, &inverse);
+    return CullReflection(plane, view, projection, eye, tolerance);
+}
+
+// Step 11's first half for one node: the scene through its virtual camera
+// into its target (the mirrors it shows textured with its children's).
+HRESULT MirrorApp::RenderReflectionPass(int index)
+{
+    HRESULT hr;
+    const ReflectionNode &node = tree_.nodes[size_t(index)];
+    const MirrorCamera &camera = node.camera;
+    UINT size = 1, size_h = 1;
+    double texels_per_pixel = 1;
+    if (!ReflectionSize(node, &size, &size_h, &texels_per_pixel)) return S_OK; // nothing to draw (the mirror shows the clear colour)
+    if (FAILED(hr = EnsureReflectionTarget(size, size_h, view_.reflection_mips, view_.reflection_depth,
+                                           view_.reflection_multisample)))
+        return hr;
+    node_targets_[size_t(index)] = NodeTarget{reflection_texture_, size, size_h};
+    const auto t_reflection = std::chrono::steady_clock::now();
+    const UINT draws_before = D3DXCompatGetDrawCallCount(device_);
+    // Reversed-Z: the same frustum, near and far swapped; depth cleared
+    // to 0 (far) and the nearer fragment wins with GREATEREQUAL.
+    const bool reversed = view_.reflection_depth == DepthFormat::d32f_reversed;
+    D3DXMATRIX projection = camera.draw_projection;
+    if (reversed) projection = reversed_z_projection(projection, camera.near_plane, camera.far_plane);
+    // Culling: only the meshes the virtual camera can see through the mirror.
+    std::vector<bool> cull;
+    if (view_.reflection_culling) cull = CullForNode(node, projection);
+    D3DVIEWPORT8 vp = {0, 0, size, size_h, 0.0f, 1.0f};
+    if (FAILED(hr = render_to_surface_->BeginScene(reflection_surface_, &vp)))
+        return fail("ID3DXRenderToSurface::BeginScene", hr), hr;
+    device_->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, kClearColor, reversed ? 0.0f : 1.0f, 0);
+    if (reversed)
+        device_->SetRenderState(D3DRS_ZFUNC, view_.hooks.reversed_z_lessequal ? D3DCMP_LESSEQUAL : D3DCMP_GREATEREQUAL);
+    device_->SetTransform(D3DTS_VIEW, &camera.draw_view);
+    device_->SetTransform(D3DTS_PROJECTION, &projection);
+    // Screen frustum: the view mirrors (det -1), so front faces wind the
+    // other way; its near plane is not the mirror's, so a user clip plane
+    // (setup space, the space after D3DTS_WORLD) keeps what lies in front
+    // of the mirror. The fitted frustum's near plane is the mirror plane.
+    // Deeper levels: the world W reflects too (det (-1)^(level-1)).
+    const bool odd_world = node.level > 1 && mat4d_det3(node.world) < 0;
+    const DWORD cull_mode = camera.mirrored != odd_world ? D3DCULL_CW : D3DCULL_CCW;
+    if (cull_mode != D3DCULL_CCW) device_->SetRenderState(D3DRS_CULLMODE, cull_mode);
+    if (camera.clip_at_plane) {
+        const float keep_front[4] = {camera.plane.a, camera.plane.b, camera.plane.c, camera.plane.d};
+        device_->SetClipPlane(0, keep_front);
+        device_->SetRenderState(D3DRS_CLIPPLANEENABLE, D3DCLIPPLANE0);
+    }
+    // A texel covers 1/texels_per_pixel of a screen pixel: the LOD bias
+    // makes the scene textures take the mip level the real view would
+    // (screen: 1, no bias).
+    const float lod_bias = view_.reflection_lod_match && texels_per_pixel > 0
+                               ? float(std::min(16.0, std::max(-16.0, std::log2(texels_per_pixel))))
+                               : 0.0f; // clamped: a degenerate density never gives inf
+    DWORD bias_bits, zero_bits = 0;
+    std::memcpy(&bias_bits, &lod_bias, sizeof bias_bits);
+    device_->SetTextureStageState(0, D3DTSS_MIPMAPLODBIAS, bias_bits);
+    in_reflection_ = true;
+    const D3DXMATRIX w = mat4d_to_setup(node.world, origin_);
+    hr = DrawScene(world_, node.level > 1 ? &w : nullptr, cull.empty() ? nullptr : &cull);
+    if (SUCCEEDED(hr) && mirrors_.size() > 1) {
+        // The other mirrors as this pass sees them; a child's texture maps
+        // through this pass's camera space (fitted: back to the child's world
+        // through this mirror's reflection).
+        D3DXMATRIX pass_world = world_, texture_view;
+        if (node.level > 1) D3DXMatrixMultiply(&pass_world, &world_, &w);
+        D3DXMatrixMultiply(&texture_view, &camera.reflection, &camera.draw_view);
+        hr = DrawMirrorsInPass(index, pass_world, texture_view, cull_mode);
+    }
+    in_reflection_ = false;
+    device_->SetRenderState(D3DRS_CLIPPLANEENABLE, 0);
+    device_->SetRenderState(D3DRS_CULLMODE, D3DCULL_CCW);
+    if (reversed) device_->SetRenderState(D3DRS_ZFUNC, D3DCMP_LESSEQUAL);
+    device_->SetTextureStageState(0, D3DTSS_MIPMAPLODBIAS, zero_bits);
+    const HRESULT end = render_to_surface_->EndScene();
+    if (FAILED(hr)) return hr;
+    if (FAILED(end)) return fail("ID3DXRenderToSurface::EndScene", end), end;
+    stats_.reflection_ms += ms_since(t_reflection);
+    stats_.reflection_draw_calls += D3DXCompatGetDrawCallCount(device_) - draws_before;
+    return S_OK;
+}
+
+// The mirrors a pass shows (node -1: the real view), each as: textured with
+// its child node's target; its material at the last level (or mirror depth
+// 0, or past the pass cap); else its dark back (seen from behind, edge-on,
+// off the pass's pixels - the single mirror's "skipped" cases).
+HRESULT MirrorApp::DrawMirrorsInPass(int node, const D3DXMATRIX &world, const D3DXMATRIX &texture_view,
+                                     DWORD cull_mode)
+{
+    HRESULT hr = S_OK;
+    const int level = node < 0 ? 0 : tree_.nodes[size_t(node)].level;
+    for (size_t m = 0; m < mirrors_.size() && SUCCEEDED(hr); ++m) {
+        if ((node >= 0 && int(m) == tree_.nodes[size_t(node)].mirror) || !mirrors_[m].problem.empty()) continue;
+        const int c = tree_.child(node, int(m));
+        if (c >= 0 && node_targets_[size_t(c)].texture) {
+            const NodeTarget &t = node_targets_[size_t(c)];
+            hr = DrawMirrorTextured(int(m), world, tree_.nodes[size_t(c)].camera, t.width, t.height, t.texture,
+                                    texture_view);
+        } else if (c >= 0) {
+            hr = DrawMirrorBack(world, int(m)); // no pixel to draw into: never reached for a visible mirror
+        } else if (level >= tree_.depth || tree_.capped) {
+            hr = DrawMirrorMaterial(int(m), world);
+        } else {
+            hr = DrawMirrorBack(world, int(m)); // behind / in the plane: its back; degenerate / off screen: a plain frame colour
+        }
+        device_->SetRenderState(D3DRS_CULLMODE, cull_mode);
+    }
+    return hr;
+}
+
+HRESULT MirrorApp::DrawMirrorTextured(int mirror, const D3DXMATRIX &world, const MirrorCamera &camera, UINT size,
+                                      UINT size_h, IDirect3DTexture8 *texture, const D3DXMATRIX &texture_view)
+{
+    // The mirror, textured through the virtual camera: camera-space
+    // position x D3DTS_TEXTURE0, divided by w (D3D8 projective texturing).
+    const bool bias = !view_.hooks.no_texel_bias; // the device emulates D3D8 pixel centres (docs/fixed-function.md)
+    const D3DXMATRIX tex = camera_space_texture_transform(camera, texture_view, bias ? size : 0, bias ? size_h : 0);
+    device_->SetRenderState(D3DRS_LIGHTING, FALSE);
+    device_->SetTexture(0, texture);
+    device_->SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_SELECTARG1);
+    device_->SetTextureStageState(0, D3DTSS_ADDRESSU, D3DTADDRESS_CLAMP);
+    device_->SetTextureStageState(0, D3DTSS_ADDRESSV, D3DTADDRESS_CLAMP);
+    device_->SetTextureStageState(0, D3DTSS_MIPFILTER, view_.reflection_mips ? D3DTEXF_LINEAR : D3DTEXF_NONE);
+    const DWORD filter = view_.reflection_bilinear ? D3DTEXF_LINEAR : D3DTEXF_POINT;
+    const bool aniso = view_.reflection_mips && view_.scene_anisotropy > 1;
+    device_->SetTextureStageState(0, D3DTSS_MINFILTER, aniso ? DWORD(D3DTEXF_ANISOTROPIC) : filter);
+    if (aniso) device_->SetTextureStageState(0, D3DTSS_MAXANISOTROPY, view_.scene_anisotropy);
+    device_->SetTextureStageState(0, D3DTSS_MAGFILTER, filter);
+    device_->SetTextureStageState(0, D3DTSS_TEXCOORDINDEX, D3DTSS_TCI_CAMERASPACEPOSITION);
+    device_->SetTextureStageState(0, D3DTSS_TEXTURETRANSFORMFLAGS, D3DTTFF_COUNT4 | D3DTTFF_PROJECTED);
+    device_->SetTransform(D3DTS_TEXTURE0, &tex);
+    const HRESULT hr = DrawMirror(world, mirror);
+    device_->SetTextureStageState(0, D3DTSS_TEXTURETRANSFORMFLAGS, D3DTTFF_DISABLE);
+    device_->SetTextureStageState(0, D3DTSS_TEXCOORDINDEX, 0);
+    device_->SetTextureStageState(0, D3DTSS_MIPFILTER, D3DTEXF_LINEAR);
+    device_->SetTextureStageState(0, D3DTSS_MINFILTER, D3DTEXF_LINEAR);
+    device_->SetTextureStageState(0, D3DTSS_MAGFILTER, D3DTEXF_LINEAR);
+    device_->SetTexture(0, nullptr);
+    device_->SetRenderState(D3DRS_LIGHTING, TRUE);
+    return hr;
+}
+
+// A mirror that does not reflect (mirror depth 0, the last level): its own
+// material, lit like any mesh (the lights of the pass it is drawn in).
+HRESULT MirrorApp::DrawMirrorMaterial(int mirror, const D3DXMATRIX &world)
+{
+    HRESULT hr;
+    device_->SetRenderState(D3DRS_LIGHTING, TRUE);
+    if (FAILED(hr = SetMeshStates(MirrorGpu(mirror)))) return hr;
+    hr = DrawMirror(world, mirror);
+    device_->SetTexture(0, nullptr);
+    return hr;
+}
+
+const MirrorApp::GpuMesh &MirrorApp::MirrorGpu(int mirror) const
+{
+    const int mesh = mirror > 0 && size_t(mirror) < mirrors_.size() ? mirrors_[size_t(mirror)].mesh : -1;
+    return mesh >= 0 && size_t(mesh) < meshes_.size() ? meshes_[size_t(mesh)] : mirror_gpu_;
+}
+
+// ---- the reference: the classic reflected-world mirror, at screen resolution ----
+HRESULT MirrorApp::RenderReference()
+{
+    HRESULT hr;
+    const auto t_frame = std::chrono::steady_clock::now();
+    const int depth = std::max(0, std::min(kMaxMirrorDepth, view_.mirror_depth));
+    // The same tree as the VCP method's default (the screen frustum: the
+    // reflected camera cropped to each mirror's pixels), in world coordinates:
+    // which mirrors each level shows, and the meshes its cameras can see.
+    ViewSettings v = view_;
+    v.frustum = Frustum::screen;
+    v.precision = Precision::float64; // origin 0: the reference's world coordinates
+    v.rt_size = 0;
+    v.hooks = TestHooks{};
+    tree_ = build_reflection_tree(mirrors_, mirror_setup_input(scene_, v), real_view_, real_projection_, depth);
+    node_targets_.clear();
+    auto status_of = [&](size_t m) -> std::string {
+        if (!mirrors_[m].problem.empty()) return "skipped: degenerate mirror polygon (" + mirrors_[m].problem + ")";
+        const PolygonPlane p = polygon_plane(mirrors_[m].polygon); // double, world space
+        const Vec3d n = p.normal;
+        const double side = n.x * view_.eye.x + n.y * view_.eye.y + n.z * view_.eye.z + p.d;
+        const bool front = p.valid && p.planar && side > kInPlaneEpsilon * p.size;
+        const bool reflect = front && tree_.direct_footprint[m].visibility != Visibility::off_screen;
+        return !p.valid || !p.planar ? "skipped: degenerate mirror polygon"
+               : side < -kInPlaneEpsilon * p.size ? "skipped: camera behind the mirror"
+               : !front                           ? "skipped: camera in the mirror plane"
+               : !reflect                         ? "skipped: mirror off screen"
+               : depth == 0                       ? "ok (reference, material: mirror depth 0)"
+                                                  : "ok (reference)";
+    };
+    stats_.mirrors = UINT(mirrors_.size());
+    stats_.reflection_passes = UINT(tree_.nodes.size());
+    stats_.passes_capped = tree_.capped;
+    if (mirrors_.size() == 1) {
+        stats_.mirror = status_of(0);
     } else {
-        hr = DrawMirrorBack(world_); // behind / in the plane: its back; degenerate / off screen: a plain frame colour
+        for (size_t m = 0; m < mirrors_.size(); ++m)
+            stats_.mirror += (m ? "; " : "") + mirrors_[m].name + ": " + status_of(m);
+    }
+    D3DXMATRIX identity;
+    D3DXMatrixIdentity(&identity);
+
+    if (FAILED(hr = device_->BeginScene())) return fail("BeginScene", hr), hr;
+    device_->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER | D3DCLEAR_STENCIL, kClearColor, 1.0f, 0);
+    device_->SetTransform(D3DTS_VIEW, &real_view_);
+    device_->SetTransform(D3DTS_PROJECTION, &real_projection_);
+    if (!tree_.nodes.empty()) {
+        const auto t_reflection = std::chrono::steady_clock::now();
+        const UINT draws_before = D3DXCompatGetDrawCallCount(device_);
+        device_->SetRenderState(D3DRS_STENCILENABLE, TRUE);
+        device_->SetRenderState(D3DRS_STENCILMASK, 0xFFFFFFFF);
+        device_->SetRenderState(D3DRS_STENCILWRITEMASK, 0xFFFFFFFF);
+        device_->SetRenderState(D3DRS_STENCILFAIL, D3DSTENCILOP_KEEP);
+        device_->SetRenderState(D3DRS_STENCILZFAIL, D3DSTENCILOP_KEEP);
+        hr = RenderReferenceLevel(-1, 0);
+        device_->SetRenderState(D3DRS_CULLMODE, D3DCULL_CCW);
+        device_->SetRenderState(D3DRS_CLIPPLANEENABLE, 0);
+        device_->SetRenderState(D3DRS_STENCILENABLE, FALSE);
+        device_->SetRenderState(D3DRS_ZFUNC, D3DCMP_LESSEQUAL);
+        device_->SetRenderState(D3DRS_ZENABLE, D3DZB_TRUE);
+        device_->SetRenderState(D3DRS_COLORWRITEENABLE, 0xF);
+        device_->SetRenderState(D3DRS_LIGHTING, TRUE);
+        if (FAILED(hr)) return device_->EndScene(), hr;
+        stats_.reflection_ms = ms_since(t_reflection);
+        stats_.reflection_draw_calls = D3DXCompatGetDrawCallCount(device_) - draws_before;
+    }
+    // The real scene, and the mirrors that do not reflect.
+    if (FAILED(hr = DrawScene(identity, nullptr))) return device_->EndScene(), hr;
+    for (size_t m = 0; m < mirrors_.size() && SUCCEEDED(hr); ++m) {
+        if (!mirrors_[m].problem.empty() || tree_.child(-1, int(m)) >= 0) continue;
+        hr = depth == 0 || tree_.capped ? DrawMirrorMaterial(int(m), identity) : DrawMirrorBack(identity, int(m));
     }
     device_->EndScene();
     if (FAILED(hr)) return hr;
@@ -857,99 +1136,108 @@ HRESULT MirrorApp::RenderMirror(IDirect3DTexture8 *given)
     return S_OK;
 }
 
-// ---- the reference: the classic reflected-world mirror, at screen resolution ----
-HRESULT MirrorApp::RenderReference()
+// The stencil reference's levels below `node` (-1: the real view), whose
+// pixels hold stencil value `stencil`; post-order, as the single mirror:
+// for each mirror this level shows (far to near): 1. its polygon (as this
+// level draws it) into the stencil, stencil + 1, no colour, no depth; 2. the
+// levels below it; 3. its content - the scene with world W x reflection of
+// its virtual mirror (composed down the levels), culling swapped with each
+// reflection, clipped at its plane, only where the stencil is stencil + 1;
+// 4. its polygon's depth written over its pixels and the stencil set back,
+// so that this level's scene, drawn next by the caller, hides behind it.
+HRESULT MirrorApp::RenderReferenceLevel(int node, DWORD stencil)
 {
     HRESULT hr;
-    const auto t_frame = std::chrono::steady_clock::now();
-    const PolygonPlane p = world_mirror_plane(scene_); // double, world space
-    const Vec3d n = p.normal;
-    const double side = n.x * view_.eye.x + n.y * view_.eye.y + n.z * view_.eye.z + p.d;
-    const bool front = p.valid && p.planar && side > kInPlaneEpsilon * p.size;
-    const bool reflect = front && footprint_.visibility != Visibility::off_screen;
-    stats_.mirror = !p.valid || !p.planar ? "skipped: degenerate mirror polygon"
-                    : side < -kInPlaneEpsilon * p.size ? "skipped: camera behind the mirror"
-                    : !front                           ? "skipped: camera in the mirror plane"
-                    : !reflect                         ? "skipped: mirror off screen"
-                                                       : "ok (reference)";
-    D3DXMATRIX identity;
-    D3DXMatrixIdentity(&identity);
-
-    if (FAILED(hr = device_->BeginScene())) return fail("BeginScene", hr), hr;
-    device_->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER | D3DCLEAR_STENCIL, kClearColor, 1.0f, 0);
-    device_->SetTransform(D3DTS_VIEW, &real_view_);
-    device_->SetTransform(D3DTS_PROJECTION, &real_projection_);
-    if (reflect) {
-        const auto t_reflection = std::chrono::steady_clock::now();
-        const UINT draws_before = D3DXCompatGetDrawCallCount(device_);
+    std::vector<int> children;
+    for (size_t i = 0; i < tree_.nodes.size(); ++i)
+        if (tree_.nodes[i].parent == node) children.push_back(int(i));
+    // Far to near (overlapping mirrors of one level: the nearer paints last).
+    auto distance = [&](int c) {
+        double d = 0;
+        for (const Vec3d &p : tree_.nodes[size_t(c)].virtual_mirror)
+            d += std::hypot(p.x - view_.eye.x, p.y - view_.eye.y, p.z - view_.eye.z);
+        return d / double(tree_.nodes[size_t(c)].virtual_mirror.size());
+    };
+    std::stable_sort(children.begin(), children.end(), [&](int a, int b) { return distance(a) > distance(b); });
+    const Mat4d level_world = node < 0 ? mat4d_identity() : tree_.nodes[size_t(node)].content;
+    const D3DXMATRIX world = mat4d_to_setup(level_world, Vec3d{});
+    const DWORD level_cull = mat4d_det3(level_world) < 0 ? D3DCULL_CW : D3DCULL_CCW;
+    auto set_level_clip = [&](int n) {
+        if (n < 0) {
+            device_->SetRenderState(D3DRS_CLIPPLANEENABLE, 0);
+            return;
+        }
+        const PolygonPlane p = polygon_plane(tree_.nodes[size_t(n)].virtual_mirror);
+        const float keep_behind[4] = {-float(p.normal.x), -float(p.normal.y), -float(p.normal.z), -float(p.d)};
+        device_->SetClipPlane(0, keep_behind);
+        device_->SetRenderState(D3DRS_CLIPPLANEENABLE, D3DCLIPPLANE0);
+    };
+    for (int c : children) {
+        const ReflectionNode &child = tree_.nodes[size_t(c)];
         // 1. The mirror polygon into the stencil buffer (no colour, no depth).
-        device_->SetRenderState(D3DRS_STENCILENABLE, TRUE);
-        device_->SetRenderState(D3DRS_STENCILFUNC, D3DCMP_ALWAYS);
-        device_->SetRenderState(D3DRS_STENCILREF, 1);
-        device_->SetRenderState(D3DRS_STENCILMASK, 0xFFFFFFFF);
-        device_->SetRenderState(D3DRS_STENCILWRITEMASK, 0xFFFFFFFF);
-        device_->SetRenderState(D3DRS_STENCILPASS, D3DSTENCILOP_REPLACE);
-        device_->SetRenderState(D3DRS_STENCILFAIL, D3DSTENCILOP_KEEP);
-        device_->SetRenderState(D3DRS_STENCILZFAIL, D3DSTENCILOP_KEEP);
+        set_level_clip(node);
+        device_->SetRenderState(D3DRS_CULLMODE, level_cull);
+        device_->SetRenderState(D3DRS_STENCILFUNC, D3DCMP_EQUAL);
+        device_->SetRenderState(D3DRS_STENCILREF, stencil);
+        device_->SetRenderState(D3DRS_STENCILPASS, D3DSTENCILOP_INCR);
         device_->SetRenderState(D3DRS_ZENABLE, D3DZB_FALSE);
         device_->SetRenderState(D3DRS_COLORWRITEENABLE, 0);
         device_->SetRenderState(D3DRS_LIGHTING, FALSE);
-        if (FAILED(hr = DrawMirror(identity))) return device_->EndScene(), hr;
-        // 2. The scene reflected (world x D3DXMatrixReflect: det -1, so the
-        //    culling is swapped), clipped at the mirror plane so that nothing
-        //    behind the mirror shows, only where the stencil is 1.
-        D3DXPLANE plane(float(n.x), float(n.y), float(n.z), float(p.d));
-        D3DXMATRIX reflection;
-        D3DXMatrixReflect(&reflection, &plane);
-        const float keep_behind[4] = {-plane.a, -plane.b, -plane.c, -plane.d}; // kept: dot >= 0
+        if (FAILED(hr = DrawMirror(world, child.mirror))) return hr;
+        // 2. What it shows of the mirrors it shows.
+        if (FAILED(hr = RenderReferenceLevel(c, stencil + 1))) return hr;
+        // 3. The scene reflected (world x D3DXMatrixReflect of each level:
+        //    det -1 per reflection, so the culling swaps), clipped at the
+        //    mirror plane so that nothing behind the mirror shows, only where
+        //    the stencil is this mirror's.
         device_->SetRenderState(D3DRS_COLORWRITEENABLE, 0xF);
         device_->SetRenderState(D3DRS_ZENABLE, D3DZB_TRUE);
+        device_->SetRenderState(D3DRS_ZFUNC, D3DCMP_LESSEQUAL);
         device_->SetRenderState(D3DRS_STENCILFUNC, D3DCMP_EQUAL);
+        device_->SetRenderState(D3DRS_STENCILREF, stencil + 1);
         device_->SetRenderState(D3DRS_STENCILPASS, D3DSTENCILOP_KEEP);
-        device_->SetClipPlane(0, keep_behind);
-        device_->SetRenderState(D3DRS_CLIPPLANEENABLE, D3DCLIPPLANE0);
-        device_->SetRenderState(D3DRS_CULLMODE, D3DCULL_CW);
+        set_level_clip(c);
+        const DWORD content_cull = mat4d_det3(child.content) < 0 ? D3DCULL_CW : D3DCULL_CCW;
+        device_->SetRenderState(D3DRS_CULLMODE, content_cull);
         // The same reflection-pass culling as the VCP method's default: the
-        // meshes the screen frustum (the reflected camera cropped to the
-        // mirror's pixels, world coordinates here) can see in front of the
-        // mirror; a reflected mesh shows exactly where its original does
-        // through that camera.
+        // meshes the node's screen camera can see in front of its mirror; a
+        // reflected mesh shows exactly where its original does through it.
         std::vector<bool> cull;
-        if (view_.reflection_culling) {
-            ViewSettings v = view_;
-            v.frustum = Frustum::screen;
-            v.precision = Precision::float64; // origin 0: the reference's world coordinates
-            v.rt_size = 0;
-            v.hooks = TestHooks{};
-            const MirrorCamera c = compute_mirror_camera(mirror_setup_input(scene_, v));
-            if (c.status == MirrorStatus::ok)
-                cull = CullReflection(c.plane, c.draw_view, c.draw_projection, c.vcp,
-                                      1e-4 * (c.polygon.size + std::fabs(double(c.distance.distance))));
+        if (view_.reflection_culling) cull = CullForNode(child, child.camera.draw_projection);
+        D3DXMATRIX content = mat4d_to_setup(child.content, Vec3d{});
+        if (child.level == 1) { // as the single mirror always did: D3DXMatrixReflect of the float plane
+            const PolygonPlane p = polygon_plane(child.virtual_mirror);
+            const D3DXPLANE plane(float(p.normal.x), float(p.normal.y), float(p.normal.z), float(p.d));
+            D3DXMatrixReflect(&content, &plane);
         }
         in_reflection_ = true;
-        hr = DrawScene(identity, &reflection, cull.empty() ? nullptr : &cull);
+        hr = DrawScene(identity_matrix(), &content, cull.empty() ? nullptr : &cull);
+        // The other mirrors at this level that do not reflect further.
+        for (size_t m = 0; m < mirrors_.size() && SUCCEEDED(hr) && mirrors_.size() > 1; ++m) {
+            if (int(m) == child.mirror || !mirrors_[m].problem.empty() || tree_.child(c, int(m)) >= 0) continue;
+            hr = child.level >= tree_.depth || tree_.capped ? DrawMirrorMaterial(int(m), content)
+                                                            : DrawMirrorBack(content, int(m));
+            device_->SetRenderState(D3DRS_CULLMODE, content_cull);
+        }
         in_reflection_ = false;
-        device_->SetRenderState(D3DRS_CULLMODE, D3DCULL_CCW);
-        device_->SetRenderState(D3DRS_CLIPPLANEENABLE, 0);
-        device_->SetRenderState(D3DRS_STENCILENABLE, FALSE);
-        if (FAILED(hr)) return device_->EndScene(), hr;
-        // 3. The mirror's depth, so that the real scene behind it stays hidden.
-        device_->Clear(0, nullptr, D3DCLEAR_ZBUFFER, 0, 1.0f, 0);
+        if (FAILED(hr)) return hr;
+        // 4. The mirror's depth over its pixels, the stencil back to this level's.
+        set_level_clip(node);
+        device_->SetRenderState(D3DRS_CULLMODE, level_cull);
+        device_->SetRenderState(D3DRS_STENCILPASS, D3DSTENCILOP_DECR);
+        device_->SetRenderState(D3DRS_ZFUNC, D3DCMP_ALWAYS);
         device_->SetRenderState(D3DRS_COLORWRITEENABLE, 0);
         device_->SetRenderState(D3DRS_LIGHTING, FALSE);
-        hr = DrawMirror(identity);
+        hr = DrawMirror(world, child.mirror);
+        device_->SetRenderState(D3DRS_ZFUNC, D3DCMP_LESSEQUAL);
         device_->SetRenderState(D3DRS_COLORWRITEENABLE, 0xF);
-        if (FAILED(hr)) return device_->EndScene(), hr;
-        stats_.reflection_ms = ms_since(t_reflection);
-        stats_.reflection_draw_calls = D3DXCompatGetDrawCallCount(device_) - draws_before;
+        device_->SetRenderState(D3DRS_LIGHTING, TRUE);
+        // The caller's content comes next, where the stencil is `stencil`.
+        device_->SetRenderState(D3DRS_STENCILREF, stencil);
+        device_->SetRenderState(D3DRS_STENCILPASS, D3DSTENCILOP_KEEP);
+        set_level_clip(node);
+        if (FAILED(hr)) return hr;
     }
-    // 4. The real scene.
-    if (FAILED(hr = DrawScene(identity, nullptr))) return device_->EndScene(), hr;
-    if (!reflect) hr = DrawMirrorBack(identity);
-    device_->EndScene();
-    if (FAILED(hr)) return hr;
-    device_->Present(nullptr, nullptr, nullptr, nullptr);
-    stats_.frame_ms = ms_since(t_frame);
     return S_OK;
 }
 

@@ -13,12 +13,17 @@
 // and image helpers (image.h); main.cpp is a thin wrapper, and tests call
 // render_view() directly.
 //
-// DOES NOT: open a window, animate objects, or draw more than one mirror.
+// SEVERAL MIRRORS: Scene::mirror and every mesh scene_mirrors() names a mirror
+// (multi_mirror.h), reflected to ViewSettings::mirror_depth levels by both
+// methods from one build_reflection_tree() per frame.
+//
+// DOES NOT: open a window or animate objects.
 #ifndef VCP_MIRROR_APP_H
 #define VCP_MIRROR_APP_H
 
 #include "image.h"
 #include "mirror_camera.h"
+#include "multi_mirror.h"
 #include "scene.h"
 
 #include <d3d8.h>
@@ -88,6 +93,10 @@ struct ViewSettings {
     // and no mirror polygon (the hole it sits in shows the clear colour).
     bool draw_mirror = true;
     DWORD reflection_anisotropy = 1; // the same inside the mirror, both methods (docs/sample.md: why 1 = trilinear)
+    // Mirrors seen in mirrors (--mirror-depth, 0..kMaxMirrorDepth): 0 = every
+    // mirror shows its own material; K = K levels of reflection, the last
+    // level's mirrors show their material. One mirror: 1 and more look the same.
+    int mirror_depth = kDefaultMirrorDepth;
     TestHooks hooks;
 };
 
@@ -100,7 +109,11 @@ struct FrameStats {
     double footprint_px = 0;    // the mirror's on-screen area
     UINT reflection_draw_calls = 0; // Draw* calls in the reflection pass (D3DXCompatGetDrawCallCount before/after)
     UINT scene_meshes = 0;      // meshes in the scene (what the pass draws without culling)
-    std::string mirror;         // "ok", "skipped: camera behind the mirror", ...
+    std::string mirror;         // "ok", "skipped: camera behind the mirror", ...; several mirrors: "NAME: status; ..."
+    UINT mirrors = 1;           // mirrors in the scene
+    UINT reflection_passes = 0; // reflection passes (VCP: render targets drawn; reference: stencil levels drawn)
+    bool passes_capped = false; // kMaxReflectionPasses stopped the tree
+    size_t target_bytes = 0;    // VCP: colour + depth bytes of the render targets this frame used
     std::string line() const;   // one line for stdout
 };
 
@@ -125,6 +138,9 @@ public:
     // for Frustum::screen).
     bool render_view_with_texture(const ViewSettings &view, IDirect3DTexture8 *texture, FrameStats *stats);
     const MirrorCamera &mirror_camera() const { return camera_; } // the last VCP frame's (steps 2-10)
+    const std::vector<SceneMirror> &mirrors() const { return mirrors_; } // scene_mirrors(scene())
+    const ReflectionTree &reflection_tree() const { return tree_; }      // the last frame's passes (either method)
+    size_t reflection_target_count() const { return pool_.size(); }      // render targets held (the pool)
     // A mask of the mirror's visible pixels for the current view (white = mirror).
     bool render_mirror_mask(const ViewSettings &view, Image *mask);
     bool read_back_buffer(Image *out);
@@ -165,7 +181,7 @@ private:
     HRESULT DrawMesh(const GpuMesh &m);
     // cull (optional): one flag per meshes_ entry, true = skip it.
     HRESULT DrawScene(const D3DXMATRIX &world, const D3DXMATRIX *reflect, const std::vector<bool> *cull = nullptr);
-    HRESULT DrawMirror(const D3DXMATRIX &world); // the mirror's mesh with the current states
+    HRESULT DrawMirror(const D3DXMATRIX &world, int mirror = 0); // a mirror's mesh (mirrors_ index) with the current states
 
     // The passes.
     HRESULT RenderMirror(IDirect3DTexture8 *given = nullptr); // the article's steps 1-11 (the VCP method)
@@ -176,7 +192,21 @@ private:
     // planar and face away from the virtual camera at eye (setup space).
     std::vector<bool> CullReflection(const D3DXPLANE &plane, const D3DXMATRIX &view, const D3DXMATRIX &projection,
                                      const D3DXVECTOR3 &eye, double tolerance) const;
-    HRESULT DrawMirrorBack(const D3DXMATRIX &world);
+    HRESULT DrawMirrorBack(const D3DXMATRIX &world, int mirror = 0);
+    // Several mirrors (multi_mirror.h): one VCP reflection pass for tree node
+    // `node`; the mirrors a pass (node, -1 = the real view) shows; a mirror
+    // textured through a node's camera, or with its own material; the
+    // stencil reference's levels below `node`; mesh culling for a node's pass.
+    HRESULT RenderReflectionPass(int node);
+    HRESULT DrawMirrorsInPass(int node, const D3DXMATRIX &world, const D3DXMATRIX &texture_view, DWORD cull_mode);
+    HRESULT DrawMirrorTextured(int mirror, const D3DXMATRIX &world, const MirrorCamera &camera, UINT size, UINT size_h,
+                               IDirect3DTexture8 *texture, const D3DXMATRIX &texture_view);
+    HRESULT DrawMirrorMaterial(int mirror, const D3DXMATRIX &world);
+    HRESULT RenderReferenceLevel(int node, DWORD stencil);
+    std::vector<bool> CullForNode(const ReflectionNode &node, const D3DXMATRIX &projection) const;
+    bool ReflectionSize(const ReflectionNode &node, UINT *size, UINT *size_h, double *texels_per_pixel) const;
+    const GpuMesh &MirrorGpu(int mirror) const;
+    void ReleaseReflectionTargets();
     HRESULT EnsureReflectionTarget(UINT width, UINT height, bool mips, DepthFormat depth,
                                    D3DMULTISAMPLE_TYPE samples); // step 1
 
@@ -193,7 +223,33 @@ private:
     std::vector<GpuMesh> meshes_;
     GpuMesh mirror_gpu_;
 
-    // Step 1's objects: a render-target texture and its ID3DXRenderToSurface.
+    // Several mirrors: scene_mirrors(scene_), which meshes_ are mirrors (not
+    // drawn as scene geometry), this frame's tree, and per node its target.
+    std::vector<SceneMirror> mirrors_;
+    std::vector<bool> mesh_is_mirror_;
+    ReflectionTree tree_;
+    struct NodeTarget {
+        IDirect3DTexture8 *texture = nullptr; // not owned (pool_)
+        UINT width = 0, height = 0;
+    };
+    std::vector<NodeTarget> node_targets_;
+    // The render targets, reused across frames (a size that repeats creates
+    // nothing); one unused for kPoolIdleFrames frames is released.
+    struct PooledTarget {
+        IDirect3DTexture8 *texture = nullptr;
+        IDirect3DSurface8 *surface = nullptr;
+        ID3DXRenderToSurface *render_to_surface = nullptr;
+        UINT width = 0, height = 0;
+        bool mips = false;
+        DepthFormat depth = DepthFormat::d24s8;
+        D3DMULTISAMPLE_TYPE samples = D3DMULTISAMPLE_NONE;
+        bool used = false;
+        int idle_frames = 0;
+    };
+    std::vector<PooledTarget> pool_;
+
+    // Step 1's objects: a render-target texture and its ID3DXRenderToSurface
+    // (the pool_ entry EnsureReflectionTarget last handed out; not owned).
     IDirect3DTexture8 *reflection_texture_ = nullptr;
     IDirect3DSurface8 *reflection_surface_ = nullptr;
     ID3DXRenderToSurface *render_to_surface_ = nullptr;

@@ -100,12 +100,15 @@ std::string usage()
            "  --reflection-msaa off|2x|4x|8x  multisample the reflection target (default off)\n"
            "  --reflection-depth d16|d24s8|d32f|d32f-reversed  the reflection pass's depth buffer\n"
            "                        (default d24s8; d32f-reversed: reversed-Z, GREATEREQUAL)\n"
+           "  --mirror-depth K      mirrors seen in mirrors to K levels, 0..8 (default 2; 0: mirrors show their\n"
+           "                        material; the last level's mirrors show their material)\n"
            "  --no-mirror           draw the scene without the mirror (no reflection pass, no mirror polygon)\n"
            "  --out FILE.png        one frame (default vcp_mirror.png)\n"
            "  --frames N --out-dir DIR  N frames of a fly-through into DIR/frame_NNNN.png\n"
            "  --compare FILE.png    vcp | reference | amplified difference, side by side\n"
-           "  --scene FILE.obj      a Wavefront OBJ (+MTL); the mirror is the object/group 'mirror'\n"
-           "  --scene :room|:floor-mirror|:tilted-mirror  a built-in scene (default :room)\n"
+           "  --scene FILE.obj      a Wavefront OBJ (+MTL); the mirror is the object/group 'mirror', more mirrors\n"
+           "                        are those named mirror.NNN or mirror_*\n"
+           "  --scene :room|:floor-mirror|:tilted-mirror|:two-mirrors|:periscope  a built-in scene (default :room)\n"
            "  --backend osmesa|egl  GL backend (default: $D3DX_COMPAT_BACKEND, else osmesa)\n"
            "  --help                this text\n"
            "Prints one line per frame: frame time, reflection-pass time, its draw calls, texture size, mirror footprint.\n";
@@ -135,7 +138,7 @@ bool parse_options(const std::vector<std::string> &args, Options *o, std::string
         static const char *const with_value[] = {"--eye", "--at", "--up", "--fov", "--size", "--rt-size",
                                                  "--method", "--rotation", "--out", "--frames", "--out-dir",
                                                  "--compare", "--scene", "--backend", "--reflection-culling",
-                                                 "--reflection-msaa", "--reflection-depth", "--frustum"};
+                                                 "--reflection-msaa", "--reflection-depth", "--frustum", "--mirror-depth"};
         bool known = false;
         for (const char *w : with_value) known = known || a == w;
         if (!known) return bad("unknown option '" + a + "'");
@@ -220,6 +223,11 @@ bool parse_options(const std::vector<std::string> &args, Options *o, std::string
         } else if (a == "--reflection-depth") {
             if (!parse_depth_format(v, &o->view.reflection_depth))
                 return bad("--reflection-depth wants d16, d24s8, d32f or d32f-reversed, got '" + v + "'");
+        } else if (a == "--mirror-depth") {
+            unsigned long n = 0;
+            if (!parse_uint(v, kMaxMirrorDepth, &n))
+                return bad("--mirror-depth wants 0.." + std::to_string(kMaxMirrorDepth) + ", got '" + v + "'");
+            o->view.mirror_depth = int(n);
         } else if (a == "--backend") {
             if (v != "osmesa" && v != "egl") return bad("--backend wants osmesa or egl, got '" + v + "'");
             o->backend = v;

@@ -2,6 +2,7 @@
 #include "scene.h"
 
 #include "mirror_camera.h"
+#include "multi_mirror.h"
 
 #include <tiny_obj_loader.h>
 
@@ -943,7 +944,8 @@ Scene tilted_mirror_scene()
 
 const std::vector<std::string> &builtin_scene_names()
 {
-    static const std::vector<std::string> names = {":room", ":floor-mirror", ":tilted-mirror"};
+    static const std::vector<std::string> names = {":room", ":floor-mirror", ":tilted-mirror", ":two-mirrors",
+                                                   ":periscope"};
     return names;
 }
 
@@ -952,6 +954,8 @@ bool builtin_scene(const std::string &name, Scene *out)
     if (name == ":room") *out = default_scene();
     else if (name == ":floor-mirror") *out = floor_mirror_scene();
     else if (name == ":tilted-mirror") *out = tilted_mirror_scene();
+    else if (name == ":two-mirrors") *out = two_mirrors_scene();   // multi_mirror.h
+    else if (name == ":periscope") *out = periscope_scene();
     else return false;
     return true;
 }

@@ -94,7 +94,8 @@ Scene default_scene();
 // pyramid, and a free-standing mirror yawed 35 and pitched 15 degrees.
 Scene floor_mirror_scene();
 Scene tilted_mirror_scene();
-// ":room", ":floor-mirror", ":tilted-mirror" -> the scenes above (--scene NAME).
+// ":room", ":floor-mirror", ":tilted-mirror" -> the scenes above, ":two-mirrors",
+// ":periscope" -> multi_mirror.h's (--scene NAME).
 bool builtin_scene(const std::string &name, Scene *out);
 // Those names, in that order (for messages).
 const std::vector<std::string> &builtin_scene_names();

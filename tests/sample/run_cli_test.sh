@@ -54,7 +54,9 @@ bad_args)
            "--frames 3" "--out-dir x" "--eye" "--eye 0,1,2 --at 0,1,2" "--reflection-culling yes" \
            "--reflection-culling" "--reflection-msaa 4" "--reflection-msaa 3x" "--reflection-depth d24" \
            "--reflection-depth" "--no-mirror --metrics" "--frustum" "--frustum fit" \
-           "--frustum screen --rt-size 256" "--rt-size 256 --frustum screen"; do
+           "--frustum screen --rt-size 256" "--rt-size 256 --frustum screen" \
+           "--mirror-depth 9" "--mirror-depth -1" "--mirror-depth two" "--mirror-depth 1.5" "--mirror-depth" \
+           "--mirror-depth ''"; do
     # shellcheck disable=SC2086
     "$exe" $a --out "$d/x.png" >"$d/out" 2>"$d/err"; rc=$?
     [ $rc -eq 2 ] || fail "'$a' exit $rc (want 2)"

@@ -510,7 +510,8 @@ TEST(ObjText, FromMemoryWithMtlCallback)
     EXPECT_NE(r.error.find("/scenes/room.obj: MTL problem: mtllib 'room.mtl' (line 1): /scenes/room.mtl: nope"),
               std::string::npos)
         << r.error;
-    EXPECT_EQ(vcp::builtin_scene_names(), (std::vector<std::string>{":room", ":floor-mirror", ":tilted-mirror"}));
+    EXPECT_EQ(vcp::builtin_scene_names(), (std::vector<std::string>{":room", ":floor-mirror", ":tilted-mirror",
+                                                                   ":two-mirrors", ":periscope"}));
 }
 
 } // namespace
