@@ -43,6 +43,13 @@ if(TARGET d3dx_compat_gl)
     SOURCES test_exactness.cpp
     LIBS vcp_mirror_app)
 
+  # Several mirrors and mirrors seen in mirrors: the analytic marker through
+  # two mirrors, VCP vs reference at depths 1-3, depth K vs K+1, depth 8.
+  d3dx_compat_add_gtest(vcp_mirror_multi_test
+    LABELS sample
+    SOURCES test_multi.cpp
+    LIBS vcp_mirror_app)
+
   # The command line (exit 2 + usage for bad arguments, exit 1 + no file for scene errors, outputs).
   foreach(case help bad_args missing_scene no_mirror bent_mirror one_frame reference obj_scene frames compare
                floor_mirror egl behind output_fsize output_readonly output_full)
