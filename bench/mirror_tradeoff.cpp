@@ -28,6 +28,7 @@
 // measure depth precision itself (docs/stability.md's z-fighting study).
 #include "app.h"
 #include "image.h"
+#include "multi_mirror.h"
 #include "scene.h"
 
 #include <d3d8.h>
@@ -265,12 +266,13 @@ struct Options {
     UINT width = 640, height = 480;
     int poses = 6;
     int repeats = 5; // timing rounds
+    bool depth_only = false; // --depth-only: only the several-mirrors rows, to DIR/tradeoff-depth.md
 };
 
 void usage(FILE *f)
 {
     std::fprintf(f,
-                 "usage: mirror_tradeoff [--quick] [--out-dir DIR] [--size WxH] [--help]\n"
+                 "usage: mirror_tradeoff [--quick] [--depth-only] [--out-dir DIR] [--size WxH] [--help]\n"
                  "  Measures the default VCP camera (the screen frustum: one texel per pixel) and its\n"
                  "  knobs, and sweeps the article's fitted frustum: texture size (64..2048, auto), filtering\n"
                  "  (point, bilinear, trilinear, anisotropic 16x), setup precision (float, double,\n"
@@ -280,8 +282,10 @@ void usage(FILE *f)
                  "  the mirror pixels' error against the reference; then, one at a time around the\n"
                  "  default, reflection-pass culling off, the depth format (D16, D24S8, D32F,\n"
                  "  reversed-Z D32F) and 4x multisampling of the reflection target (also x size),\n"
-                 "  with the reflection pass's draw calls.\n"
+                 "  with the reflection pass's draw calls; and --mirror-depth 0..4 on :two-mirrors\n"
+                 "  (frame time, reflection passes, draw calls, render-target memory).\n"
                  "  --quick       a small subset (CI, < 1 minute)\n"
+                 "  --depth-only  only the --mirror-depth rows, written to DIR/tradeoff-depth.md\n"
                  "  --out-dir DIR where tradeoff.csv, tradeoff.md, tradeoff.png go (default docs)\n"
                  "  --size WxH    the frame size (default 640x480; --quick: 320x240)\n");
 }
@@ -595,6 +599,114 @@ ViewSettings configure(const Config &k, ViewSettings v, UINT old_size = 0)
 
 // Which reference images a vcp row is measured against.
 DWORD reference_key(const Config &k) { return k.scene_anisotropy * 2 + (k.old_auto ? 1 : 0); }
+
+// ---- several mirrors: cost against --mirror-depth (:two-mirrors) ----
+// Depth 0..4, both methods, on poses walking down the corridor scene:
+// the median frame time (each frame finished, as the timing rounds), its ratio
+// to depth 1, the reflection passes, the reflection draw calls and (VCP) the
+// render targets' bytes, per frame.
+struct DepthRow {
+    vcp::Method method = vcp::Method::vcp;
+    int depth = 0;
+    std::vector<double> times;
+    double frame_ms = NAN, vs_depth1 = NAN;
+    double passes = 0, draws = 0, target_mib = 0;
+};
+
+bool depth_rows(const Options &o, std::vector<DepthRow> *rows, std::string *error)
+{
+    const vcp::Scene scene = vcp::two_mirrors_scene();
+    MirrorApp app(scene);
+    if (!app.create("", o.width, o.height)) return *error = app.error(), false;
+    IDirect3DSurface8 *pixel = nullptr;
+    if (FAILED(app.device()->CreateImageSurface(1, 1, D3DFMT_X8R8G8B8, &pixel)))
+        return *error = "CreateImageSurface(1x1) failed", false;
+    ViewSettings base;
+    base.eye = scene.eye;
+    base.at = scene.at;
+    base.fov_y_deg = scene.fov_y_deg;
+    base.width = o.width;
+    base.height = o.height;
+    const int poses = std::max(2, o.poses);
+    rows->clear();
+    for (vcp::Method m : {vcp::Method::vcp, vcp::Method::reference})
+        for (int d = 0; d <= 4; ++d) {
+            DepthRow r;
+            r.method = m;
+            r.depth = d;
+            rows->push_back(r);
+        }
+    bool ok = true;
+    for (int round = 0; round <= o.repeats && ok; ++round) // round 0: warm-up and the counts
+        for (size_t j = 0; j < rows->size() && ok; ++j) {
+            DepthRow &r = (*rows)[round % 2 ? rows->size() - 1 - j : j];
+            for (int i = 0; i < poses && ok; ++i) {
+                // Down the corridor toward the back mirror, looking along it.
+                const float t = float(i) / float(poses - 1);
+                ViewSettings v = base;
+                v.eye = D3DXVECTOR3(0.8f - 0.6f * t, 1.7f - 0.3f * t, -4.0f + 5.0f * t);
+                v.method = r.method;
+                v.mirror_depth = r.depth;
+                FrameStats s;
+                const auto t0 = std::chrono::steady_clock::now();
+                ok = app.render_view(v, &s) && finish_frame(&app, pixel);
+                const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+                if (!ok) *error = app.error();
+                if (round == 0) {
+                    r.passes += double(s.reflection_passes) / poses;
+                    r.draws += double(s.reflection_draw_calls) / poses;
+                    r.target_mib += double(s.target_bytes) / (1024.0 * 1024.0) / poses;
+                } else {
+                    r.times.push_back(ms);
+                }
+            }
+        }
+    pixel->Release();
+    for (DepthRow &r : *rows) r.frame_ms = median(r.times);
+    for (DepthRow &r : *rows)
+        for (const DepthRow &one : *rows)
+            if (one.method == r.method && one.depth == 1) r.vs_depth1 = r.frame_ms / one.frame_ms;
+    return ok;
+}
+
+std::string depth_md(const std::vector<DepthRow> &rows, const Options &o)
+{
+    std::ostringstream s;
+    double load = NAN;
+    if (getloadavg(&load, 1) != 1) load = NAN;
+    s << "## Several mirrors: cost against `--mirror-depth`\n\n"
+      << "`:two-mirrors` (the room with a second mirror on the front wall, facing the back one: the "
+         "corridor of reflections), "
+      << std::max(2, o.poses) << " poses walking down the corridor from z = -4 to z = 1, looking at the back mirror, " << o.width << "x" << o.height
+      << ", median of " << o.repeats << " rounds (interleaved, each frame finished). Passes: reflection "
+         "passes per frame (VCP: render targets drawn; reference: stencil levels); draws: the reflection "
+         "passes' Draw* calls; targets: the VCP render targets' colour + depth bytes. Load average "
+      << (std::isnan(load) ? std::string("unknown") : fmt(load, 1))
+      << " when written (a shared machine: differences of 10-20 % between rows are within its noise).\n\n"
+      << "| method | depth | frame ms | vs depth 1 | passes | draws | targets MiB |\n"
+      << "|---|---|---|---|---|---|---|\n";
+    for (const DepthRow &r : rows)
+        s << "| " << vcp::to_string(r.method) << " | " << r.depth << " | " << fmt(r.frame_ms) << " | "
+          << fmt(r.vs_depth1) << " | " << fmt(r.passes, 1) << " | " << fmt(r.draws, 0) << " | "
+          << (r.method == vcp::Method::vcp ? fmt(r.target_mib, 2) : std::string("-")) << " |\n";
+    const DepthRow *v1 = nullptr, *v4 = nullptr, *r4 = nullptr;
+    for (const DepthRow &r : rows) {
+        if (r.method == vcp::Method::vcp && r.depth == 1) v1 = &r;
+        if (r.method == vcp::Method::vcp && r.depth == 4) v4 = &r;
+        if (r.method == vcp::Method::reference && r.depth == 4) r4 = &r;
+    }
+    if (v1 && v4 && r4)
+        s << "\n**How cost grows with depth:** with culling by the parent's plane and pixels, each level adds "
+             "only the mirrors visible through the level above - here one - so the passes grow linearly ("
+          << fmt(v1->passes, 1) << " at depth 1, " << fmt(v4->passes, 1) << " at depth 4, not 2^depth), "
+             "and the frame time by what those passes draw (depth 4 / depth 1: VCP "
+          << fmt(v4->vs_depth1) << ", reference " << fmt(r4->vs_depth1)
+          << "; a deeper VCP pass rasterizes only into its small target, the reference draws each "
+             "level's scene at screen size and the stencil discards what lies outside it); each deeper pass also covers fewer pixels (its target is cropped "
+             "to its parent's), so the target memory grows more slowly than the passes ("
+          << fmt(v1->target_mib, 2) << " MiB to " << fmt(v4->target_mib, 2) << " MiB).\n";
+    return s.str();
+}
 
 // The error pass: each pose rendered once and read back (also the warm-up);
 // records the texture size each pose uses.
@@ -1225,6 +1337,8 @@ int main(int argc, char **argv)
             return 0;
         } else if (a == "--quick") {
             o.quick = true;
+        } else if (a == "--depth-only") {
+            o.depth_only = true;
         } else if (a == "--out-dir" && i + 1 < argc) {
             o.out_dir = argv[++i];
         } else if (a == "--size" && i + 1 < argc && parse_size(argv[i + 1], &o.width, &o.height)) {
@@ -1245,6 +1359,23 @@ int main(int argc, char **argv)
         }
     }
     if (o.out_dir.empty()) o.out_dir = ".";
+    if (o.depth_only) {
+        std::vector<DepthRow> rows;
+        std::string error;
+        if (!depth_rows(o, &rows, &error)) {
+            std::fprintf(stderr, "mirror_tradeoff: depth rows: %s\n", error.c_str());
+            return 1;
+        }
+        std::error_code ec;
+        std::filesystem::create_directories(o.out_dir, ec);
+        const std::string md = depth_md(rows, o);
+        if (!write_atomically(o.out_dir + "/tradeoff-depth.md", md)) {
+            std::fprintf(stderr, "mirror_tradeoff: cannot write %s/tradeoff-depth.md\n", o.out_dir.c_str());
+            return 1;
+        }
+        std::fputs(md.c_str(), stdout);
+        return 0;
+    }
     const auto start = std::chrono::steady_clock::now();
     double load_start = NAN;
     if (getloadavg(&load_start, 1) != 1) load_start = NAN;
@@ -1333,6 +1464,15 @@ int main(int argc, char **argv)
         }
         mark_pareto(&p.results);
     }
+    std::vector<DepthRow> depth;
+    {
+        std::string error;
+        if (!depth_rows(o, &depth, &error)) {
+            progress.finish();
+            std::fprintf(stderr, "mirror_tradeoff: depth rows: %s\n", error.c_str());
+            return 1;
+        }
+    }
     progress.finish();
     for (Timer &t : timers) t.pixel->Release();
     ids.reset();
@@ -1352,7 +1492,7 @@ int main(int argc, char **argv)
     }
     const bool plotted = plot(paths, dir + "/tradeoff.png");
     if (!plotted) std::fprintf(stderr, "mirror_tradeoff: tradeoff.png not drawn (gnuplot missing or failed)\n");
-    if (!write_atomically(dir + "/tradeoff.md", md_text(paths, o, renderer, msaa, seconds, plotted, load))) {
+    if (!write_atomically(dir + "/tradeoff.md", md_text(paths, o, renderer, msaa, seconds, plotted, load) + "\n" + depth_md(depth, o))) {
         std::fprintf(stderr, "mirror_tradeoff: cannot write %s/tradeoff.md\n", dir.c_str());
         return 1;
     }
