@@ -78,6 +78,28 @@ TEST(MultiMirrorNames, MeshMirrorsBecomeOutlinesFacingTheirFront)
     EXPECT_FALSE(ml[1].problem.empty());
 }
 
+TEST(MultiMirrorNames, AnObjSceneGetsItsNamedMirrorsFromTheLoadedMeshes)
+{
+    // The OBJ loader knows only "mirror"; "mirror.001" and "mirror_side"
+    // arrive as ordinary meshes and scene_mirrors() finds them by name (any
+    // loader that names its meshes gets the same). Mutation caught: detection
+    // inside the OBJ loader only (the loaded Scene would have one mirror).
+    const std::string obj = "g floor\nv -5 0 -5\nv 5 0 -5\nv 5 0 5\nf 1 3 2\n"
+                            "g mirror\nv 1 0 5\nv -1 0 5\nv -1 2 5\nv 1 2 5\nf 4 5 6 7\n"
+                            "g mirror.001\nv -1 0 -5\nv 1 0 -5\nv 1 2 -5\nv -1 2 -5\nf 8 9 10 11\n"
+                            "g mirror_side\nv 5 0 -1\nv 5 0 1\nv 5 2 1\nv 5 2 -1\nf 12 13 14 15\n";
+    const vcp::SceneLoad r = vcp::load_obj_scene_text("/scenes/three.obj", obj,
+                                                      [](const std::string &, std::string *, std::string *) { return false; });
+    ASSERT_TRUE(r.ok) << r.error;
+    const std::vector<vcp::SceneMirror> m = vcp::scene_mirrors(r.scene);
+    ASSERT_EQ(m.size(), 3u);
+    EXPECT_EQ(m[1].name, "mirror.001");
+    EXPECT_EQ(m[2].name, "mirror_side");
+    EXPECT_TRUE(m[1].problem.empty() && m[2].problem.empty()) << m[1].problem << " / " << m[2].problem;
+    EXPECT_NEAR(vcp::polygon_plane(m[1].polygon).normal.z, 1.0, 1e-9);
+    EXPECT_NEAR(vcp::polygon_plane(m[2].polygon).normal.x, -1.0, 1e-9);
+}
+
 // ---- rendering ----
 
 enum class Kind { two_mirrors, periscope, room, marker };
