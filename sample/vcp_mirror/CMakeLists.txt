@@ -14,6 +14,7 @@ endif()
 add_library(vcp_mirror_core STATIC
   file_write.cpp
   mirror_camera.cpp
+  multi_mirror.cpp
   room_files.cpp
   scene.cpp
   scene_x.cpp

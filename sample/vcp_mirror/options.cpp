@@ -102,14 +102,17 @@ std::string usage()
            "  --reflection-msaa off|2x|4x|8x  multisample the reflection target (default off)\n"
            "  --reflection-depth d16|d24s8|d32f|d32f-reversed  the reflection pass's depth buffer\n"
            "                        (default d24s8; d32f-reversed: reversed-Z, GREATEREQUAL)\n"
+           "  --mirror-depth K      mirrors seen in mirrors to K levels, 0..8 (default 2; 0: mirrors show their\n"
+           "                        material; the last level's mirrors show their material)\n"
            "  --no-mirror           draw the scene without the mirror (no reflection pass, no mirror polygon)\n"
            "  --out FILE.png        one frame (default vcp_mirror.png)\n"
            "  --frames N --out-dir DIR  N frames of a fly-through into DIR/frame_NNNN.png (the framework's\n"
            "                        flags: all frames or none)\n"
            "  --compare FILE.png    vcp | reference | amplified difference, side by side\n"
-           "  --scene FILE.obj      a Wavefront OBJ (+MTL); the mirror is the object/group 'mirror'\n"
+           "  --scene FILE.obj      a Wavefront OBJ (+MTL); the mirror is the object/group 'mirror', more mirrors\n"
+           "                        are those named mirror.NNN or mirror_*\n"
            "  --scene FILE.x        a DirectX .x file (text, binary or compressed); the mirror is the Frame or Mesh 'mirror'\n"
-           "  --scene :room|:floor-mirror|:tilted-mirror  a built-in scene (default :room)\n"
+           "  --scene :room|:floor-mirror|:tilted-mirror|:two-mirrors|:periscope  a built-in scene (default :room)\n"
            "  --backend osmesa|egl  GL backend (default: $D3DX_COMPAT_BACKEND, else osmesa; the framework's flag)\n"
            "  --fixed-step S        the framework's frame time step (the scene does not move)\n"
            "  --help                this text\n"
@@ -219,6 +222,12 @@ bool parse_options(const std::vector<std::string> &args, Options *o, std::string
     value_option(app, "--reflection-depth", [o](const std::string &v) {
         if (!parse_depth_format(v, &o->view.reflection_depth))
             refuse("--reflection-depth wants d16, d24s8, d32f or d32f-reversed, got '" + v + "'");
+    });
+    value_option(app, "--mirror-depth", [o](const std::string &v) {
+        unsigned long n = 0;
+        if (!parse_uint(v, kMaxMirrorDepth, &n))
+            refuse("--mirror-depth wants 0.." + std::to_string(kMaxMirrorDepth) + ", got '" + v + "'");
+        o->view.mirror_depth = int(n);
     });
     try {
         std::vector<std::string> reversed(args.rbegin(), args.rend()); // CLI11 takes them last first

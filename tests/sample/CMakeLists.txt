@@ -54,6 +54,13 @@ if(TARGET d3dx_compat_gl)
     SOURCES test_exactness.cpp
     LIBS vcp_mirror_app)
 
+  # Several mirrors and mirrors seen in mirrors: the analytic marker through
+  # two mirrors, VCP vs reference at depths 1-3, depth K vs K+1, depth 8.
+  d3dx_compat_add_gtest(vcp_mirror_multi_test
+    LABELS sample
+    SOURCES test_multi.cpp
+    LIBS vcp_mirror_app)
+
   # The room from room.x against the room from room.obj, per pixel at the
   # room's poses, and a dropped frame transform that must fail it.
   d3dx_compat_add_gtest(vcp_mirror_xroom_test
