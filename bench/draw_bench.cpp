@@ -16,7 +16,7 @@
 //
 // Both wall-clock and CPU time (the process's, which with LP_NUM_THREADS=0
 // includes llvmpipe's rasterization) are recorded; each case keeps its fastest
-// repetition. The ratios use CPU time: on a shared machine wall-clock time is
+// repetition (5 by default, the cases' repetitions randomly interleaved). The ratios use CPU time: on a shared machine wall-clock time is
 // mostly waiting for a core. The last line of the output is
 // "draw overhead: X.XXx raw GL (worst case)", the larger of the two cases' ratios.
 //
@@ -549,14 +549,25 @@ BENCHMARK(BM_RawGLDrawElements)
 
 int main(int argc, char **argv)
 {
-    bool breakdown = false;
+    bool breakdown = false, repetitions = false, interleaving = false;
     std::vector<char *> args;
     for (int i = 0; i < argc; ++i) {
-        if (std::strcmp(argv[i], "--gl-breakdown") == 0)
+        if (std::strcmp(argv[i], "--gl-breakdown") == 0) {
             breakdown = true;
-        else
-            args.push_back(argv[i]);
+            continue;
+        }
+        repetitions = repetitions || std::strncmp(argv[i], "--benchmark_repetitions", 23) == 0;
+        interleaving = interleaving || std::strncmp(argv[i], "--benchmark_enable_random_interleaving", 38) == 0;
+        args.push_back(argv[i]);
     }
+    // Defaults: 5 repetitions of each case, run in random interleaved order,
+    // so that the D3D8 and raw GL repetitions share the machine's load over
+    // the same minutes (consecutive repetitions of one case, Google
+    // Benchmark's default, let a quiet or a busy minute fall on one side).
+    static char default_repetitions[] = "--benchmark_repetitions=5";
+    static char default_interleaving[] = "--benchmark_enable_random_interleaving=true";
+    if (!repetitions) args.push_back(default_repetitions);
+    if (!interleaving) args.push_back(default_interleaving);
     int n = int(args.size());
     benchmark::Initialize(&n, args.data());
     if (benchmark::ReportUnrecognizedArguments(n, args.data())) return 1;

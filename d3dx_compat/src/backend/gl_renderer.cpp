@@ -191,6 +191,7 @@ void GlRenderer::send_write_masks(const GlWriteMasks &m)
     g.DepthMask(m.depth ? GL_TRUE : GL_FALSE);
     g.StencilMask(m.stencil);
     current_.masks = m;
+    pipeline_dirty_ = true;
 }
 
 void GlRenderer::clear(GLuint fbo, const GlRect *regions, size_t count, const GlClearValues &c)
@@ -316,6 +317,7 @@ void GlRenderer::resolve_multisample(GLuint fbo, const GlMultisampleTarget &t, G
     m.red = m.green = m.blue = m.alpha = true;
     g.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     current_.masks = m;
+    pipeline_dirty_ = true;
     g.BlitNamedFramebuffer(fbo, t.resolve_fbo, x0, y0, x1, y1, x0, y0, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     g.NamedFramebufferTexture(t.resolve_fbo, GL_COLOR_ATTACHMENT0, 0, 0);
 }
@@ -361,9 +363,9 @@ GLuint GlRenderer::program_for(const ffp::FfpKey &key, std::string *log) { retur
 
 void GlRenderer::upload_uniforms() { gl().NamedBufferSubData(ubo_, 0, sizeof uniforms_, &uniforms_); }
 
-void GlRenderer::set_vertex_input(uint32_t fvf, GLuint vb, uint64_t vb_serial, GLsizei stride, GLuint ib,
-                                  uint64_t ib_serial)
+GlRenderer::VertexArray &GlRenderer::vertex_array_for(uint32_t fvf)
 {
+    if (last_vao_ && last_fvf_ == fvf) return *last_vao_;
     const GlFunctions &g = gl();
     auto it = vaos_.find(fvf);
     if (it == vaos_.end()) {
@@ -389,7 +391,16 @@ void GlRenderer::set_vertex_input(uint32_t fvf, GLuint vb, uint64_t vb_serial, G
         }
         it = vaos_.emplace(fvf, va).first;
     }
-    VertexArray &va = it->second;
+    last_fvf_ = fvf;
+    last_vao_ = &it->second;
+    return it->second;
+}
+
+void GlRenderer::set_vertex_input(uint32_t fvf, GLuint vb, uint64_t vb_serial, GLsizei stride, GLuint ib,
+                                  uint64_t ib_serial)
+{
+    const GlFunctions &g = gl();
+    VertexArray &va = vertex_array_for(fvf);
     if (va.vertex_buffer != vb_serial || va.stride != stride) {
         g.VertexArrayVertexBuffer(va.name, 0, vb, 0, stride);
         va.vertex_buffer = vb_serial;
@@ -406,6 +417,16 @@ void GlRenderer::set_vertex_input(uint32_t fvf, GLuint vb, uint64_t vb_serial, G
 }
 
 void GlRenderer::apply_pipeline()
+{
+    const GlFunctions &g = gl();
+    if (pipeline_dirty_ || !current_known_) send_pipeline();
+    if (bound_program_ != program_) {
+        g.UseProgram(program_);
+        bound_program_ = program_;
+    }
+}
+
+void GlRenderer::send_pipeline()
 {
     const GlFunctions &g = gl();
     const bool all = !current_known_;
@@ -445,10 +466,7 @@ void GlRenderer::apply_pipeline()
         if ((changed >> i) & 1u) enable(GL_CLIP_DISTANCE0 + static_cast<GLenum>(i), ((d.clip_mask >> i) & 1u) != 0);
     c.clip_mask = d.clip_mask;
     current_known_ = true;
-    if (bound_program_ != program_) {
-        g.UseProgram(program_);
-        bound_program_ = program_;
-    }
+    pipeline_dirty_ = false;
 }
 
 void GlRenderer::draw_arrays(GLenum mode, GLint first, GLsizei count)
@@ -492,6 +510,7 @@ void GlRenderer::invalidate_state_cache()
 {
     const GlFunctions &g = gl();
     current_known_ = false;
+    pipeline_dirty_ = true;
     bound_program_ = bound_vao_ = bound_fbo_ = ~0u;
     viewport_known_ = false;
     for (int s = 0; s < ffp::kMaxStages; ++s) {

@@ -188,12 +188,14 @@ public:
     void detach_multisample(GLuint fbo);
 
     // ---- fixed-function drawing. Pipeline state is sent at the next draw.
-    void set_depth(const GlDepthState &s) { desired_.depth = s; }
-    void set_stencil(const GlStencilState &s) { desired_.stencil = s; }
-    void set_blend(const GlBlendState &s) { desired_.blend = s; }
-    void set_raster(const GlRasterState &s) { desired_.raster = s; }
-    void set_write_masks(const GlWriteMasks &s) { desired_.masks = s; }
-    void set_clip_plane_mask(uint8_t mask) { desired_.clip_mask = mask; }
+    // (Each setter marks the pipeline for comparison at the next draw; a draw
+    // after none of them, and after no clear or resolve, compares nothing.)
+    void set_depth(const GlDepthState &s) { desired_.depth = s; pipeline_dirty_ = true; }
+    void set_stencil(const GlStencilState &s) { desired_.stencil = s; pipeline_dirty_ = true; }
+    void set_blend(const GlBlendState &s) { desired_.blend = s; pipeline_dirty_ = true; }
+    void set_raster(const GlRasterState &s) { desired_.raster = s; pipeline_dirty_ = true; }
+    void set_write_masks(const GlWriteMasks &s) { desired_.masks = s; pipeline_dirty_ = true; }
+    void set_clip_plane_mask(uint8_t mask) { desired_.clip_mask = mask; pipeline_dirty_ = true; }
     void set_texture(int unit, GLuint texture);
     void set_sampler(int unit, const GlSamplerState &s);
     // The program for a canonical key (built on first use), or 0 with *log.
@@ -236,7 +238,9 @@ private:
         uint64_t vertex_buffer = 0, index_buffer = 0;
         GLsizei stride = 0;
     };
-    void apply_pipeline();
+    void apply_pipeline(); // send_pipeline() when needed, then the program
+    void send_pipeline();
+    VertexArray &vertex_array_for(uint32_t fvf); // created on first use
     void send_write_masks(const GlWriteMasks &m);
     void bind_framebuffer(GLuint fbo);
     void enable(GLenum cap, bool on);
@@ -247,10 +251,16 @@ private:
     GLuint ubo_ = 0, stream_vbo_ = 0, stream_ibo_ = 0;
     GLuint samplers_[ffp::kMaxStages] = {};
     std::map<uint32_t, VertexArray> vaos_;
+    // The last FVF's entry of vaos_ (map nodes stay put): a draw with the
+    // FVF of the draw before does no map look-up.
+    uint32_t last_fvf_ = 0;
+    VertexArray *last_vao_ = nullptr;
     std::map<GLuint, Attachments> attachments_;
 
     Pipeline desired_, current_;
     bool current_known_ = false; // false: current_ is not what GL holds
+    // desired_ or current_ may differ since the last apply_pipeline().
+    bool pipeline_dirty_ = true;
     GLuint program_ = 0;
     // What GL holds (~0u: unknown).
     GLuint bound_program_ = ~0u, bound_vao_ = ~0u, bound_fbo_ = ~0u;

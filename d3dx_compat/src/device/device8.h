@@ -303,6 +303,17 @@ private:
     static D3DTRANSFORMSTATETYPE state_block_transform(int i);
     HRESULT set_render_state_checked(const char *fn, D3DRENDERSTATETYPE state, DWORD value);
     HRESULT begin_draw(const char *fn, DWORD primitive_type, UINT primitive_count, GLenum *mode, UINT *count);
+    // ffp::fvf_layout(draw_.fvf).stride, recomputed only when the FVF changed.
+    UINT fvf_stride()
+    {
+        if (stride_fvf_ != draw_.fvf) {
+            stride_fvf_ = draw_.fvf;
+            stride_of_fvf_ = ffp::fvf_layout(draw_.fvf).stride;
+        }
+        return stride_of_fvf_;
+    }
+    DWORD stride_fvf_ = ~0u; // never an FVF (SetVertexShader takes <= 0xffff)
+    UINT stride_of_fvf_ = 0;
     HRESULT flush_draw_state(const char *fn);
     // build_key() over draw_ ("" or the refusal); textures bound to the current
     // render target count as unbound (see device8_draw.cpp).

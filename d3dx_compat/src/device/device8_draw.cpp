@@ -262,10 +262,10 @@ HRESULT STDMETHODCALLTYPE Device8::DrawPrimitive(D3DPRIMITIVETYPE PrimitiveType,
     // D3D8: no vertex buffer on stream 0 draws nothing and returns D3D_OK.
     if (!vb) return D3D_OK;
     const UINT stride = draw_.stream0_stride;
-    const ffp::FvfLayout layout = ffp::fvf_layout(draw_.fvf);
-    if (stride < layout.stride) return report_invalid_call(fn, "the stream 0 stride is smaller than the FVF's vertex");
+    const UINT vertex_size = fvf_stride();
+    if (stride < vertex_size) return report_invalid_call(fn, "the stream 0 stride is smaller than the FVF's vertex");
     if (PrimitiveCount == 0) return D3D_OK;
-    if ((static_cast<uint64_t>(StartVertex) + count - 1) * stride + layout.stride > vb->size())
+    if ((static_cast<uint64_t>(StartVertex) + count - 1) * stride + vertex_size > vb->size())
         return report_invalid_call(fn, "the vertices read are beyond the vertex buffer");
     make_current();
     hr = flush_draw_state(fn);
@@ -292,7 +292,7 @@ HRESULT STDMETHODCALLTYPE Device8::DrawIndexedPrimitive(D3DPRIMITIVETYPE Primiti
     // returns D3D_OK (nothing is read).
     if (!vb || !ib) return D3D_OK;
     const UINT stride = draw_.stream0_stride;
-    if (stride < ffp::fvf_layout(draw_.fvf).stride)
+    if (stride < fvf_stride())
         return report_invalid_call(fn, "the stream 0 stride is smaller than the FVF's vertex");
     GLenum type;
     UINT isize;
