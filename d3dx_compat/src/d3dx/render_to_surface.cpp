@@ -31,7 +31,6 @@ RenderToSurface::~RenderToSurface()
     // D3DX8: releasing with a scene open does not restore the device state;
     // it only drops the references the scene held.
     release_scene_objects();
-    release_depth_stencil();
     release_framebuffer();
     release_multisample();
     device_->Release();
@@ -42,12 +41,6 @@ void RenderToSurface::release_framebuffer()
     if (!fbo_) return;
     device_->delete_framebuffer_object(fbo_);
     fbo_ = 0;
-}
-
-void RenderToSurface::release_depth_stencil()
-{
-    if (depth_stencil_) depth_stencil_->Release();
-    depth_stencil_ = nullptr;
 }
 
 void RenderToSurface::release_multisample()
@@ -173,6 +166,7 @@ void RenderToSurface::release_scene_objects()
     drop(saved_render_target_);
     drop(saved_depth_stencil_);
     drop(temp_target_);
+    drop(depth_stencil_);
     if (surface_) surface_->Release();
     surface_ = nullptr;
 }
@@ -236,11 +230,7 @@ HRESULT STDMETHODCALLTYPE RenderToSurface::BeginScene(IDirect3DSurface8 *pSurfac
         hr = device_->CreateRenderTarget(d.Width, d.Height, d.Format, D3DMULTISAMPLE_NONE, FALSE, &temp_target_);
         target = temp_target_;
     }
-    // The depth buffer is made once (the description fixes its size and
-    // format) and kept between scenes, like the FBO, until OnLostDevice: a
-    // new one per scene cost an allocation and an attachment change per
-    // frame. Its content at BeginScene is undefined, as a new surface's.
-    if (SUCCEEDED(hr) && desc_.DepthStencil && !depth_stencil_)
+    if (SUCCEEDED(hr) && desc_.DepthStencil)
         hr = device_->CreateDepthStencilSurface(d.Width, d.Height, desc_.DepthStencilFormat, D3DMULTISAMPLE_NONE,
                                                 &depth_stencil_);
     if (SUCCEEDED(hr) && !fbo_) {
@@ -292,7 +282,6 @@ HRESULT STDMETHODCALLTYPE RenderToSurface::OnLostDevice()
 {
     // Closes an open scene (restoring the device) and frees the GL framebuffer.
     if (in_scene_) EndScene();
-    release_depth_stencil(); // a D3DPOOL_DEFAULT surface: made again by the next BeginScene
     release_framebuffer();
     release_multisample(); // made again by the next BeginScene (the setting stays)
     return D3D_OK;

@@ -53,7 +53,6 @@ private:
     void restore_device_state();
     void release_scene_objects();
     void release_framebuffer();
-    void release_depth_stencil();
     // The multisampled renderbuffers of samples_ (desc_'s size and formats),
     // checked complete and cleared; NOTAVAILABLE with a message if GL cannot.
     HRESULT allocate_multisample(const char *fn);
@@ -64,7 +63,6 @@ private:
     Device8 *device_;
     D3DXRTS_DESC desc_;
     GLuint fbo_ = 0;
-    IDirect3DSurface8 *depth_stencil_ = nullptr; // desc_.DepthStencil: made at the first BeginScene
     bool in_scene_ = false;
     bool auto_gen_mips_ = false;
     D3DMULTISAMPLE_TYPE samples_ = D3DMULTISAMPLE_NONE;
@@ -73,6 +71,7 @@ private:
     // Open scene only:
     Surface8 *surface_ = nullptr;        // AddRef'd destination
     IDirect3DSurface8 *temp_target_ = nullptr; // when the destination is not a render target
+    IDirect3DSurface8 *depth_stencil_ = nullptr;
     IDirect3DSurface8 *saved_render_target_ = nullptr;
     IDirect3DSurface8 *saved_depth_stencil_ = nullptr;
     D3DVIEWPORT8 saved_viewport_ = {};
