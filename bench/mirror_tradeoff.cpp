@@ -1201,7 +1201,9 @@ std::string md_text(const std::vector<PathData> &paths, const Options &o, const 
          "pixels.\n"
       << "- `auto` rows use vcp_mirror_app's auto size (`fit_texture_to_footprint`, `auto_oversample` = 4 texels "
          "per pixel per axis, clamped at 4096) with the row's filter; other `auto_oversample` values are in "
-         "docs/sample.md's variant table, not here.\n";
+         "docs/sample.md's variant table, not here.\n"
+      << "- The frame-time goals of the default, read against a run like this one and with what stands in their "
+         "way, are in docs/tradeoff-goals.md (written by hand).\n";
     if (!plotted) s << "- `tradeoff.png`: gnuplot was not found; the plot was not drawn.\n";
     return s.str();
 }
