@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages d3dx_compat needs, only those missing.
 set -euo pipefail
-pkgs=(cmake ninja-build pkg-config g++ clang libclang-rt-14-dev
+pkgs=(cmake ninja-build pkg-config g++ clang libclang-rt-14-dev clang-format-14
       libosmesa6-dev libegl-dev libgles-dev libglm-dev
       libgtest-dev libgmock-dev libbenchmark-dev libpng-dev libstb-dev zlib1g-dev libassimp-dev
       libtinyobjloader-dev libcli11-dev gnuplot-nox valgrind

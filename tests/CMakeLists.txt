@@ -32,6 +32,19 @@ add_test(NAME device.gl_calls_only_in_backend
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/source/gl_calls_outside_backend.cmake)
 set_tests_properties(device.gl_calls_only_in_backend PROPERTIES LABELS device)
 
+# The library's sources (d3dx_compat/, framework/) are formatted with the root
+# .clang-format (scripts/format.sh applies it). clang-format 14 is what
+# scripts/deps.sh installs; another major version formats differently.
+find_program(D3DX_COMPAT_CLANG_FORMAT NAMES clang-format-14 clang-format)
+if(D3DX_COMPAT_CLANG_FORMAT)
+  add_test(NAME source.formatted
+           COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DCLANG_FORMAT=${D3DX_COMPAT_CLANG_FORMAT}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/source/formatted.cmake)
+  set_tests_properties(source.formatted PROPERTIES LABELS source)
+else()
+  message(STATUS "clang-format not found: ctest source.formatted not added (scripts/deps.sh installs clang-format-14)")
+endif()
+
 # The tests re-expressed from Wine's d3d8 suite (their names start with Wine_;
 # the state-block ones too) once more as label `conformance`, on OSMesa and EGL
 # (EGL fixtures skip with the reason where EGL gives no context).

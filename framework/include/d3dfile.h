@@ -29,8 +29,7 @@
 #include <d3dx_compat/d3dx8.h>
 #include <d3dx_compat/d3dx8mesh.h>
 
-class CD3DMesh
-{
+class CD3DMesh {
 public:
     TCHAR m_strName[512];
 
@@ -61,8 +60,7 @@ public:
     virtual ~CD3DMesh();
 };
 
-class CD3DFrame
-{
+class CD3DFrame {
 public:
     TCHAR m_strName[512];
     D3DXMATRIX m_mat;
@@ -90,8 +88,7 @@ public:
     virtual ~CD3DFrame();
 };
 
-class CD3DFile : public CD3DFrame
-{
+class CD3DFile : public CD3DFrame {
 public:
     HRESULT Create(LPDIRECT3DDEVICE8 pd3dDevice, const TCHAR *strFilename);
     /* Renders with pmatWorldMatrix (or the device's world transform) as the

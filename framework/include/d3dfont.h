@@ -30,17 +30,16 @@
 #include <d3dx_compat/d3d8.h>
 
 // Font creation flags
-#define D3DFONT_BOLD        0x0001
-#define D3DFONT_ITALIC      0x0002
-#define D3DFONT_ZENABLE     0x0004
+#define D3DFONT_BOLD 0x0001
+#define D3DFONT_ITALIC 0x0002
+#define D3DFONT_ZENABLE 0x0004
 
 // Font rendering flags
-#define D3DFONT_CENTERED    0x0001
-#define D3DFONT_TWOSIDED    0x0002
-#define D3DFONT_FILTERED    0x0004
+#define D3DFONT_CENTERED 0x0001
+#define D3DFONT_TWOSIDED 0x0002
+#define D3DFONT_FILTERED 0x0004
 
-class CD3DFont
-{
+class CD3DFont {
     TCHAR m_strFontName[80];
     DWORD m_dwFontHeight;
     DWORD m_dwFontFlags;
@@ -64,8 +63,8 @@ class CD3DFont
 
 public:
     HRESULT DrawText(FLOAT x, FLOAT y, DWORD dwColor, const TCHAR *strText, DWORD dwFlags = 0L);
-    HRESULT DrawTextScaled(FLOAT x, FLOAT y, FLOAT z, FLOAT fXScale, FLOAT fYScale, DWORD dwColor,
-                           const TCHAR *strText, DWORD dwFlags = 0L);
+    HRESULT DrawTextScaled(FLOAT x, FLOAT y, FLOAT z, FLOAT fXScale, FLOAT fYScale, DWORD dwColor, const TCHAR *strText,
+                           DWORD dwFlags = 0L);
     HRESULT Render3DText(const TCHAR *strText, DWORD dwFlags = 0L);
 
     HRESULT GetTextExtent(const TCHAR *strText, SIZE *pSize);

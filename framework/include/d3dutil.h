@@ -40,8 +40,7 @@ D3DXQUATERNION *WINAPI D3DXQuaternionUnitAxisToUnitAxis2(D3DXQUATERNION *pOut, c
 D3DXQUATERNION *WINAPI D3DXQuaternionAxisToAxis(D3DXQUATERNION *pOut, const D3DXVECTOR3 *pvFrom,
                                                 const D3DXVECTOR3 *pvTo);
 
-class CD3DArcBall
-{
+class CD3DArcBall {
     INT m_iWidth;
     INT m_iHeight;
     FLOAT m_fRadius;
@@ -84,8 +83,7 @@ public:
     VOID Init();
 };
 
-class CD3DCamera
-{
+class CD3DCamera {
     D3DXVECTOR3 m_vEyePt;
     D3DXVECTOR3 m_vLookatPt;
     D3DXVECTOR3 m_vUpVec;

@@ -20,9 +20,27 @@
 
 #include "dx8_win32.h"
 
-#define SAFE_DELETE(p)       { if(p) { delete (p);     (p)=NULL; } }
-#define SAFE_DELETE_ARRAY(p) { if(p) { delete[] (p);   (p)=NULL; } }
-#define SAFE_RELEASE(p)      { if(p) { (p)->Release(); (p)=NULL; } }
+#define SAFE_DELETE(p)                                                                                                 \
+    {                                                                                                                  \
+        if (p) {                                                                                                       \
+            delete (p);                                                                                                \
+            (p) = NULL;                                                                                                \
+        }                                                                                                              \
+    }
+#define SAFE_DELETE_ARRAY(p)                                                                                           \
+    {                                                                                                                  \
+        if (p) {                                                                                                       \
+            delete[](p);                                                                                               \
+            (p) = NULL;                                                                                                \
+        }                                                                                                              \
+    }
+#define SAFE_RELEASE(p)                                                                                                \
+    {                                                                                                                  \
+        if (p) {                                                                                                       \
+            (p)->Release();                                                                                            \
+            (p) = NULL;                                                                                                \
+        }                                                                                                              \
+    }
 
 const TCHAR *DXUtil_GetDXSDKMediaPath();
 HRESULT DXUtil_FindMediaFile(TCHAR *strPath, const TCHAR *strFilename);
@@ -37,8 +55,15 @@ HRESULT DXUtil_ReadIntRegKey(HKEY hKey, const TCHAR *strRegName, DWORD *pdwValue
 HRESULT DXUtil_ReadGuidRegKey(HKEY hKey, const TCHAR *strRegName, GUID *pGuidValue, GUID &guidDefault);
 HRESULT DXUtil_ReadBoolRegKey(HKEY hKey, const TCHAR *strRegName, BOOL *pbValue, BOOL bDefault);
 
-enum TIMER_COMMAND { TIMER_RESET, TIMER_START, TIMER_STOP, TIMER_ADVANCE,
-                     TIMER_GETABSOLUTETIME, TIMER_GETAPPTIME, TIMER_GETELAPSEDTIME };
+enum TIMER_COMMAND {
+    TIMER_RESET,
+    TIMER_START,
+    TIMER_STOP,
+    TIMER_ADVANCE,
+    TIMER_GETABSOLUTETIME,
+    TIMER_GETAPPTIME,
+    TIMER_GETELAPSEDTIME
+};
 /* Seconds. RESET/START/STOP/ADVANCE return 0; an unknown command returns -1. */
 FLOAT __stdcall DXUtil_Timer(TIMER_COMMAND command);
 

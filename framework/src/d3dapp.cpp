@@ -9,9 +9,9 @@
 #include <d3dx_compat/headless.h>
 
 #include <cerrno>
+#include <climits>
 #include <cstdarg>
 #include <cstdio>
-#include <climits>
 #include <cstdlib>
 #include <cstring>
 #include <string>
@@ -58,16 +58,17 @@ const char *behavior_name(DWORD b)
 // that exists keeps its mode and owner; a symbolic link to a regular file on
 // the same file system is written through (the link stays), the rules of
 // D3DXSaveSurfaceToFile; anything else is refused before the first frame.
-class FrameSink
-{
+class FrameSink {
 public:
     explicit FrameSink(const std::string &dir) : dir_(dir) {}
     ~FrameSink() { abandon(); }
 
     bool open(std::string *error)
     {
-        if (::mkdir(dir_.c_str(), 0777) == 0) created_ = true;
-        else if (errno != EEXIST) return fail(error, "cannot create --out-dir '" + dir_ + "': " + std::strerror(errno));
+        if (::mkdir(dir_.c_str(), 0777) == 0)
+            created_ = true;
+        else if (errno != EEXIST)
+            return fail(error, "cannot create --out-dir '" + dir_ + "': " + std::strerror(errno));
         struct stat st;
         if (::stat(dir_.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
             return fail(error, "--out-dir '" + dir_ + "' is not a directory");
@@ -78,7 +79,8 @@ public:
             return fail(error, "cannot write '" + final_path(0) + "': cannot create a staging directory in '" + dir_ +
                                    "': " + why);
         }
-        if (::stat(staging_.c_str(), &st) != 0) return fail(error, "cannot stat '" + staging_ + "': " + std::strerror(errno));
+        if (::stat(staging_.c_str(), &st) != 0)
+            return fail(error, "cannot stat '" + staging_ + "': " + std::strerror(errno));
         staging_dev_ = st.st_dev;
         return true;
     }
@@ -100,7 +102,8 @@ public:
         const HRESULT hr = D3DXSaveSurfaceToFileA(tmp.c_str(), D3DXIFF_PNG, surface, NULL, NULL);
         if (FAILED(hr)) {
             ::unlink(tmp.c_str());
-            return fail(error, "cannot write '" + final_path(i) + "': D3DXSaveSurfaceToFile failed (" + hr_hex(hr) + ")");
+            return fail(error,
+                        "cannot write '" + final_path(i) + "': D3DXSaveSurfaceToFile failed (" + hr_hex(hr) + ")");
         }
         staged_.push_back(tmp);
         if (i < targets_.size() && targets_[i].exists) { // an existing frame file keeps its mode and owner
@@ -110,7 +113,8 @@ public:
                 ((now.st_uid != was.st_uid || now.st_gid != was.st_gid) &&
                  ::chown(tmp.c_str(), was.st_uid, was.st_gid) != 0) ||
                 ::chmod(tmp.c_str(), was.st_mode & 07777) != 0)
-                return fail(error, "cannot keep the mode and owner of '" + final_path(i) + "': " + std::strerror(errno));
+                return fail(error,
+                            "cannot keep the mode and owner of '" + final_path(i) + "': " + std::strerror(errno));
         }
         return true;
     }
@@ -150,7 +154,7 @@ private:
     struct Target {
         std::string dest; // where the frame is renamed to
         bool exists = false;
-        struct stat old;  // what is there now (exists)
+        struct stat old; // what is there now (exists)
     };
 
     static const char *kind(mode_t m)
@@ -176,7 +180,8 @@ private:
         if (S_ISLNK(lst.st_mode)) {
             char resolved[PATH_MAX];
             if (!::realpath(path.c_str(), resolved) || ::stat(resolved, &t->old) != 0)
-                return fail(error, "cannot write '" + path + "': it is a symbolic link whose target cannot be resolved (" +
+                return fail(error, "cannot write '" + path +
+                                       "': it is a symbolic link whose target cannot be resolved (" +
                                        std::strerror(errno) + ")");
             if (!S_ISREG(t->old.st_mode))
                 return fail(error, "cannot write '" + path + "' (-> '" + resolved +
@@ -189,8 +194,8 @@ private:
             return true;
         }
         if (!S_ISREG(lst.st_mode))
-            return fail(error, "cannot write '" + path + "': it exists and is not a regular file (" + kind(lst.st_mode) +
-                                   ")");
+            return fail(error,
+                        "cannot write '" + path + "': it exists and is not a regular file (" + kind(lst.st_mode) + ")");
         t->old = lst;
         t->exists = true;
         return true;
@@ -279,9 +284,7 @@ HRESULT CD3DApplication::DisplayErrorMsg(HRESULT hr, DWORD dwType)
     switch (static_cast<DWORD>(hr)) {
     case D3DAPPERR_NODIRECT3D: what = "D3DAPPERR_NODIRECT3D: Direct3DCreate8 failed"; break;
     case D3DAPPERR_NOWINDOW: what = "D3DAPPERR_NOWINDOW: no window"; break;
-    case D3DAPPERR_NOCOMPATIBLEDEVICES:
-        what = "D3DAPPERR_NOCOMPATIBLEDEVICES: no compatible Direct3D device";
-        break;
+    case D3DAPPERR_NOCOMPATIBLEDEVICES: what = "D3DAPPERR_NOCOMPATIBLEDEVICES: no compatible Direct3D device"; break;
     case D3DAPPERR_NOWINDOWABLEDEVICES:
         what = "D3DAPPERR_NOWINDOWABLEDEVICES: no device can render into a window";
         break;
@@ -299,8 +302,9 @@ HRESULT CD3DApplication::DisplayErrorMsg(HRESULT hr, DWORD dwType)
     case D3DAPPERR_MEDIANOTFOUND:
         what = "D3DAPPERR_MEDIANOTFOUND: could not load required media";
         if (!missing_media().empty())
-            what += " (not found: '" + missing_media() + "'; searched the current directory and D3DX_COMPAT_MEDIA_PATH='" +
-                    DXUtil_GetDXSDKMediaPath() + "')";
+            what += " (not found: '" + missing_media() +
+                    "'; searched the current directory and D3DX_COMPAT_MEDIA_PATH='" + DXUtil_GetDXSDKMediaPath() +
+                    "')";
         break;
     case D3DAPPERR_RESETFAILED: what = "D3DAPPERR_RESETFAILED: could not reset the Direct3D device"; break;
     case D3DAPPERR_NULLREFDEVICE: what = "D3DAPPERR_NULLREFDEVICE: the reference device renders nothing"; break;
@@ -334,14 +338,15 @@ BOOL CD3DApplication::FindDepthStencilFormat(UINT iAdapter, D3DDEVTYPE DeviceTyp
         D3DFORMAT format;
         DWORD depth, stencil;
     };
-    static const Candidate candidates[] = {{D3DFMT_D16, 16, 0},   {D3DFMT_D15S1, 15, 1}, {D3DFMT_D24X8, 24, 0},
+    static const Candidate candidates[] = {{D3DFMT_D16, 16, 0},   {D3DFMT_D15S1, 15, 1},   {D3DFMT_D24X8, 24, 0},
                                            {D3DFMT_D24S8, 24, 8}, {D3DFMT_D24X4S4, 24, 4}, {D3DFMT_D32, 32, 0}};
     for (const Candidate &c : candidates) {
         if (m_dwMinDepthBits > c.depth || m_dwMinStencilBits > c.stencil) continue;
         if (FAILED(m_pD3D->CheckDeviceFormat(iAdapter, DeviceType, TargetFormat, D3DUSAGE_DEPTHSTENCIL,
                                              D3DRTYPE_SURFACE, c.format)))
             continue;
-        if (FAILED(m_pD3D->CheckDepthStencilMatch(iAdapter, DeviceType, TargetFormat, TargetFormat, c.format))) continue;
+        if (FAILED(m_pD3D->CheckDepthStencilMatch(iAdapter, DeviceType, TargetFormat, TargetFormat, c.format)))
+            continue;
         *pDepthStencilFormat = c.format;
         return TRUE;
     }
@@ -498,8 +503,8 @@ HRESULT CD3DApplication::Initialize3DEnvironment()
     m_d3dpp.BackBufferFormat = a.d3ddmDesktop.Format;
     m_d3dpp.SwapEffect = D3DSWAPEFFECT_DISCARD;
 
-    HRESULT hr = m_pD3D->CreateDevice(m_dwAdapter, dev.DeviceType, m_hWndFocus, mode.dwBehavior, &m_d3dpp,
-                                      &m_pd3dDevice);
+    HRESULT hr =
+        m_pD3D->CreateDevice(m_dwAdapter, dev.DeviceType, m_hWndFocus, mode.dwBehavior, &m_d3dpp, &m_pd3dDevice);
     if (FAILED(hr)) {
         m_pd3dDevice = NULL;
         SetErrorDetail("IDirect3D8::CreateDevice failed (%s): %s", hr_hex(hr).c_str(), D3DXCompatGetLastError());
@@ -508,8 +513,8 @@ HRESULT CD3DApplication::Initialize3DEnvironment()
     m_dwCreateFlags = mode.dwBehavior;
     m_pd3dDevice->GetDeviceCaps(&m_d3dCaps);
 
-    std::snprintf(m_strDeviceStats, sizeof m_strDeviceStats, "%s (%s): %s", dev.strDesc,
-                  behavior_name(mode.dwBehavior), a.d3dAdapterIdentifier.Description);
+    std::snprintf(m_strDeviceStats, sizeof m_strDeviceStats, "%s (%s): %s", dev.strDesc, behavior_name(mode.dwBehavior),
+                  a.d3dAdapterIdentifier.Description);
 
     IDirect3DSurface8 *bb = NULL;
     if (SUCCEEDED(m_pd3dDevice->GetBackBuffer(0, D3DBACKBUFFER_TYPE_MONO, &bb))) {
@@ -542,8 +547,7 @@ VOID CD3DApplication::UpdateStats(UINT)
     m_fFPS = settings().fixed_step > 0.0f ? 1.0f / settings().fixed_step : 0.0f;
     std::snprintf(m_strFrameStats, sizeof m_strFrameStats, "%.02f fps (%ux%ux%u)", m_fFPS,
                   static_cast<unsigned>(m_d3dsdBackBuffer.Width), static_cast<unsigned>(m_d3dsdBackBuffer.Height),
-                  m_d3dsdBackBuffer.Format == D3DFMT_R5G6B5 || m_d3dsdBackBuffer.Format == D3DFMT_A1R5G5B5 ? 16u
-                                                                                                          : 32u);
+                  m_d3dsdBackBuffer.Format == D3DFMT_R5G6B5 || m_d3dsdBackBuffer.Format == D3DFMT_A1R5G5B5 ? 16u : 32u);
 }
 
 HRESULT CD3DApplication::Render3DEnvironment(UINT frame, FrameSink *sink)

@@ -210,8 +210,10 @@ HRESULT CD3DFrame::Render(LPDIRECT3DDEVICE8 pd3dDevice, BOOL bDrawOpaqueSubsets,
     if (!pd3dDevice) return E_INVALIDARG;
     // The world transform of this frame: its matrix onto the parent's.
     D3DXMATRIX matSavedWorld, matWorld;
-    if (pmatWorldMatrix) matSavedWorld = *pmatWorldMatrix;
-    else pd3dDevice->GetTransform(D3DTS_WORLD, &matSavedWorld);
+    if (pmatWorldMatrix)
+        matSavedWorld = *pmatWorldMatrix;
+    else
+        pd3dDevice->GetTransform(D3DTS_WORLD, &matSavedWorld);
     D3DXMatrixMultiply(&matWorld, &m_mat, &matSavedWorld);
     pd3dDevice->SetTransform(D3DTS_WORLD, &matWorld);
     HRESULT hr = S_OK;

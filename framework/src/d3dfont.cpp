@@ -123,9 +123,10 @@ HRESULT CD3DFont::InitDeviceObjects(LPDIRECT3DDEVICE8 pd3dDevice)
     if (path.empty()) {
         std::string where;
         for (const std::string &d : dirs) where += (where.empty() ? "" : ", ") + d;
-        std::fprintf(stderr, "CD3DFont::InitDeviceObjects: E_FAIL: font file '%s' for '%s' not found in %s "
-                     "(install fonts-dejavu-core or set D3DX_COMPAT_FONT_DIR)\n", styled.c_str(), m_strFontName,
-                     where.c_str());
+        std::fprintf(stderr,
+                     "CD3DFont::InitDeviceObjects: E_FAIL: font file '%s' for '%s' not found in %s "
+                     "(install fonts-dejavu-core or set D3DX_COMPAT_FONT_DIR)\n",
+                     styled.c_str(), m_strFontName, where.c_str());
         return E_FAIL;
     }
 
@@ -332,8 +333,8 @@ HRESULT CD3DFont::GetTextExtent(const TCHAR *strText, SIZE *pSize)
     return S_OK;
 }
 
-HRESULT CD3DFont::DrawQuads(const TCHAR *strText, FLOAT sx, FLOAT sy, FLOAT sz, FLOAT rhw, FLOAT fXScale,
-                            FLOAT fYScale, DWORD dwColor, DWORD dwFlags)
+HRESULT CD3DFont::DrawQuads(const TCHAR *strText, FLOAT sx, FLOAT sy, FLOAT sz, FLOAT rhw, FLOAT fXScale, FLOAT fYScale,
+                            DWORD dwColor, DWORD dwFlags)
 {
     if (!m_pd3dDevice || !m_pVB || !m_dwDrawTextStateBlock) return E_FAIL;
     if (!strText) return E_INVALIDARG;

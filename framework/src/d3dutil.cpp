@@ -9,7 +9,6 @@
 #include <cstdio>
 #include <cstring>
 
-
 VOID D3DUtil_InitMaterial(D3DMATERIAL8 &mtrl, FLOAT r, FLOAT g, FLOAT b, FLOAT a)
 {
     std::memset(&mtrl, 0, sizeof mtrl);
@@ -83,12 +82,30 @@ D3DXMATRIX D3DUtil_GetCubeMapViewMatrix(DWORD dwFace)
 {
     D3DXVECTOR3 eye(0.0f, 0.0f, 0.0f), look(0.0f, 0.0f, 0.0f), up(0.0f, 0.0f, 0.0f);
     switch (dwFace) {
-    case D3DCUBEMAP_FACE_POSITIVE_X: look = D3DXVECTOR3(1, 0, 0); up = D3DXVECTOR3(0, 1, 0); break;
-    case D3DCUBEMAP_FACE_NEGATIVE_X: look = D3DXVECTOR3(-1, 0, 0); up = D3DXVECTOR3(0, 1, 0); break;
-    case D3DCUBEMAP_FACE_POSITIVE_Y: look = D3DXVECTOR3(0, 1, 0); up = D3DXVECTOR3(0, 0, -1); break;
-    case D3DCUBEMAP_FACE_NEGATIVE_Y: look = D3DXVECTOR3(0, -1, 0); up = D3DXVECTOR3(0, 0, 1); break;
-    case D3DCUBEMAP_FACE_POSITIVE_Z: look = D3DXVECTOR3(0, 0, 1); up = D3DXVECTOR3(0, 1, 0); break;
-    case D3DCUBEMAP_FACE_NEGATIVE_Z: look = D3DXVECTOR3(0, 0, -1); up = D3DXVECTOR3(0, 1, 0); break;
+    case D3DCUBEMAP_FACE_POSITIVE_X:
+        look = D3DXVECTOR3(1, 0, 0);
+        up = D3DXVECTOR3(0, 1, 0);
+        break;
+    case D3DCUBEMAP_FACE_NEGATIVE_X:
+        look = D3DXVECTOR3(-1, 0, 0);
+        up = D3DXVECTOR3(0, 1, 0);
+        break;
+    case D3DCUBEMAP_FACE_POSITIVE_Y:
+        look = D3DXVECTOR3(0, 1, 0);
+        up = D3DXVECTOR3(0, 0, -1);
+        break;
+    case D3DCUBEMAP_FACE_NEGATIVE_Y:
+        look = D3DXVECTOR3(0, -1, 0);
+        up = D3DXVECTOR3(0, 0, 1);
+        break;
+    case D3DCUBEMAP_FACE_POSITIVE_Z:
+        look = D3DXVECTOR3(0, 0, 1);
+        up = D3DXVECTOR3(0, 1, 0);
+        break;
+    case D3DCUBEMAP_FACE_NEGATIVE_Z:
+        look = D3DXVECTOR3(0, 0, -1);
+        up = D3DXVECTOR3(0, 1, 0);
+        break;
     default: break; // the SDK's result for an unknown face: LookAt of zero vectors
     }
     D3DXMATRIX m;
@@ -150,8 +167,8 @@ D3DXQUATERNION *WINAPI D3DXQuaternionAxisToAxis(D3DXQUATERNION *pOut, const D3DX
 // ---- CD3DArcBall ----
 
 CD3DArcBall::CD3DArcBall()
-    : m_iWidth(0), m_iHeight(0), m_fRadius(1.0f), m_fRadiusTranslation(1.0f), m_bDrag(FALSE),
-      m_bRightHanded(FALSE), m_vDown(0.0f, 0.0f, 0.0f), m_iLastX(0), m_iLastY(0)
+    : m_iWidth(0), m_iHeight(0), m_fRadius(1.0f), m_fRadiusTranslation(1.0f), m_bDrag(FALSE), m_bRightHanded(FALSE),
+      m_vDown(0.0f, 0.0f, 0.0f), m_iLastX(0), m_iLastY(0)
 {
     Init();
     RECT rc;
@@ -216,15 +233,15 @@ LRESULT CD3DArcBall::HandleMouseMessages(HWND, UINT uMsg, WPARAM wParam, LPARAM 
         m_vDown = ScreenToVector(mx, my);
         m_qDown = m_qNow;
         return TRUE;
-    case WM_LBUTTONUP:
-        m_bDrag = FALSE;
-        return TRUE;
+    case WM_LBUTTONUP: m_bDrag = FALSE; return TRUE;
     case WM_MOUSEMOVE:
         if ((wParam & MK_RBUTTON) || (wParam & MK_MBUTTON)) {
             const FLOAT dx = m_iWidth > 0 ? (m_iLastX - mx) * m_fRadiusTranslation / m_iWidth : 0.0f;
             const FLOAT dy = m_iHeight > 0 ? (m_iLastY - my) * m_fRadiusTranslation / m_iHeight : 0.0f;
-            if (wParam & MK_RBUTTON) D3DXMatrixTranslation(&m_matTranslationDelta, -2 * dx, 2 * dy, 0.0f);
-            else D3DXMatrixTranslation(&m_matTranslationDelta, 0.0f, 0.0f, 5 * dy);
+            if (wParam & MK_RBUTTON)
+                D3DXMatrixTranslation(&m_matTranslationDelta, -2 * dx, 2 * dy, 0.0f);
+            else
+                D3DXMatrixTranslation(&m_matTranslationDelta, 0.0f, 0.0f, 5 * dy);
             D3DXMatrixMultiply(&m_matTranslation, &m_matTranslation, &m_matTranslationDelta);
             m_iLastX = mx;
             m_iLastY = my;
@@ -240,8 +257,7 @@ LRESULT CD3DArcBall::HandleMouseMessages(HWND, UINT uMsg, WPARAM wParam, LPARAM 
             D3DXMatrixIdentity(&m_matTranslationDelta);
         }
         return TRUE;
-    default:
-        return FALSE;
+    default: return FALSE;
     }
 }
 

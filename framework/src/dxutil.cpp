@@ -70,8 +70,7 @@ FLOAT __stdcall DXUtil_Timer(TIMER_COMMAND command)
     // at 0, so the first START makes the application time 0.
     static bool stopped = true;
     static double base = 0.0, stop = 0.0, last_elapsed = 0.0;
-    const double now =
-        std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+    const double now = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
     const double t = stop != 0.0 ? stop : now;
     switch (command) {
     case TIMER_RESET:
@@ -96,10 +95,8 @@ FLOAT __stdcall DXUtil_Timer(TIMER_COMMAND command)
     case TIMER_ADVANCE:
         if (stopped) stop += 0.1;
         return 0.0f;
-    case TIMER_GETABSOLUTETIME:
-        return static_cast<FLOAT>(now);
-    case TIMER_GETAPPTIME:
-        return static_cast<FLOAT>(t - base);
+    case TIMER_GETABSOLUTETIME: return static_cast<FLOAT>(now);
+    case TIMER_GETAPPTIME: return static_cast<FLOAT>(t - base);
     case TIMER_GETELAPSEDTIME: {
         const double e = t - last_elapsed;
         last_elapsed = t;
@@ -136,8 +133,10 @@ VOID DXUtil_ConvertWideStringToAnsi(CHAR *dst, const WCHAR *src, int cch)
 VOID DXUtil_ConvertGenericStringToAnsi(CHAR *dst, const TCHAR *src, int cch)
 {
     if (!dst || !src) return;
-    if (cch == -1) std::strcpy(dst, src);
-    else if (cch > 0) lstrcpyn(dst, src, cch);
+    if (cch == -1)
+        std::strcpy(dst, src);
+    else if (cch > 0)
+        lstrcpyn(dst, src, cch);
 }
 VOID DXUtil_ConvertGenericStringToWide(WCHAR *dst, const TCHAR *src, int cch)
 {

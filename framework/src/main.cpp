@@ -58,8 +58,10 @@ std::string quote_arg(const std::string &a)
             ++backslashes;
             continue;
         }
-        if (c == '"') q.append(backslashes * 2 + 1, '\\');
-        else q.append(backslashes, '\\');
+        if (c == '"')
+            q.append(backslashes * 2 + 1, '\\');
+        else
+            q.append(backslashes, '\\');
         backslashes = 0;
         q += c;
     }

@@ -71,7 +71,7 @@ int MessageBox(HWND, LPCTSTR lpText, LPCTSTR lpCaption, UINT uType)
     std::fprintf(stderr, "%s: %s\n", lpCaption ? lpCaption : "Error", lpText ? lpText : "");
     std::fflush(stderr);
     // No user to click: the default button's answer.
-    static const int buttons[][3] = {{IDOK, IDOK, IDOK},         {IDOK, IDCANCEL, IDCANCEL},
+    static const int buttons[][3] = {{IDOK, IDOK, IDOK},           {IDOK, IDCANCEL, IDCANCEL},
                                      {IDABORT, IDRETRY, IDIGNORE}, {IDYES, IDNO, IDCANCEL},
                                      {IDYES, IDNO, IDNO},          {IDRETRY, IDCANCEL, IDCANCEL}};
     const unsigned kind = uType & 0xf;

@@ -4,10 +4,10 @@
 #define D3DX_COMPAT_D3DX8_H
 
 #include "d3d8.h"
-#include "d3dx8math.h"
 #include "d3dx8core.h"
-#include "d3dx8tex.h"
+#include "d3dx8math.h"
 #include "d3dx8mesh.h"
 #include "d3dx8shape.h"
+#include "d3dx8tex.h"
 
 #endif /* D3DX_COMPAT_D3DX8_H */

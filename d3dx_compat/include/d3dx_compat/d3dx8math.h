@@ -140,10 +140,8 @@ public:
     D3DXMATRIX() {}
     D3DXMATRIX(CONST FLOAT *);
     D3DXMATRIX(CONST D3DMATRIX &);
-    D3DXMATRIX(FLOAT _11, FLOAT _12, FLOAT _13, FLOAT _14,
-               FLOAT _21, FLOAT _22, FLOAT _23, FLOAT _24,
-               FLOAT _31, FLOAT _32, FLOAT _33, FLOAT _34,
-               FLOAT _41, FLOAT _42, FLOAT _43, FLOAT _44);
+    D3DXMATRIX(FLOAT _11, FLOAT _12, FLOAT _13, FLOAT _14, FLOAT _21, FLOAT _22, FLOAT _23, FLOAT _24, FLOAT _31,
+               FLOAT _32, FLOAT _33, FLOAT _34, FLOAT _41, FLOAT _42, FLOAT _43, FLOAT _44);
 
     FLOAT &operator()(UINT Row, UINT Col);
     FLOAT operator()(UINT Row, UINT Col) const;
@@ -187,11 +185,10 @@ typedef struct alignas(16) _D3DXMATRIXA16 : public D3DXMATRIX {
     _D3DXMATRIXA16() {}
     _D3DXMATRIXA16(CONST FLOAT *pf) : D3DXMATRIX(pf) {}
     _D3DXMATRIXA16(CONST D3DMATRIX &mat) : D3DXMATRIX(mat) {}
-    _D3DXMATRIXA16(FLOAT f11, FLOAT f12, FLOAT f13, FLOAT f14,
-                   FLOAT f21, FLOAT f22, FLOAT f23, FLOAT f24,
-                   FLOAT f31, FLOAT f32, FLOAT f33, FLOAT f34,
-                   FLOAT f41, FLOAT f42, FLOAT f43, FLOAT f44)
-        : D3DXMATRIX(f11, f12, f13, f14, f21, f22, f23, f24, f31, f32, f33, f34, f41, f42, f43, f44) {}
+    _D3DXMATRIXA16(FLOAT f11, FLOAT f12, FLOAT f13, FLOAT f14, FLOAT f21, FLOAT f22, FLOAT f23, FLOAT f24, FLOAT f31,
+                   FLOAT f32, FLOAT f33, FLOAT f34, FLOAT f41, FLOAT f42, FLOAT f43, FLOAT f44)
+        : D3DXMATRIX(f11, f12, f13, f14, f21, f22, f23, f24, f31, f32, f33, f34, f41, f42, f43, f44)
+    {}
 
     void *operator new(size_t s);
     void *operator new[](size_t s);
@@ -413,12 +410,10 @@ D3DXVECTOR3 *WINAPI D3DXVec3TransformCoord(D3DXVECTOR3 *pOut, CONST D3DXVECTOR3 
 D3DXVECTOR3 *WINAPI D3DXVec3TransformNormal(D3DXVECTOR3 *pOut, CONST D3DXVECTOR3 *pV, CONST D3DXMATRIX *pM);
 /* M = world*view*proj (NULL matrices skipped); NULL viewport returns the NDC point. */
 D3DXVECTOR3 *WINAPI D3DXVec3Project(D3DXVECTOR3 *pOut, CONST D3DXVECTOR3 *pV, CONST D3DVIEWPORT8 *pViewport,
-                                    CONST D3DXMATRIX *pProjection, CONST D3DXMATRIX *pView,
-                                    CONST D3DXMATRIX *pWorld);
+                                    CONST D3DXMATRIX *pProjection, CONST D3DXMATRIX *pView, CONST D3DXMATRIX *pWorld);
 /* Inverse of Project; a singular combined matrix is used as is (not inverted). */
 D3DXVECTOR3 *WINAPI D3DXVec3Unproject(D3DXVECTOR3 *pOut, CONST D3DXVECTOR3 *pV, CONST D3DVIEWPORT8 *pViewport,
-                                      CONST D3DXMATRIX *pProjection, CONST D3DXMATRIX *pView,
-                                      CONST D3DXMATRIX *pWorld);
+                                      CONST D3DXMATRIX *pProjection, CONST D3DXMATRIX *pView, CONST D3DXMATRIX *pWorld);
 
 /* ---- 4D vectors ---- */
 /* The 4D cross product: the vector orthogonal to V1, V2 and V3. */
@@ -472,16 +467,14 @@ D3DXMATRIX *WINAPI D3DXMatrixPerspectiveRH(D3DXMATRIX *pOut, FLOAT w, FLOAT h, F
 D3DXMATRIX *WINAPI D3DXMatrixPerspectiveLH(D3DXMATRIX *pOut, FLOAT w, FLOAT h, FLOAT zn, FLOAT zf);
 D3DXMATRIX *WINAPI D3DXMatrixPerspectiveFovRH(D3DXMATRIX *pOut, FLOAT fovy, FLOAT Aspect, FLOAT zn, FLOAT zf);
 D3DXMATRIX *WINAPI D3DXMatrixPerspectiveFovLH(D3DXMATRIX *pOut, FLOAT fovy, FLOAT Aspect, FLOAT zn, FLOAT zf);
-D3DXMATRIX *WINAPI D3DXMatrixPerspectiveOffCenterRH(D3DXMATRIX *pOut, FLOAT l, FLOAT r, FLOAT b, FLOAT t,
-                                                    FLOAT zn, FLOAT zf);
-D3DXMATRIX *WINAPI D3DXMatrixPerspectiveOffCenterLH(D3DXMATRIX *pOut, FLOAT l, FLOAT r, FLOAT b, FLOAT t,
-                                                    FLOAT zn, FLOAT zf);
+D3DXMATRIX *WINAPI D3DXMatrixPerspectiveOffCenterRH(D3DXMATRIX *pOut, FLOAT l, FLOAT r, FLOAT b, FLOAT t, FLOAT zn,
+                                                    FLOAT zf);
+D3DXMATRIX *WINAPI D3DXMatrixPerspectiveOffCenterLH(D3DXMATRIX *pOut, FLOAT l, FLOAT r, FLOAT b, FLOAT t, FLOAT zn,
+                                                    FLOAT zf);
 D3DXMATRIX *WINAPI D3DXMatrixOrthoRH(D3DXMATRIX *pOut, FLOAT w, FLOAT h, FLOAT zn, FLOAT zf);
 D3DXMATRIX *WINAPI D3DXMatrixOrthoLH(D3DXMATRIX *pOut, FLOAT w, FLOAT h, FLOAT zn, FLOAT zf);
-D3DXMATRIX *WINAPI D3DXMatrixOrthoOffCenterRH(D3DXMATRIX *pOut, FLOAT l, FLOAT r, FLOAT b, FLOAT t, FLOAT zn,
-                                              FLOAT zf);
-D3DXMATRIX *WINAPI D3DXMatrixOrthoOffCenterLH(D3DXMATRIX *pOut, FLOAT l, FLOAT r, FLOAT b, FLOAT t, FLOAT zn,
-                                              FLOAT zf);
+D3DXMATRIX *WINAPI D3DXMatrixOrthoOffCenterRH(D3DXMATRIX *pOut, FLOAT l, FLOAT r, FLOAT b, FLOAT t, FLOAT zn, FLOAT zf);
+D3DXMATRIX *WINAPI D3DXMatrixOrthoOffCenterLH(D3DXMATRIX *pOut, FLOAT l, FLOAT r, FLOAT b, FLOAT t, FLOAT zn, FLOAT zf);
 /* Flattens geometry onto the plane as lit from pLight (w = 0: directional, w = 1: point).
  * The plane is normalized first; the matrix is dot(P, L) * I - L P^T. */
 D3DXMATRIX *WINAPI D3DXMatrixShadow(D3DXMATRIX *pOut, CONST D3DXVECTOR4 *pLight, CONST D3DXPLANE *pPlane);
@@ -508,16 +501,15 @@ D3DXQUATERNION *WINAPI D3DXQuaternionLn(D3DXQUATERNION *pOut, CONST D3DXQUATERNI
 /* For pure q = (t v, w ignored): (sin(t) v, cos(t)); a zero vector part gives the identity. */
 D3DXQUATERNION *WINAPI D3DXQuaternionExp(D3DXQUATERNION *pOut, CONST D3DXQUATERNION *pQ);
 /* Shortest-arc slerp from Q1 (t = 0) to Q2 (t = 1); nearly parallel inputs (1 - |dot| <= 0.001) lerp. */
-D3DXQUATERNION *WINAPI D3DXQuaternionSlerp(D3DXQUATERNION *pOut, CONST D3DXQUATERNION *pQ1,
-                                           CONST D3DXQUATERNION *pQ2, FLOAT t);
+D3DXQUATERNION *WINAPI D3DXQuaternionSlerp(D3DXQUATERNION *pOut, CONST D3DXQUATERNION *pQ1, CONST D3DXQUATERNION *pQ2,
+                                           FLOAT t);
 /* Slerp(Slerp(Q1, C, t), Slerp(A, B, t), 2t(1-t)). */
-D3DXQUATERNION *WINAPI D3DXQuaternionSquad(D3DXQUATERNION *pOut, CONST D3DXQUATERNION *pQ1,
-                                           CONST D3DXQUATERNION *pA, CONST D3DXQUATERNION *pB,
-                                           CONST D3DXQUATERNION *pC, FLOAT t);
+D3DXQUATERNION *WINAPI D3DXQuaternionSquad(D3DXQUATERNION *pOut, CONST D3DXQUATERNION *pQ1, CONST D3DXQUATERNION *pA,
+                                           CONST D3DXQUATERNION *pB, CONST D3DXQUATERNION *pC, FLOAT t);
 /* Control points A, B, C for Squad from Q1 to Q2 (Q0, Q3 the neighbours); C is Q2 on Q1's hemisphere. */
 void WINAPI D3DXQuaternionSquadSetup(D3DXQUATERNION *pAOut, D3DXQUATERNION *pBOut, D3DXQUATERNION *pCOut,
-                                     CONST D3DXQUATERNION *pQ0, CONST D3DXQUATERNION *pQ1,
-                                     CONST D3DXQUATERNION *pQ2, CONST D3DXQUATERNION *pQ3);
+                                     CONST D3DXQUATERNION *pQ0, CONST D3DXQUATERNION *pQ1, CONST D3DXQUATERNION *pQ2,
+                                     CONST D3DXQUATERNION *pQ3);
 /* Slerp(Slerp(Q1, Q2, f+g), Slerp(Q1, Q3, f+g), g/(f+g)). */
 D3DXQUATERNION *WINAPI D3DXQuaternionBaryCentric(D3DXQUATERNION *pOut, CONST D3DXQUATERNION *pQ1,
                                                  CONST D3DXQUATERNION *pQ2, CONST D3DXQUATERNION *pQ3, FLOAT f,

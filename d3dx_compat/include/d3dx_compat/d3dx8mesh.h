@@ -26,8 +26,8 @@
 #define D3DX_COMPAT_D3DX8MESH_H
 
 #include "d3d8.h"
-#include "d3dx8math.h"
 #include "d3dx8core.h"
+#include "d3dx8math.h"
 
 /* ---- dxfile.h: the .x file formats (D3DXSaveMeshToX's Format) ----
  * DXFILEFORMAT_COMPRESSED is OR'd with TEXT or BINARY. */
@@ -71,13 +71,13 @@ typedef DWORD DXFILEFORMAT;
 #define D3DVSD_MAKETOKENTYPE(tokenType) ((((DWORD)(tokenType)) << D3DVSD_TOKENTYPESHIFT) & D3DVSD_TOKENTYPEMASK)
 #define D3DVSD_STREAM(_StreamNumber) (D3DVSD_MAKETOKENTYPE(D3DVSD_TOKEN_STREAM) | (DWORD)(_StreamNumber))
 #define D3DVSD_STREAM_TESS() (D3DVSD_MAKETOKENTYPE(D3DVSD_TOKEN_STREAM) | (D3DVSD_STREAMTESSMASK))
-#define D3DVSD_REG(_VertexRegister, _Type)                                                                  \
-    (D3DVSD_MAKETOKENTYPE(D3DVSD_TOKEN_STREAMDATA) | ((DWORD)(_Type) << D3DVSD_DATATYPESHIFT) |             \
+#define D3DVSD_REG(_VertexRegister, _Type)                                                                             \
+    (D3DVSD_MAKETOKENTYPE(D3DVSD_TOKEN_STREAMDATA) | ((DWORD)(_Type) << D3DVSD_DATATYPESHIFT) |                        \
      (DWORD)(_VertexRegister))
-#define D3DVSD_SKIP(_DWORDCount)                                                                            \
+#define D3DVSD_SKIP(_DWORDCount)                                                                                       \
     (D3DVSD_MAKETOKENTYPE(D3DVSD_TOKEN_STREAMDATA) | 0x10000000u | ((DWORD)(_DWORDCount) << D3DVSD_SKIPCOUNTSHIFT))
-#define D3DVSD_CONST(_ConstantAddress, _Count)                                                              \
-    (D3DVSD_MAKETOKENTYPE(D3DVSD_TOKEN_CONSTMEM) | ((DWORD)(_Count) << D3DVSD_CONSTCOUNTSHIFT) |             \
+#define D3DVSD_CONST(_ConstantAddress, _Count)                                                                         \
+    (D3DVSD_MAKETOKENTYPE(D3DVSD_TOKEN_CONSTMEM) | ((DWORD)(_Count) << D3DVSD_CONSTCOUNTSHIFT) |                       \
      (DWORD)(_ConstantAddress))
 #define D3DVSD_END() 0xFFFFFFFFu
 #define D3DVSD_NOP() 0x00000000u
@@ -144,28 +144,28 @@ static const IID IID_ID3DXMesh = {0xccae5c3b, 0x4dd1, 0x4d0f, {0x99, 0x7e, 0x46,
 
 /* Mesh options - lower 3 bytes only, the upper byte is used by D3DXMESHOPT_*. */
 enum _D3DXMESH {
-    D3DXMESH_32BIT = 0x001,                  /* 32-bit indices; 16-bit if not set */
-    D3DXMESH_DONOTCLIP = 0x002,              /* D3DUSAGE_DONOTCLIP for VB & IB */
-    D3DXMESH_POINTS = 0x004,                 /* D3DUSAGE_POINTS for VB & IB */
-    D3DXMESH_RTPATCHES = 0x008,              /* D3DUSAGE_RTPATCHES for VB & IB */
-    D3DXMESH_NPATCHES = 0x4000,              /* D3DUSAGE_NPATCHES for VB & IB */
-    D3DXMESH_VB_SYSTEMMEM = 0x010,           /* D3DPOOL_SYSTEMMEM for the VB */
-    D3DXMESH_VB_MANAGED = 0x020,             /* D3DPOOL_MANAGED for the VB */
-    D3DXMESH_VB_WRITEONLY = 0x040,           /* D3DUSAGE_WRITEONLY for the VB */
-    D3DXMESH_VB_DYNAMIC = 0x080,             /* D3DUSAGE_DYNAMIC for the VB */
-    D3DXMESH_VB_SOFTWAREPROCESSING = 0x8000, /* D3DUSAGE_SOFTWAREPROCESSING for the VB */
-    D3DXMESH_IB_SYSTEMMEM = 0x100,           /* D3DPOOL_SYSTEMMEM for the IB */
-    D3DXMESH_IB_MANAGED = 0x200,             /* D3DPOOL_MANAGED for the IB */
-    D3DXMESH_IB_WRITEONLY = 0x400,           /* D3DUSAGE_WRITEONLY for the IB */
-    D3DXMESH_IB_DYNAMIC = 0x800,             /* D3DUSAGE_DYNAMIC for the IB */
+    D3DXMESH_32BIT = 0x001,                   /* 32-bit indices; 16-bit if not set */
+    D3DXMESH_DONOTCLIP = 0x002,               /* D3DUSAGE_DONOTCLIP for VB & IB */
+    D3DXMESH_POINTS = 0x004,                  /* D3DUSAGE_POINTS for VB & IB */
+    D3DXMESH_RTPATCHES = 0x008,               /* D3DUSAGE_RTPATCHES for VB & IB */
+    D3DXMESH_NPATCHES = 0x4000,               /* D3DUSAGE_NPATCHES for VB & IB */
+    D3DXMESH_VB_SYSTEMMEM = 0x010,            /* D3DPOOL_SYSTEMMEM for the VB */
+    D3DXMESH_VB_MANAGED = 0x020,              /* D3DPOOL_MANAGED for the VB */
+    D3DXMESH_VB_WRITEONLY = 0x040,            /* D3DUSAGE_WRITEONLY for the VB */
+    D3DXMESH_VB_DYNAMIC = 0x080,              /* D3DUSAGE_DYNAMIC for the VB */
+    D3DXMESH_VB_SOFTWAREPROCESSING = 0x8000,  /* D3DUSAGE_SOFTWAREPROCESSING for the VB */
+    D3DXMESH_IB_SYSTEMMEM = 0x100,            /* D3DPOOL_SYSTEMMEM for the IB */
+    D3DXMESH_IB_MANAGED = 0x200,              /* D3DPOOL_MANAGED for the IB */
+    D3DXMESH_IB_WRITEONLY = 0x400,            /* D3DUSAGE_WRITEONLY for the IB */
+    D3DXMESH_IB_DYNAMIC = 0x800,              /* D3DUSAGE_DYNAMIC for the IB */
     D3DXMESH_IB_SOFTWAREPROCESSING = 0x10000, /* D3DUSAGE_SOFTWAREPROCESSING for the IB */
-    D3DXMESH_VB_SHARE = 0x1000,              /* Clone* only: the clone shares the vertex buffer */
-    D3DXMESH_USEHWONLY = 0x2000,             /* ID3DXSkinMesh::ConvertToBlendedMesh only */
-    D3DXMESH_SYSTEMMEM = 0x110,              /* VB_SYSTEMMEM | IB_SYSTEMMEM */
-    D3DXMESH_MANAGED = 0x220,                /* VB_MANAGED | IB_MANAGED */
-    D3DXMESH_WRITEONLY = 0x440,              /* VB_WRITEONLY | IB_WRITEONLY */
-    D3DXMESH_DYNAMIC = 0x880,                /* VB_DYNAMIC | IB_DYNAMIC */
-    D3DXMESH_SOFTWAREPROCESSING = 0x18000    /* VB_ | IB_SOFTWAREPROCESSING */
+    D3DXMESH_VB_SHARE = 0x1000,               /* Clone* only: the clone shares the vertex buffer */
+    D3DXMESH_USEHWONLY = 0x2000,              /* ID3DXSkinMesh::ConvertToBlendedMesh only */
+    D3DXMESH_SYSTEMMEM = 0x110,               /* VB_SYSTEMMEM | IB_SYSTEMMEM */
+    D3DXMESH_MANAGED = 0x220,                 /* VB_MANAGED | IB_MANAGED */
+    D3DXMESH_WRITEONLY = 0x440,               /* VB_WRITEONLY | IB_WRITEONLY */
+    D3DXMESH_DYNAMIC = 0x880,                 /* VB_DYNAMIC | IB_DYNAMIC */
+    D3DXMESH_SOFTWAREPROCESSING = 0x18000     /* VB_ | IB_SOFTWAREPROCESSING */
 };
 
 /* Option values for D3DXGeneratePMesh / D3DXSimplifyMesh (not provided). */
@@ -222,7 +222,7 @@ typedef struct _D3DXINTERSECTINFO {
     DWORD FaceIndex; /* index of face intersected */
     FLOAT U;         /* barycentric hit coordinates */
     FLOAT V;
-    FLOAT Dist;      /* ray-intersection parameter distance */
+    FLOAT Dist; /* ray-intersection parameter distance */
 } D3DXINTERSECTINFO, *LPD3DXINTERSECTINFO;
 
 struct ID3DXBaseMesh : public IUnknown {
@@ -235,16 +235,15 @@ struct ID3DXBaseMesh : public IUnknown {
     virtual HRESULT STDMETHODCALLTYPE GetDevice(LPDIRECT3DDEVICE8 *ppDevice) = 0;
     virtual HRESULT STDMETHODCALLTYPE CloneMeshFVF(DWORD Options, DWORD FVF, LPDIRECT3DDEVICE8 pD3DDevice,
                                                    LPD3DXMESH *ppCloneMesh) = 0;
-    virtual HRESULT STDMETHODCALLTYPE CloneMesh(DWORD Options, CONST DWORD *pDeclaration,
-                                                LPDIRECT3DDEVICE8 pD3DDevice, LPD3DXMESH *ppCloneMesh) = 0;
+    virtual HRESULT STDMETHODCALLTYPE CloneMesh(DWORD Options, CONST DWORD *pDeclaration, LPDIRECT3DDEVICE8 pD3DDevice,
+                                                LPD3DXMESH *ppCloneMesh) = 0;
     virtual HRESULT STDMETHODCALLTYPE GetVertexBuffer(LPDIRECT3DVERTEXBUFFER8 *ppVB) = 0;
     virtual HRESULT STDMETHODCALLTYPE GetIndexBuffer(LPDIRECT3DINDEXBUFFER8 *ppIB) = 0;
     virtual HRESULT STDMETHODCALLTYPE LockVertexBuffer(DWORD Flags, BYTE **ppData) = 0;
     virtual HRESULT STDMETHODCALLTYPE UnlockVertexBuffer() = 0;
     virtual HRESULT STDMETHODCALLTYPE LockIndexBuffer(DWORD Flags, BYTE **ppData) = 0;
     virtual HRESULT STDMETHODCALLTYPE UnlockIndexBuffer() = 0;
-    virtual HRESULT STDMETHODCALLTYPE GetAttributeTable(D3DXATTRIBUTERANGE *pAttribTable,
-                                                        DWORD *pAttribTableSize) = 0;
+    virtual HRESULT STDMETHODCALLTYPE GetAttributeTable(D3DXATTRIBUTERANGE *pAttribTable, DWORD *pAttribTableSize) = 0;
     virtual HRESULT STDMETHODCALLTYPE ConvertPointRepsToAdjacency(CONST DWORD *pPRep, DWORD *pAdjacency) = 0;
     virtual HRESULT STDMETHODCALLTYPE ConvertAdjacencyToPointReps(CONST DWORD *pAdjacency, DWORD *pPRep) = 0;
     virtual HRESULT STDMETHODCALLTYPE GenerateAdjacency(FLOAT Epsilon, DWORD *pAdjacency) = 0;
@@ -265,8 +264,8 @@ extern "C" {
 HRESULT WINAPI D3DXCreateMesh(DWORD NumFaces, DWORD NumVertices, DWORD Options, CONST DWORD *pDeclaration,
                               LPDIRECT3DDEVICE8 pD3D, LPD3DXMESH *ppMesh);
 
-HRESULT WINAPI D3DXCreateMeshFVF(DWORD NumFaces, DWORD NumVertices, DWORD Options, DWORD FVF,
-                                 LPDIRECT3DDEVICE8 pD3D, LPD3DXMESH *ppMesh);
+HRESULT WINAPI D3DXCreateMeshFVF(DWORD NumFaces, DWORD NumVertices, DWORD Options, DWORD FVF, LPDIRECT3DDEVICE8 pD3D,
+                                 LPD3DXMESH *ppMesh);
 
 HRESULT WINAPI D3DXComputeBoundingSphere(PVOID pPointsFVF, DWORD NumVertices, DWORD FVF, D3DXVECTOR3 *pCenter,
                                          FLOAT *pRadius);
@@ -279,13 +278,12 @@ HRESULT WINAPI D3DXComputeNormals(LPD3DXBASEMESH pMesh, CONST DWORD *pAdjacency)
 HRESULT WINAPI D3DXCreateBuffer(DWORD NumBytes, LPD3DXBUFFER *ppBuffer);
 
 /* The .x file functions: text, binary and compressed .x files. */
-HRESULT WINAPI D3DXLoadMeshFromX(LPSTR pFilename, DWORD Options, LPDIRECT3DDEVICE8 pD3D,
-                                 LPD3DXBUFFER *ppAdjacency, LPD3DXBUFFER *ppMaterials, DWORD *pNumMaterials,
-                                 LPD3DXMESH *ppMesh);
+HRESULT WINAPI D3DXLoadMeshFromX(LPSTR pFilename, DWORD Options, LPDIRECT3DDEVICE8 pD3D, LPD3DXBUFFER *ppAdjacency,
+                                 LPD3DXBUFFER *ppMaterials, DWORD *pNumMaterials, LPD3DXMESH *ppMesh);
 
 HRESULT WINAPI D3DXLoadMeshFromXInMemory(PBYTE Memory, DWORD SizeOfMemory, DWORD Options, LPDIRECT3DDEVICE8 pD3D,
-                                         LPD3DXBUFFER *ppAdjacency, LPD3DXBUFFER *ppMaterials,
-                                         DWORD *pNumMaterials, LPD3DXMESH *ppMesh);
+                                         LPD3DXBUFFER *ppAdjacency, LPD3DXBUFFER *ppMaterials, DWORD *pNumMaterials,
+                                         LPD3DXMESH *ppMesh);
 
 HRESULT WINAPI D3DXSaveMeshToX(LPSTR pFilename, LPD3DXMESH pMesh, CONST DWORD *pAdjacency,
                                CONST LPD3DXMATERIAL pMaterials, DWORD NumMaterials, DWORD Format);
@@ -297,22 +295,21 @@ HRESULT WINAPI D3DXDeclaratorFromFVF(DWORD FVF, DWORD Declaration[MAX_FVF_DECL_S
 HRESULT WINAPI D3DXFVFFromDeclarator(CONST DWORD *pDeclarator, DWORD *pFVF);
 
 HRESULT WINAPI D3DXIntersect(LPD3DXBASEMESH pMesh, CONST D3DXVECTOR3 *pRayPos, CONST D3DXVECTOR3 *pRayDir,
-                             BOOL *pHit,          /* TRUE if any faces were intersected */
-                             DWORD *pFaceIndex,   /* index of the closest face intersected */
-                             FLOAT *pU,           /* barycentric hit coordinates */
-                             FLOAT *pV,           /* barycentric hit coordinates */
-                             FLOAT *pDist,        /* ray-intersection parameter distance */
+                             BOOL *pHit,              /* TRUE if any faces were intersected */
+                             DWORD *pFaceIndex,       /* index of the closest face intersected */
+                             FLOAT *pU,               /* barycentric hit coordinates */
+                             FLOAT *pV,               /* barycentric hit coordinates */
+                             FLOAT *pDist,            /* ray-intersection parameter distance */
                              LPD3DXBUFFER *ppAllHits, /* D3DXINTERSECTINFO for every hit */
                              DWORD *pCountOfHits);    /* number of entries in *ppAllHits */
 
 HRESULT WINAPI D3DXIntersectSubset(LPD3DXBASEMESH pMesh, DWORD AttribId, CONST D3DXVECTOR3 *pRayPos,
-                                   CONST D3DXVECTOR3 *pRayDir, BOOL *pHit, DWORD *pFaceIndex, FLOAT *pU,
-                                   FLOAT *pV, FLOAT *pDist, LPD3DXBUFFER *ppAllHits, DWORD *pCountOfHits);
+                                   CONST D3DXVECTOR3 *pRayDir, BOOL *pHit, DWORD *pFaceIndex, FLOAT *pU, FLOAT *pV,
+                                   FLOAT *pDist, LPD3DXBUFFER *ppAllHits, DWORD *pCountOfHits);
 
 /* No WINAPI: the DirectX 8.1 SDK declares D3DXIntersectTri without it. */
-BOOL D3DXIntersectTri(CONST D3DXVECTOR3 *p0, CONST D3DXVECTOR3 *p1, CONST D3DXVECTOR3 *p2,
-                      CONST D3DXVECTOR3 *pRayPos, CONST D3DXVECTOR3 *pRayDir, FLOAT *pU, FLOAT *pV,
-                      FLOAT *pDist);
+BOOL D3DXIntersectTri(CONST D3DXVECTOR3 *p0, CONST D3DXVECTOR3 *p1, CONST D3DXVECTOR3 *p2, CONST D3DXVECTOR3 *pRayPos,
+                      CONST D3DXVECTOR3 *pRayDir, FLOAT *pU, FLOAT *pV, FLOAT *pDist);
 
 BOOL WINAPI D3DXSphereBoundProbe(CONST D3DXVECTOR3 *pCenter, FLOAT Radius, CONST D3DXVECTOR3 *pRayPosition,
                                  CONST D3DXVECTOR3 *pRayDirection);

@@ -27,19 +27,19 @@ namespace d3dx_compat {
 namespace ffp {
 
 struct FfpShaderSource {
-  std::string vertex;
-  std::string fragment;
+    std::string vertex;
+    std::string fragment;
 };
 
 // The GLSL declaration of the FfpUniforms block (matches ffp_uniforms.h).
-const std::string& uniform_block_glsl();
+const std::string &uniform_block_glsl();
 
 // Generates the program for canonical_key(key). Call check_key() first: an
 // unsupported key yields shaders that still compile but whose output is
 // unspecified.
-FfpShaderSource generate_shaders(const FfpKey& key);
+FfpShaderSource generate_shaders(const FfpKey &key);
 
-}  // namespace ffp
-}  // namespace d3dx_compat
+} // namespace ffp
+} // namespace d3dx_compat
 
-#endif  // D3DX_COMPAT_BACKEND_FFP_SHADER_GEN_H
+#endif // D3DX_COMPAT_BACKEND_FFP_SHADER_GEN_H

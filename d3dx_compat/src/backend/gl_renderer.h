@@ -190,12 +190,36 @@ public:
     // ---- fixed-function drawing. Pipeline state is sent at the next draw.
     // (Each setter marks the pipeline for comparison at the next draw; a draw
     // after none of them, and after no clear or resolve, compares nothing.)
-    void set_depth(const GlDepthState &s) { desired_.depth = s; pipeline_dirty_ = true; }
-    void set_stencil(const GlStencilState &s) { desired_.stencil = s; pipeline_dirty_ = true; }
-    void set_blend(const GlBlendState &s) { desired_.blend = s; pipeline_dirty_ = true; }
-    void set_raster(const GlRasterState &s) { desired_.raster = s; pipeline_dirty_ = true; }
-    void set_write_masks(const GlWriteMasks &s) { desired_.masks = s; pipeline_dirty_ = true; }
-    void set_clip_plane_mask(uint8_t mask) { desired_.clip_mask = mask; pipeline_dirty_ = true; }
+    void set_depth(const GlDepthState &s)
+    {
+        desired_.depth = s;
+        pipeline_dirty_ = true;
+    }
+    void set_stencil(const GlStencilState &s)
+    {
+        desired_.stencil = s;
+        pipeline_dirty_ = true;
+    }
+    void set_blend(const GlBlendState &s)
+    {
+        desired_.blend = s;
+        pipeline_dirty_ = true;
+    }
+    void set_raster(const GlRasterState &s)
+    {
+        desired_.raster = s;
+        pipeline_dirty_ = true;
+    }
+    void set_write_masks(const GlWriteMasks &s)
+    {
+        desired_.masks = s;
+        pipeline_dirty_ = true;
+    }
+    void set_clip_plane_mask(uint8_t mask)
+    {
+        desired_.clip_mask = mask;
+        pipeline_dirty_ = true;
+    }
     void set_texture(int unit, GLuint texture);
     void set_sampler(int unit, const GlSamplerState &s);
     // The program for a canonical key (built on first use), or 0 with *log.

@@ -16,7 +16,9 @@ bool gl_pixel_format_from_d3d(D3DFORMAT format, GlPixelFormat *out)
     case D3DFMT_D16: *out = {GL_DEPTH_COMPONENT16, GL_DEPTH_COMPONENT, GL_UNSIGNED_SHORT, 2, true, false}; return true;
     case D3DFMT_D24X8: *out = {GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, 4, true, false}; return true;
     case D3DFMT_D24S8: *out = {GL_DEPTH24_STENCIL8, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, 4, true, true}; return true;
-    case D3DFMT_D32F_LOCKABLE: *out = {GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT, GL_FLOAT, 4, true, false}; return true;
+    case D3DFMT_D32F_LOCKABLE:
+        *out = {GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT, GL_FLOAT, 4, true, false};
+        return true;
     default: return false;
     }
 }
@@ -88,7 +90,8 @@ namespace d3dx_compat {
 
 bool gl_compare_func_from_d3d(DWORD d3d_cmp, GLenum *out)
 {
-    static const GLenum table[] = {GL_NEVER, GL_LESS, GL_EQUAL, GL_LEQUAL, GL_GREATER, GL_NOTEQUAL, GL_GEQUAL, GL_ALWAYS};
+    static const GLenum table[] = {GL_NEVER,   GL_LESS,     GL_EQUAL,  GL_LEQUAL,
+                                   GL_GREATER, GL_NOTEQUAL, GL_GEQUAL, GL_ALWAYS};
     if (d3d_cmp < D3DCMP_NEVER || d3d_cmp > D3DCMP_ALWAYS) return false;
     *out = table[d3d_cmp - D3DCMP_NEVER];
     return true;
@@ -96,9 +99,17 @@ bool gl_compare_func_from_d3d(DWORD d3d_cmp, GLenum *out)
 
 bool gl_blend_factor_from_d3d(DWORD d3d_blend, GLenum *out)
 {
-    static const GLenum table[] = {GL_ZERO,      GL_ONE,           GL_SRC_COLOR,         GL_ONE_MINUS_SRC_COLOR,
-                                   GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_DST_ALPHA,   GL_ONE_MINUS_DST_ALPHA,
-                                   GL_DST_COLOR, GL_ONE_MINUS_DST_COLOR, GL_SRC_ALPHA_SATURATE};
+    static const GLenum table[] = {GL_ZERO,
+                                   GL_ONE,
+                                   GL_SRC_COLOR,
+                                   GL_ONE_MINUS_SRC_COLOR,
+                                   GL_SRC_ALPHA,
+                                   GL_ONE_MINUS_SRC_ALPHA,
+                                   GL_DST_ALPHA,
+                                   GL_ONE_MINUS_DST_ALPHA,
+                                   GL_DST_COLOR,
+                                   GL_ONE_MINUS_DST_COLOR,
+                                   GL_SRC_ALPHA_SATURATE};
     if (d3d_blend < D3DBLEND_ZERO || d3d_blend > D3DBLEND_SRCALPHASAT) return false;
     *out = table[d3d_blend - D3DBLEND_ZERO];
     return true;
@@ -133,7 +144,8 @@ bool gl_blend_equation_from_d3d(DWORD d3d_blend_op, GLenum *out)
 
 bool gl_stencil_op_from_d3d(DWORD d3d_op, GLenum *out)
 {
-    static const GLenum table[] = {GL_KEEP, GL_ZERO, GL_REPLACE, GL_INCR, GL_DECR, GL_INVERT, GL_INCR_WRAP, GL_DECR_WRAP};
+    static const GLenum table[] = {GL_KEEP, GL_ZERO,   GL_REPLACE,   GL_INCR,
+                                   GL_DECR, GL_INVERT, GL_INCR_WRAP, GL_DECR_WRAP};
     if (d3d_op < D3DSTENCILOP_KEEP || d3d_op > D3DSTENCILOP_DECR) return false;
     *out = table[d3d_op - D3DSTENCILOP_KEEP];
     return true;
@@ -150,9 +162,12 @@ bool gl_wrap_from_d3d_address(DWORD d3d_address, GLenum *out)
 
 bool gl_mag_filter_from_d3d(DWORD d3d_mag, GLenum *out)
 {
-    if (d3d_mag == D3DTEXF_POINT) *out = GL_NEAREST;
-    else if (d3d_mag == D3DTEXF_LINEAR || d3d_mag == D3DTEXF_ANISOTROPIC) *out = GL_LINEAR;
-    else return false;
+    if (d3d_mag == D3DTEXF_POINT)
+        *out = GL_NEAREST;
+    else if (d3d_mag == D3DTEXF_LINEAR || d3d_mag == D3DTEXF_ANISOTROPIC)
+        *out = GL_LINEAR;
+    else
+        return false;
     return true;
 }
 
@@ -180,9 +195,18 @@ bool gl_cull_from_d3d(DWORD d3d_cull, bool *enable, GLenum *face)
 {
     static_assert(gl_front_face_from_d3d() == GL_CW, "the cull mapping assumes GL front = D3D clockwise");
     switch (d3d_cull) {
-    case D3DCULL_NONE: *enable = false; *face = GL_BACK; return true;
-    case D3DCULL_CW: *enable = true; *face = GL_FRONT; return true;
-    case D3DCULL_CCW: *enable = true; *face = GL_BACK; return true;
+    case D3DCULL_NONE:
+        *enable = false;
+        *face = GL_BACK;
+        return true;
+    case D3DCULL_CW:
+        *enable = true;
+        *face = GL_FRONT;
+        return true;
+    case D3DCULL_CCW:
+        *enable = true;
+        *face = GL_BACK;
+        return true;
     default: return false;
     }
 }
@@ -192,12 +216,30 @@ bool gl_primitive_from_d3d(DWORD d3d_type, UINT primitive_count, GLenum *mode, U
     const uint64_t n = primitive_count;
     uint64_t v = 0;
     switch (d3d_type) {
-    case D3DPT_POINTLIST: *mode = GL_POINTS; v = n; break;
-    case D3DPT_LINELIST: *mode = GL_LINES; v = 2 * n; break;
-    case D3DPT_LINESTRIP: *mode = GL_LINE_STRIP; v = n + 1; break;
-    case D3DPT_TRIANGLELIST: *mode = GL_TRIANGLES; v = 3 * n; break;
-    case D3DPT_TRIANGLESTRIP: *mode = GL_TRIANGLE_STRIP; v = n + 2; break;
-    case D3DPT_TRIANGLEFAN: *mode = GL_TRIANGLE_FAN; v = n + 2; break;
+    case D3DPT_POINTLIST:
+        *mode = GL_POINTS;
+        v = n;
+        break;
+    case D3DPT_LINELIST:
+        *mode = GL_LINES;
+        v = 2 * n;
+        break;
+    case D3DPT_LINESTRIP:
+        *mode = GL_LINE_STRIP;
+        v = n + 1;
+        break;
+    case D3DPT_TRIANGLELIST:
+        *mode = GL_TRIANGLES;
+        v = 3 * n;
+        break;
+    case D3DPT_TRIANGLESTRIP:
+        *mode = GL_TRIANGLE_STRIP;
+        v = n + 2;
+        break;
+    case D3DPT_TRIANGLEFAN:
+        *mode = GL_TRIANGLE_FAN;
+        v = n + 2;
+        break;
     default: return false;
     }
     if (v > 0xffffffffu) return false;
@@ -207,8 +249,16 @@ bool gl_primitive_from_d3d(DWORD d3d_type, UINT primitive_count, GLenum *mode, U
 
 bool gl_index_type_from_d3d(D3DFORMAT format, GLenum *type, UINT *bytes)
 {
-    if (format == D3DFMT_INDEX16) { *type = GL_UNSIGNED_SHORT; *bytes = 2; return true; }
-    if (format == D3DFMT_INDEX32) { *type = GL_UNSIGNED_INT; *bytes = 4; return true; }
+    if (format == D3DFMT_INDEX16) {
+        *type = GL_UNSIGNED_SHORT;
+        *bytes = 2;
+        return true;
+    }
+    if (format == D3DFMT_INDEX32) {
+        *type = GL_UNSIGNED_INT;
+        *bytes = 4;
+        return true;
+    }
     return false;
 }
 

@@ -29,7 +29,7 @@ struct GlPixelFormat {
 
 // False for formats outside the subset.
 bool gl_pixel_format_from_d3d(D3DFORMAT format, GlPixelFormat *out);
-bool d3d_format_is_supported_color(D3DFORMAT format);        // A8R8G8B8 X8R8G8B8 R5G6B5 A1R5G5B5
+bool d3d_format_is_supported_color(D3DFORMAT format);         // A8R8G8B8 X8R8G8B8 R5G6B5 A1R5G5B5
 bool d3d_format_is_supported_depth_stencil(D3DFORMAT format); // D16 D24S8 D24X8 D32F_LOCKABLE
 // D3D pitch of a row: bytes per pixel * width rounded up to 4 bytes, which is
 // also GL's default pack/unpack alignment, so rows transfer unchanged.

@@ -56,7 +56,7 @@ ImageStatus check_decode_budget(const char *kind, uint32_t width, uint32_t heigh
                                  " decode budget (e.g. 8192x8192)");
 }
 
-}  // namespace
+} // namespace
 
 ImageStatus read_file_bytes(const std::string &path, std::vector<uint8_t> *out)
 {
@@ -82,7 +82,7 @@ ImageStatus read_file_bytes(const std::string &path, std::vector<uint8_t> *out)
     }
     out->resize(static_cast<size_t>(st.st_size));
     size_t done = 0;
-    while (done < out->size()) {  // never more than the size fstat reported
+    while (done < out->size()) { // never more than the size fstat reported
         const ssize_t n = ::read(fd, out->data() + done, out->size() - done);
         if (n < 0 && errno == EINTR) continue;
         if (n <= 0) {
@@ -104,11 +104,11 @@ ImageStatus read_file_bytes(const std::string &path, std::vector<uint8_t> *out)
 
 namespace {
 
-struct PngContext {  // plain data: it survives a longjmp
+struct PngContext { // plain data: it survives a longjmp
     const uint8_t *data;
     size_t size;
     size_t pos;
-    std::vector<uint8_t> *sink;  // encoder output
+    std::vector<uint8_t> *sink; // encoder output
     char message[256];
 };
 
@@ -119,7 +119,7 @@ void png_error_cb(png_structp png, png_const_charp msg)
     png_longjmp(png, 1);
 }
 
-void png_warning_cb(png_structp, png_const_charp) {}  // ancillary problems are not failures
+void png_warning_cb(png_structp, png_const_charp) {} // ancillary problems are not failures
 
 void png_read_cb(png_structp png, png_bytep out, png_size_t n)
 {
@@ -166,7 +166,7 @@ bool png_read_header(png_structp png, png_infop info, bool expand, PngHeader *h)
     if (color == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
     if (color == PNG_COLOR_TYPE_GRAY && depth < 8) png_set_expand_gray_1_2_4_to_8(png);
     if (trns) png_set_tRNS_to_alpha(png);
-    if (depth == 16) png_set_scale_16(png);  // rounds: (v * 255 + 32767) / 65535
+    if (depth == 16) png_set_scale_16(png); // rounds: (v * 255 + 32767) / 65535
     if (color == PNG_COLOR_TYPE_GRAY || color == PNG_COLOR_TYPE_GRAY_ALPHA) png_set_gray_to_rgb(png);
     if (!h->has_alpha) png_set_filler(png, 0xFF, PNG_FILLER_AFTER);
     png_set_interlace_handling(png);
@@ -186,10 +186,10 @@ bool png_read_rows(png_structp png, png_infop info, png_bytepp rows)
 bool png_write_all(png_structp png, png_infop info, uint32_t w, uint32_t h, bool with_alpha, png_bytepp rows)
 {
     if (setjmp(png_jmpbuf(png))) return false;
-    png_set_IHDR(png, info, w, h, 8, with_alpha ? PNG_COLOR_TYPE_RGB_ALPHA : PNG_COLOR_TYPE_RGB,
-                 PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_set_IHDR(png, info, w, h, 8, with_alpha ? PNG_COLOR_TYPE_RGB_ALPHA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     png_write_info(png, info);
-    if (!with_alpha) png_set_filler(png, 0, PNG_FILLER_AFTER);  // drop the A byte of each RGBA texel
+    if (!with_alpha) png_set_filler(png, 0, PNG_FILLER_AFTER); // drop the A byte of each RGBA texel
     png_write_image(png, rows);
     png_write_end(png, nullptr);
     return true;
@@ -294,8 +294,8 @@ ImageStatus bmp_check(const uint8_t *data, size_t size, ImageFileInfo *info)
     // indexes it with every pixel value, leaving entries past it uninitialised:
     // refuse a pixel whose index is outside the file's palette.
     if (compression == 0 && bpp <= 8) {
-        const int64_t entries = hsz == 12 ? (static_cast<int64_t>(offset) - 14 - 24) / 3
-                                          : (static_cast<int64_t>(offset) - 14 - hsz) / 4;
+        const int64_t entries =
+            hsz == 12 ? (static_cast<int64_t>(offset) - 14 - 24) / 3 : (static_cast<int64_t>(offset) - 14 - hsz) / 4;
         if (entries <= 0) return ImageStatus::bad_data("BMP: palette missing");
         for (int64_t y = 0; y < abs_height; ++y) {
             const uint8_t *row = data + offset + static_cast<uint64_t>(y) * stride;
@@ -334,7 +334,7 @@ ImageStatus bmp_decode(const uint8_t *data, size_t size, ImageRgba8 *out, ImageF
     // D3DX8: rows come out top-down whichever way the file stores them.
     stbi_uc *pixels = stbi_load_from_memory(data, static_cast<int>(size), &w, &h, &comp, 4);
     if (!pixels) return ImageStatus::bad_data(std::string("BMP: ") + stbi_failure_reason());
-    if (file) std::vector<uint8_t>().swap(*file);  // `data` is not read again
+    if (file) std::vector<uint8_t>().swap(*file); // `data` is not read again
     if (static_cast<uint32_t>(w) != info->width || static_cast<uint32_t>(h) != info->height) {
         stbi_image_free(pixels);
         return ImageStatus::bad_data("BMP: decoder disagrees with the header about the size");
@@ -373,11 +373,10 @@ ImageStatus decode_any(const uint8_t *data, size_t size, ImageRgba8 *out, ImageF
     case ImageFileKind::Bmp: return bmp_decode(data, size, out, info, file);
     case ImageFileKind::Unknown: break;
     }
-    return ImageStatus::bad_data(size == 0 ? "empty file"
-                                           : "not a PNG or BMP file (only those formats are read)");
+    return ImageStatus::bad_data(size == 0 ? "empty file" : "not a PNG or BMP file (only those formats are read)");
 }
 
-}  // namespace
+} // namespace
 
 ImageStatus probe_image(const uint8_t *data, size_t size, ImageFileInfo *info)
 {
@@ -438,9 +437,9 @@ ImageStatus encode_bmp(const ImageRgba8 &image, bool with_alpha, std::vector<uin
     put32(v, image.height);
     put16(v, 1);
     put16(v, bpp);
-    put32(v, 0);  // BI_RGB
+    put32(v, 0); // BI_RGB
     put32(v, pixel_bytes);
-    put32(v, 2835);  // 72 dpi
+    put32(v, 2835); // 72 dpi
     put32(v, 2835);
     put32(v, 0);
     put32(v, 0);
@@ -499,7 +498,7 @@ ImageStatus resolve_target(const std::string &path, std::string *target, bool *e
     return ImageStatus::success();
 }
 
-}  // namespace
+} // namespace
 
 ImageStatus write_file_atomic(const std::string &path, const void *data, size_t size, AtomicWriteFault fault)
 {
@@ -507,7 +506,7 @@ ImageStatus write_file_atomic(const std::string &path, const void *data, size_t 
     if (path.back() == '/') return ImageStatus::io_error("'" + path + "' names a directory");
     std::string target;
     bool exists = false;
-    struct stat old{};
+    struct stat old {};
     ImageStatus resolved = resolve_target(path, &target, &exists, &old);
     if (!resolved.ok()) return resolved;
     const std::string shown = target == path ? "'" + path + "'" : "'" + path + "' (-> '" + target + "')";
@@ -570,4 +569,4 @@ ImageStatus write_file_atomic(const std::string &path, const void *data, size_t 
     return ImageStatus::success();
 }
 
-}  // namespace d3dx_compat
+} // namespace d3dx_compat

@@ -41,7 +41,7 @@ struct ImageFileInfo {
     ImageFileKind kind = ImageFileKind::Unknown;
     uint32_t width = 0;
     uint32_t height = 0;
-    bool has_alpha = false;  // the file stores an alpha channel or transparency
+    bool has_alpha = false; // the file stores an alpha channel or transparency
 };
 
 // Outcome of codec and file calls: `ok`, or a one-line message, and whether the
@@ -97,6 +97,6 @@ enum class AtomicWriteFault { None, AfterTempWrite };
 ImageStatus write_file_atomic(const std::string &path, const void *data, size_t size,
                               AtomicWriteFault fault = AtomicWriteFault::None);
 
-}  // namespace d3dx_compat
+} // namespace d3dx_compat
 
 #endif

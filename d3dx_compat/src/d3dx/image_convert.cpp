@@ -23,10 +23,7 @@ uint32_t bytes_per_pixel(PixelLayout layout)
     return (layout == PixelLayout::A8R8G8B8 || layout == PixelLayout::X8R8G8B8) ? 4u : 2u;
 }
 
-bool layout_has_alpha(PixelLayout layout)
-{
-    return layout == PixelLayout::A8R8G8B8 || layout == PixelLayout::A1R5G5B5;
-}
+bool layout_has_alpha(PixelLayout layout) { return layout == PixelLayout::A8R8G8B8 || layout == PixelLayout::A1R5G5B5; }
 
 namespace {
 
@@ -35,7 +32,7 @@ inline uint32_t reduce(uint32_t v, uint32_t max) { return (v * max + 127u) / 255
 inline uint8_t expand5(uint32_t v) { return static_cast<uint8_t>((v << 3) | (v >> 2)); }
 inline uint8_t expand6(uint32_t v) { return static_cast<uint8_t>((v << 2) | (v >> 4)); }
 
-}  // namespace
+} // namespace
 
 uint32_t pack_pixel(const uint8_t rgba[4], PixelLayout layout)
 {
@@ -95,8 +92,7 @@ void store_rgba8_rows(const ImageRgba8 &src, uint32_t first_row, uint32_t rows, 
     }
 }
 
-void load_rgba8(const void *src, size_t src_pitch, PixelLayout layout, uint32_t width, uint32_t height,
-                ImageRgba8 *dst)
+void load_rgba8(const void *src, size_t src_pitch, PixelLayout layout, uint32_t width, uint32_t height, ImageRgba8 *dst)
 {
     const uint32_t bpp = bytes_per_pixel(layout);
     dst->width = width;
@@ -215,7 +211,7 @@ void resample_none(const ImageRgba8 &src, ImageRgba8 *dst)
     for (uint32_t y = 0; y < h; ++y) std::memcpy(dst->row(y), src.row(y), static_cast<size_t>(w) * 4u);
 }
 
-}  // namespace
+} // namespace
 
 ImageRgba8 resample(const ImageRgba8 &src, uint32_t width, uint32_t height, ResampleFilter filter)
 {
@@ -241,4 +237,4 @@ ImageRgba8 next_mip_level(const ImageRgba8 &src, ResampleFilter filter)
     return resample(src, std::max(1u, src.width / 2), std::max(1u, src.height / 2), filter);
 }
 
-}  // namespace d3dx_compat
+} // namespace d3dx_compat

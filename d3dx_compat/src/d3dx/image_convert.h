@@ -17,7 +17,7 @@ namespace d3dx_compat {
 struct ImageRgba8 {
     uint32_t width = 0;
     uint32_t height = 0;
-    std::vector<uint8_t> pixels;  // width * height * 4 bytes
+    std::vector<uint8_t> pixels; // width * height * 4 bytes
 
     uint8_t *row(uint32_t y) { return pixels.data() + static_cast<size_t>(y) * width * 4u; }
     const uint8_t *row(uint32_t y) const { return pixels.data() + static_cast<size_t>(y) * width * 4u; }
@@ -62,10 +62,10 @@ void apply_color_key(ImageRgba8 *image, uint32_t argb_key);
 
 // Resampling filters (the low byte of a D3DX_FILTER value).
 enum class ResampleFilter {
-    None,      // copy the overlapping top-left part; the rest is transparent black
-    Point,     // nearest: source texel floor(x * src_w / dst_w), as Wine's D3DX does
-    Linear,    // bilinear between texel centres, edges clamped
-    Box,       // area average of the source texels a destination texel covers
+    None,   // copy the overlapping top-left part; the rest is transparent black
+    Point,  // nearest: source texel floor(x * src_w / dst_w), as Wine's D3DX does
+    Linear, // bilinear between texel centres, edges clamped
+    Box,    // area average of the source texels a destination texel covers
 };
 
 // Resize src to width x height (both >= 1) with the filter.
@@ -76,6 +76,6 @@ ImageRgba8 resample(const ImageRgba8 &src, uint32_t width, uint32_t height, Resa
 // (a + b + c + d + 2) / 4.
 ImageRgba8 next_mip_level(const ImageRgba8 &src, ResampleFilter filter);
 
-}  // namespace d3dx_compat
+} // namespace d3dx_compat
 
 #endif

@@ -44,8 +44,7 @@ DWORD usage_from_options(DWORD options, bool vertex)
 
 HRESULT check_options(const char *fn, DWORD options, bool clone)
 {
-    if (options & D3DXMESH_USEHWONLY)
-        return report_unsupported(fn, "D3DXMESH_USEHWONLY (an ID3DXSkinMesh option)");
+    if (options & D3DXMESH_USEHWONLY) return report_unsupported(fn, "D3DXMESH_USEHWONLY (an ID3DXSkinMesh option)");
     if (options & D3DXMESH_VB_SHARE && !clone)
         return report_invalid_call(fn, "D3DXMESH_VB_SHARE is only valid for Clone*");
     const DWORD known = kMeshCreateOptions | (clone ? DWORD(D3DXMESH_VB_SHARE) : 0u);
@@ -99,10 +98,22 @@ FvfLayout fvf_layout(DWORD fvf)
         break;
     }
     off = 4 * (l.position_floats + l.blend_floats);
-    if (fvf & D3DFVF_NORMAL) { l.normal = int(off); off += 12; }
-    if (fvf & D3DFVF_PSIZE) { l.psize = int(off); off += 4; }
-    if (fvf & D3DFVF_DIFFUSE) { l.diffuse = int(off); off += 4; }
-    if (fvf & D3DFVF_SPECULAR) { l.specular = int(off); off += 4; }
+    if (fvf & D3DFVF_NORMAL) {
+        l.normal = int(off);
+        off += 12;
+    }
+    if (fvf & D3DFVF_PSIZE) {
+        l.psize = int(off);
+        off += 4;
+    }
+    if (fvf & D3DFVF_DIFFUSE) {
+        l.diffuse = int(off);
+        off += 4;
+    }
+    if (fvf & D3DFVF_SPECULAR) {
+        l.specular = int(off);
+        off += 4;
+    }
     l.tex_count = std::min<UINT>((fvf & D3DFVF_TEXCOUNT_MASK) >> D3DFVF_TEXCOUNT_SHIFT, 8);
     for (UINT i = 0; i < l.tex_count; ++i) {
         // Format code: 0 = 2 floats, 1 = 3, 2 = 4, 3 = 1 (D3DFVF_TEXTUREFORMATn).
@@ -425,8 +436,7 @@ HRESULT Mesh::CloneMeshFVF(DWORD Options, DWORD FVF, LPDIRECT3DDEVICE8 pD3DDevic
     return clone("ID3DXMesh::CloneMeshFVF", Options, FVF, pD3DDevice, ppCloneMesh);
 }
 
-HRESULT Mesh::CloneMesh(DWORD Options, CONST DWORD *pDeclaration, LPDIRECT3DDEVICE8 pD3DDevice,
-                        LPD3DXMESH *ppCloneMesh)
+HRESULT Mesh::CloneMesh(DWORD Options, CONST DWORD *pDeclaration, LPDIRECT3DDEVICE8 pD3DDevice, LPD3DXMESH *ppCloneMesh)
 {
     static const char *const fn = "ID3DXMesh::CloneMesh";
     if (!pDeclaration) return report_invalid_call(fn, "NULL pDeclaration");
@@ -511,9 +521,12 @@ extern "C" HRESULT WINAPI D3DXFVFFromDeclarator(CONST DWORD *pDeclarator, DWORD 
         };
         if (reg == D3DVSDE_POSITION) {
             if (!next(0)) return D3DERR_INVALIDCALL;
-            if (type == D3DVSDT_FLOAT3) fvf |= D3DFVF_XYZ;
-            else if (type == D3DVSDT_FLOAT4) fvf |= D3DFVF_XYZRHW;
-            else return D3DERR_INVALIDCALL;
+            if (type == D3DVSDT_FLOAT3)
+                fvf |= D3DFVF_XYZ;
+            else if (type == D3DVSDT_FLOAT4)
+                fvf |= D3DFVF_XYZRHW;
+            else
+                return D3DERR_INVALIDCALL;
         } else if (reg == D3DVSDE_BLENDWEIGHT) {
             if (!next(1) || type > D3DVSDT_FLOAT4 || (fvf & D3DFVF_POSITION_MASK) != D3DFVF_XYZ)
                 return D3DERR_INVALIDCALL;
@@ -572,8 +585,8 @@ extern "C" HRESULT WINAPI D3DXCreateMeshFVF(DWORD NumFaces, DWORD NumVertices, D
     return hr;
 }
 
-extern "C" HRESULT WINAPI D3DXCreateMesh(DWORD NumFaces, DWORD NumVertices, DWORD Options,
-                                         CONST DWORD *pDeclaration, LPDIRECT3DDEVICE8 pD3D, LPD3DXMESH *ppMesh)
+extern "C" HRESULT WINAPI D3DXCreateMesh(DWORD NumFaces, DWORD NumVertices, DWORD Options, CONST DWORD *pDeclaration,
+                                         LPDIRECT3DDEVICE8 pD3D, LPD3DXMESH *ppMesh)
 {
     static const char *const fn = "D3DXCreateMesh";
     if (!ppMesh) return report_invalid_call(fn, "NULL ppMesh");

@@ -40,8 +40,8 @@ struct MeshData {
     UINT stride = 0;
     DWORD num_vertices = 0;
     DWORD num_faces = 0;
-    std::vector<BYTE> vertices;  // num_vertices * stride
-    std::vector<DWORD> indices;  // num_faces * 3, widened to 32 bits
+    std::vector<BYTE> vertices; // num_vertices * stride
+    std::vector<DWORD> indices; // num_faces * 3, widened to 32 bits
 };
 // Reads vertices (optionally) and indices of any ID3DXBaseMesh.
 HRESULT read_mesh(const char *function, ID3DXBaseMesh *mesh, bool want_vertices, MeshData *out);
@@ -90,9 +90,8 @@ public:
     HRESULT STDMETHODCALLTYPE GenerateAdjacency(FLOAT Epsilon, DWORD *pAdjacency) override;
     HRESULT STDMETHODCALLTYPE LockAttributeBuffer(DWORD Flags, DWORD **ppData) override;
     HRESULT STDMETHODCALLTYPE UnlockAttributeBuffer() override;
-    HRESULT STDMETHODCALLTYPE Optimize(DWORD Flags, CONST DWORD *pAdjacencyIn, DWORD *pAdjacencyOut,
-                                       DWORD *pFaceRemap, LPD3DXBUFFER *ppVertexRemap,
-                                       LPD3DXMESH *ppOptMesh) override;
+    HRESULT STDMETHODCALLTYPE Optimize(DWORD Flags, CONST DWORD *pAdjacencyIn, DWORD *pAdjacencyOut, DWORD *pFaceRemap,
+                                       LPD3DXBUFFER *ppVertexRemap, LPD3DXMESH *ppOptMesh) override;
     HRESULT STDMETHODCALLTYPE OptimizeInplace(DWORD Flags, CONST DWORD *pAdjacencyIn, DWORD *pAdjacencyOut,
                                               DWORD *pFaceRemap, LPD3DXBUFFER *ppVertexRemap) override;
 

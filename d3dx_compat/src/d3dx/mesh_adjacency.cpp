@@ -137,8 +137,8 @@ void adjacency_from_point_reps(const std::vector<DWORD> &indices, DWORD num_face
             const DWORD a = rep(f * 3 + e), b = rep(f * 3 + (e + 1) % 3);
             if (a == b) continue;
             const uint64_t want = (uint64_t(b) << 32) | a;
-            auto it = std::lower_bound(edges.begin(), edges.end(), want,
-                                       [](const Edge &x, uint64_t k) { return x.key < k; });
+            auto it =
+                std::lower_bound(edges.begin(), edges.end(), want, [](const Edge &x, uint64_t k) { return x.key < k; });
             for (; it != edges.end() && it->key == want; ++it)
                 if (it->face != f) {
                     out = it->face;
@@ -172,7 +172,8 @@ HRESULT Mesh::ConvertPointRepsToAdjacency(CONST DWORD *pPRep, DWORD *pAdjacency)
     if (FAILED(hr)) return hr;
     if (pPRep)
         for (DWORD v = 0; v < m.num_vertices; ++v)
-            if (pPRep[v] >= m.num_vertices) return report_invalid_call(fn, "a point representative beyond the vertices");
+            if (pPRep[v] >= m.num_vertices)
+                return report_invalid_call(fn, "a point representative beyond the vertices");
     // NULL pPRep: every vertex is its own representative.
     adjacency_from_point_reps(m.indices, m.num_faces, pPRep, pAdjacency);
     return D3D_OK;

@@ -202,18 +202,17 @@ extern "C" HRESULT WINAPI D3DXComputeNormals(LPD3DXBASEMESH pMesh, CONST DWORD *
     return pMesh->UnlockVertexBuffer();
 }
 
-extern "C" HRESULT WINAPI D3DXIntersect(LPD3DXBASEMESH pMesh, CONST D3DXVECTOR3 *pRayPos,
-                                        CONST D3DXVECTOR3 *pRayDir, BOOL *pHit, DWORD *pFaceIndex, FLOAT *pU,
-                                        FLOAT *pV, FLOAT *pDist, LPD3DXBUFFER *ppAllHits, DWORD *pCountOfHits)
+extern "C" HRESULT WINAPI D3DXIntersect(LPD3DXBASEMESH pMesh, CONST D3DXVECTOR3 *pRayPos, CONST D3DXVECTOR3 *pRayDir,
+                                        BOOL *pHit, DWORD *pFaceIndex, FLOAT *pU, FLOAT *pV, FLOAT *pDist,
+                                        LPD3DXBUFFER *ppAllHits, DWORD *pCountOfHits)
 {
-    return intersect("D3DXIntersect", pMesh, nullptr, 0, pRayPos, pRayDir, pHit, pFaceIndex, pU, pV, pDist,
-                     ppAllHits, pCountOfHits);
+    return intersect("D3DXIntersect", pMesh, nullptr, 0, pRayPos, pRayDir, pHit, pFaceIndex, pU, pV, pDist, ppAllHits,
+                     pCountOfHits);
 }
 
 extern "C" HRESULT WINAPI D3DXIntersectSubset(LPD3DXBASEMESH pMesh, DWORD AttribId, CONST D3DXVECTOR3 *pRayPos,
                                               CONST D3DXVECTOR3 *pRayDir, BOOL *pHit, DWORD *pFaceIndex, FLOAT *pU,
-                                              FLOAT *pV, FLOAT *pDist, LPD3DXBUFFER *ppAllHits,
-                                              DWORD *pCountOfHits)
+                                              FLOAT *pV, FLOAT *pDist, LPD3DXBUFFER *ppAllHits, DWORD *pCountOfHits)
 {
     static const char *const fn = "D3DXIntersectSubset";
     if (!pMesh) return report_invalid_call(fn, "NULL pMesh");
@@ -226,8 +225,8 @@ extern "C" HRESULT WINAPI D3DXIntersectSubset(LPD3DXBASEMESH pMesh, DWORD Attrib
     if (SUCCEEDED(hr)) {
         const std::vector<DWORD> copy(attrib, attrib + mesh->GetNumFaces());
         mesh->UnlockAttributeBuffer();
-        hr = intersect(fn, pMesh, copy.data(), AttribId, pRayPos, pRayDir, pHit, pFaceIndex, pU, pV, pDist,
-                       ppAllHits, pCountOfHits);
+        hr = intersect(fn, pMesh, copy.data(), AttribId, pRayPos, pRayDir, pHit, pFaceIndex, pU, pV, pDist, ppAllHits,
+                       pCountOfHits);
     }
     mesh->Release();
     return hr;
@@ -248,8 +247,8 @@ extern "C" BOOL D3DXIntersectTri(CONST D3DXVECTOR3 *p0, CONST D3DXVECTOR3 *p1, C
 }
 
 // TRUE when the ray (its positive half) meets the sphere; touching is a miss.
-extern "C" BOOL WINAPI D3DXSphereBoundProbe(CONST D3DXVECTOR3 *pCenter, FLOAT Radius,
-                                            CONST D3DXVECTOR3 *pRayPosition, CONST D3DXVECTOR3 *pRayDirection)
+extern "C" BOOL WINAPI D3DXSphereBoundProbe(CONST D3DXVECTOR3 *pCenter, FLOAT Radius, CONST D3DXVECTOR3 *pRayPosition,
+                                            CONST D3DXVECTOR3 *pRayDirection)
 {
     if (!pCenter || !pRayPosition || !pRayDirection) return FALSE;
     const V3 oc = sub(load(&pRayPosition->x), load(&pCenter->x)), d = load(&pRayDirection->x);

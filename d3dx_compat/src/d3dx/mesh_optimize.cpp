@@ -63,8 +63,10 @@ void forsyth_order(const std::vector<DWORD> &indices, std::vector<DWORD> &faces,
         float s = 0.0f;
         const int p = cache_pos[v];
         if (p >= 0) {
-            if (p < 3) s = 0.75f;
-            else s = std::pow(1.0f - float(p - 3) / float(kCache - 3), 1.5f);
+            if (p < 3)
+                s = 0.75f;
+            else
+                s = std::pow(1.0f - float(p - 3) / float(kCache - 3), 1.5f);
         }
         return s + 2.0f * std::pow(float(remaining[v]), -0.5f);
     };
@@ -73,8 +75,8 @@ void forsyth_order(const std::vector<DWORD> &indices, std::vector<DWORD> &faces,
     std::vector<float> fscore(n);
     std::vector<char> done(n, 0);
     for (size_t i = 0; i < n; ++i)
-        fscore[i] = vscore[indices[faces[i] * 3]] + vscore[indices[faces[i] * 3 + 1]] +
-                    vscore[indices[faces[i] * 3 + 2]];
+        fscore[i] =
+            vscore[indices[faces[i] * 3]] + vscore[indices[faces[i] * 3 + 1]] + vscore[indices[faces[i] * 3 + 2]];
     std::vector<DWORD> cache, out;
     out.reserve(n);
     size_t scan = 0; // lowest face not yet emitted (fallback)

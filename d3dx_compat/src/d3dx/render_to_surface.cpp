@@ -66,7 +66,8 @@ HRESULT RenderToSurface::set_multisample(D3DMULTISAMPLE_TYPE type)
     static const char *const fn = "D3DXCompatRenderToSurfaceMultiSample";
     const unsigned n = static_cast<unsigned>(type);
     if (n == 1 || n > 16)
-        return report_invalid_call(fn, ("MultiSampleType " + std::to_string(n) + " is not a D3DMULTISAMPLE_TYPE").c_str());
+        return report_invalid_call(fn,
+                                   ("MultiSampleType " + std::to_string(n) + " is not a D3DMULTISAMPLE_TYPE").c_str());
     if (in_scene_) return report_invalid_call(fn, "called between BeginScene and EndScene");
     if (type == samples_ && (n == 0 || msaa_.color)) return D3D_OK;
     if (n == 0) {
@@ -88,9 +89,9 @@ HRESULT RenderToSurface::set_multisample(D3DMULTISAMPLE_TYPE type)
     for (D3DFORMAT f : {desc_.Format, desc_.DepthStencil ? desc_.DepthStencilFormat : D3DFMT_UNKNOWN}) {
         if (f == D3DFMT_UNKNOWN) continue;
         const uint64_t bytes = d3d_surface_bytes(f, desc_.Width, desc_.Height);
-        const HRESULT sized = check_resource_bytes(
-            fn, ("a " + std::to_string(n) + "-sample renderbuffer").c_str(),
-            bytes > UINT64_MAX / n ? UINT64_MAX : bytes * n, D3DERR_OUTOFVIDEOMEMORY);
+        const HRESULT sized =
+            check_resource_bytes(fn, ("a " + std::to_string(n) + "-sample renderbuffer").c_str(),
+                                 bytes > UINT64_MAX / n ? UINT64_MAX : bytes * n, D3DERR_OUTOFVIDEOMEMORY);
         if (FAILED(sized)) return sized;
     }
     device_->make_current();
@@ -108,9 +109,11 @@ HRESULT RenderToSurface::set_multisample(D3DMULTISAMPLE_TYPE type)
         bool listed = false;
         for (GLint c : counts) listed = listed || c == static_cast<GLint>(n);
         if (!listed)
-            return report_invalid_call(fn, (count + " are not offered by GL for the " +
-                                            (f == color.internal_format ? "colour" : "depth") +
-                                            " format (it offers " + join(counts) + ")").c_str(),
+            return report_invalid_call(fn,
+                                       (count + " are not offered by GL for the " +
+                                        (f == color.internal_format ? "colour" : "depth") + " format (it offers " +
+                                        join(counts) + ")")
+                                           .c_str(),
                                        D3DERR_NOTAVAILABLE);
     }
     release_multisample();
@@ -128,10 +131,9 @@ HRESULT RenderToSurface::allocate_multisample(const char *fn)
     if (desc_.DepthStencil) gl_pixel_format_from_d3d(desc_.DepthStencilFormat, &depth);
     const GLsizei n = static_cast<GLsizei>(samples_);
     std::string why;
-    if (device_->renderer().create_multisample(n, color.internal_format,
-                                               desc_.DepthStencil ? depth.internal_format : GLenum(0), depth.stencil,
-                                               static_cast<GLsizei>(desc_.Width), static_cast<GLsizei>(desc_.Height),
-                                               &msaa_, &why))
+    if (device_->renderer().create_multisample(
+            n, color.internal_format, desc_.DepthStencil ? depth.internal_format : GLenum(0), depth.stencil,
+            static_cast<GLsizei>(desc_.Width), static_cast<GLsizei>(desc_.Height), &msaa_, &why))
         return D3D_OK;
     return report_invalid_call(fn, (std::to_string(n) + " samples: " + why).c_str(), D3DERR_NOTAVAILABLE);
 }

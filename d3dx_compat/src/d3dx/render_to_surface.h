@@ -69,14 +69,14 @@ private:
     GlMultisampleTarget msaa_; // renderbuffers while samples_ != NONE
 
     // Open scene only:
-    Surface8 *surface_ = nullptr;        // AddRef'd destination
+    Surface8 *surface_ = nullptr;              // AddRef'd destination
     IDirect3DSurface8 *temp_target_ = nullptr; // when the destination is not a render target
     IDirect3DSurface8 *depth_stencil_ = nullptr;
     IDirect3DSurface8 *saved_render_target_ = nullptr;
     IDirect3DSurface8 *saved_depth_stencil_ = nullptr;
     D3DVIEWPORT8 saved_viewport_ = {};
     GLuint saved_fbo_ = 0;
-    bool msaa_scene_ = false;         // fbo_ holds the multisampled renderbuffers
+    bool msaa_scene_ = false;            // fbo_ holds the multisampled renderbuffers
     Surface8 *resolve_target_ = nullptr; // surface_ or temp_target_ (not a reference of its own)
     D3DVIEWPORT8 scene_viewport_ = {};   // the region resolved
 };

@@ -13,8 +13,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "d3dx8shape.h"
 #include "d3dx/mesh.h"
+#include "d3dx8shape.h"
 #include "device/diagnostics.h"
 
 using namespace d3dx_compat;
@@ -38,8 +38,7 @@ struct Shape {
 };
 
 // Mesh and adjacency from a built shape; *ppMesh / *ppAdjacency only on success.
-HRESULT finish(const char *fn, IDirect3DDevice8 *device, const Shape &s, LPD3DXMESH *ppMesh,
-               LPD3DXBUFFER *ppAdjacency)
+HRESULT finish(const char *fn, IDirect3DDevice8 *device, const Shape &s, LPD3DXMESH *ppMesh, LPD3DXBUFFER *ppAdjacency)
 {
     Mesh *m = nullptr;
     HRESULT hr = Mesh::create(fn, DWORD(s.i.size() / 3), DWORD(s.v.size()), D3DXMESH_MANAGED,
@@ -85,8 +84,8 @@ HRESULT check_size(const char *fn, uint64_t vertices, uint64_t faces)
 
 } // namespace
 
-extern "C" HRESULT WINAPI D3DXCreatePolygon(LPDIRECT3DDEVICE8 pDevice, FLOAT Length, UINT Sides,
-                                            LPD3DXMESH *ppMesh, LPD3DXBUFFER *ppAdjacency)
+extern "C" HRESULT WINAPI D3DXCreatePolygon(LPDIRECT3DDEVICE8 pDevice, FLOAT Length, UINT Sides, LPD3DXMESH *ppMesh,
+                                            LPD3DXBUFFER *ppAdjacency)
 {
     static const char *const fn = "D3DXCreatePolygon";
     if (!pDevice || !ppMesh) return report_invalid_call(fn, "NULL pDevice or ppMesh");
@@ -116,9 +115,9 @@ extern "C" HRESULT WINAPI D3DXCreateBox(LPDIRECT3DDEVICE8 pDevice, FLOAT Width, 
     // Four corners per side, sides in the order -x, +y, +x, -y, +z, -z; each
     // side two faces (a, b, c) and (c, d, a).
     static const signed char corners[24][3] = {
-        {-1, -1, -1}, {-1, -1, 1}, {-1, 1, 1},  {-1, 1, -1}, {-1, 1, -1}, {-1, 1, 1},  {1, 1, 1},   {1, 1, -1},
-        {1, 1, -1},   {1, 1, 1},   {1, -1, 1},  {1, -1, -1}, {-1, -1, 1}, {-1, -1, -1}, {1, -1, -1}, {1, -1, 1},
-        {-1, -1, 1},  {1, -1, 1},  {1, 1, 1},   {-1, 1, 1},  {-1, -1, -1}, {-1, 1, -1}, {1, 1, -1},  {1, -1, -1}};
+        {-1, -1, -1}, {-1, -1, 1}, {-1, 1, 1}, {-1, 1, -1}, {-1, 1, -1},  {-1, 1, 1},   {1, 1, 1},   {1, 1, -1},
+        {1, 1, -1},   {1, 1, 1},   {1, -1, 1}, {1, -1, -1}, {-1, -1, 1},  {-1, -1, -1}, {1, -1, -1}, {1, -1, 1},
+        {-1, -1, 1},  {1, -1, 1},  {1, 1, 1},  {-1, 1, 1},  {-1, -1, -1}, {-1, 1, -1},  {1, 1, -1},  {1, -1, -1}};
     static const signed char normals[6][3] = {{-1, 0, 0}, {0, 1, 0}, {1, 0, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
     const float hw = Width / 2.0f, hh = Height / 2.0f, hd = Depth / 2.0f;
     Shape s;
@@ -175,8 +174,7 @@ extern "C" HRESULT WINAPI D3DXCreateSphere(LPDIRECT3DDEVICE8 pDevice, FLOAT Radi
 }
 
 extern "C" HRESULT WINAPI D3DXCreateCylinder(LPDIRECT3DDEVICE8 pDevice, FLOAT Radius1, FLOAT Radius2, FLOAT Length,
-                                             UINT Slices, UINT Stacks, LPD3DXMESH *ppMesh,
-                                             LPD3DXBUFFER *ppAdjacency)
+                                             UINT Slices, UINT Stacks, LPD3DXMESH *ppMesh, LPD3DXBUFFER *ppAdjacency)
 {
     static const char *const fn = "D3DXCreateCylinder";
     if (!pDevice || !ppMesh) return report_invalid_call(fn, "NULL pDevice or ppMesh");
@@ -241,8 +239,8 @@ extern "C" HRESULT WINAPI D3DXCreateCylinder(LPDIRECT3DDEVICE8 pDevice, FLOAT Ra
     return finish(fn, pDevice, s, ppMesh, ppAdjacency);
 }
 
-extern "C" HRESULT WINAPI D3DXCreateTorus(LPDIRECT3DDEVICE8 pDevice, FLOAT InnerRadius, FLOAT OuterRadius,
-                                          UINT Sides, UINT Rings, LPD3DXMESH *ppMesh, LPD3DXBUFFER *ppAdjacency)
+extern "C" HRESULT WINAPI D3DXCreateTorus(LPDIRECT3DDEVICE8 pDevice, FLOAT InnerRadius, FLOAT OuterRadius, UINT Sides,
+                                          UINT Rings, LPD3DXMESH *ppMesh, LPD3DXBUFFER *ppAdjacency)
 {
     static const char *const fn = "D3DXCreateTorus";
     if (!pDevice || !ppMesh) return report_invalid_call(fn, "NULL pDevice or ppMesh");
@@ -284,14 +282,14 @@ extern "C" HRESULT WINAPI D3DXCreateTorus(LPDIRECT3DDEVICE8 pDevice, FLOAT Inner
     return finish(fn, pDevice, s, ppMesh, ppAdjacency);
 }
 
-extern "C" HRESULT WINAPI D3DXCreateTextA(LPDIRECT3DDEVICE8, HDC, LPCSTR, FLOAT, FLOAT, LPD3DXMESH *,
-                                          LPD3DXBUFFER *, LPGLYPHMETRICSFLOAT)
+extern "C" HRESULT WINAPI D3DXCreateTextA(LPDIRECT3DDEVICE8, HDC, LPCSTR, FLOAT, FLOAT, LPD3DXMESH *, LPD3DXBUFFER *,
+                                          LPGLYPHMETRICSFLOAT)
 {
     return report_unsupported("D3DXCreateTextA", "text meshes (they outline a GDI font on an HDC)", E_NOTIMPL);
 }
 
-extern "C" HRESULT WINAPI D3DXCreateTextW(LPDIRECT3DDEVICE8, HDC, LPCWSTR, FLOAT, FLOAT, LPD3DXMESH *,
-                                          LPD3DXBUFFER *, LPGLYPHMETRICSFLOAT)
+extern "C" HRESULT WINAPI D3DXCreateTextW(LPDIRECT3DDEVICE8, HDC, LPCWSTR, FLOAT, FLOAT, LPD3DXMESH *, LPD3DXBUFFER *,
+                                          LPGLYPHMETRICSFLOAT)
 {
     return report_unsupported("D3DXCreateTextW", "text meshes (they outline a GDI font on an HDC)", E_NOTIMPL);
 }

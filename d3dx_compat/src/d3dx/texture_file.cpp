@@ -14,8 +14,8 @@
 //   D3DX does for non-palettized surfaces, pSrcPalette is ignored on saving
 //   (any value, read never) and pPalette is never written on loading.
 // - Every failure prints one line "d3dx_compat: <function>: <why>" to stderr.
-#include "d3dx_call.h"
 #include "d3dx8tex.h"
+#include "d3dx_call.h"
 
 #include "image_codec.h"
 #include "image_convert.h"
@@ -78,7 +78,7 @@ bool parse_filter(DWORD filter, DWORD dflt, ResampleFilter *out)
     case D3DX_FILTER_NONE: *out = ResampleFilter::None; return true;
     case D3DX_FILTER_POINT: *out = ResampleFilter::Point; return true;
     case D3DX_FILTER_LINEAR: *out = ResampleFilter::Linear; return true;
-    case D3DX_FILTER_TRIANGLE:  // area average: equal weights, not D3DX's tent
+    case D3DX_FILTER_TRIANGLE: // area average: equal weights, not D3DX's tent
     case D3DX_FILTER_BOX: *out = ResampleFilter::Box; return true;
     default: return false;
     }
@@ -130,8 +130,8 @@ bool may_lock(const D3DSURFACE_DESC &desc)
 // image surface and CopyRects, as D3D8 code does. A lockable surface is
 // written in bands of rows (the device's lock buffer is one band, not a second
 // full image); `*image` is freed once written.
-HRESULT upload_surface(const char *fn, IDirect3DDevice8 *device, IDirect3DSurface8 *surface, const D3DSURFACE_DESC &desc,
-                       PixelLayout layout, ImageRgba8 *image)
+HRESULT upload_surface(const char *fn, IDirect3DDevice8 *device, IDirect3DSurface8 *surface,
+                       const D3DSURFACE_DESC &desc, PixelLayout layout, ImageRgba8 *image)
 {
     D3DLOCKED_RECT lr;
     if (may_lock(desc)) {
@@ -202,7 +202,8 @@ HRESULT save_surface(const char *fn, LPCSTR file, D3DXIMAGE_FILEFORMAT dest_form
     if (!surface) return d3dx_fail(fn, D3DERR_INVALIDCALL, "pSrcSurface is NULL");
     if (dest_format != D3DXIFF_PNG && dest_format != D3DXIFF_BMP)
         return d3dx_fail(fn, D3DERR_INVALIDCALL,
-                    std::string(file_format_name(dest_format)) + " is not supported; use D3DXIFF_PNG or D3DXIFF_BMP");
+                         std::string(file_format_name(dest_format)) +
+                             " is not supported; use D3DXIFF_PNG or D3DXIFF_BMP");
     D3DSURFACE_DESC desc;
     HRESULT hr = surface->GetDesc(&desc);
     if (FAILED(hr)) return d3dx_fail(fn, hr, "GetDesc failed");
@@ -240,7 +241,7 @@ void fill_info(const ImageFileInfo &fi, D3DXIMAGE_INFO *info)
     info->Height = fi.height;
     info->Depth = 1;
     info->MipLevels = 1;
-    info->Format = fi.has_alpha ? D3DFMT_A8R8G8B8 : D3DFMT_X8R8G8B8;  // what the file decodes to here
+    info->Format = fi.has_alpha ? D3DFMT_A8R8G8B8 : D3DFMT_X8R8G8B8; // what the file decodes to here
     info->ResourceType = D3DRTYPE_TEXTURE;
     info->ImageFileFormat = fi.kind == ImageFileKind::Png ? D3DXIFF_PNG : D3DXIFF_BMP;
 }
@@ -250,8 +251,8 @@ HRESULT not_wide(const char *fn)
     return d3dx_fail(fn, E_NOTIMPL, "wide-character file names are not supported; use the A function");
 }
 
-}  // namespace
-}  // namespace d3dx_compat
+} // namespace
+} // namespace d3dx_compat
 
 using namespace d3dx_compat;
 
@@ -277,12 +278,11 @@ HRESULT WINAPI D3DXGetImageInfoFromFileA(LPCSTR pSrcFile, D3DXIMAGE_INFO *pSrcIn
 HRESULT WINAPI D3DXGetImageInfoFromFileW(LPCWSTR, D3DXIMAGE_INFO *) { return not_wide("D3DXGetImageInfoFromFileW"); }
 
 HRESULT WINAPI D3DXCreateTextureFromFileExA(LPDIRECT3DDEVICE8 pDevice, LPCSTR pSrcFile, UINT Width, UINT Height,
-                                            UINT MipLevels, DWORD Usage, D3DFORMAT Format, D3DPOOL Pool,
-                                            DWORD Filter, DWORD MipFilter, D3DCOLOR ColorKey,
-                                            D3DXIMAGE_INFO *pSrcInfo, PALETTEENTRY *pPalette,
-                                            LPDIRECT3DTEXTURE8 *ppTexture)
+                                            UINT MipLevels, DWORD Usage, D3DFORMAT Format, D3DPOOL Pool, DWORD Filter,
+                                            DWORD MipFilter, D3DCOLOR ColorKey, D3DXIMAGE_INFO *pSrcInfo,
+                                            PALETTEENTRY *pPalette, LPDIRECT3DTEXTURE8 *ppTexture)
 {
-    (void)pPalette;  // no palettized formats: nothing to return
+    (void)pPalette; // no palettized formats: nothing to return
     const char *fn = "D3DXCreateTextureFromFileExA";
     if (!pDevice) return d3dx_fail(fn, D3DERR_INVALIDCALL, "pDevice is NULL");
     if (!pSrcFile) return d3dx_fail(fn, D3DERR_INVALIDCALL, "pSrcFile is NULL");
@@ -313,7 +313,7 @@ HRESULT WINAPI D3DXCreateTextureFromFileExA(LPDIRECT3DDEVICE8 pDevice, LPCSTR pS
         PixelLayout layout;
         if (!pixel_layout_from_d3dformat(static_cast<uint32_t>(format), &layout))
             return d3dx_fail(fn, D3DERR_INVALIDCALL,
-                        format_name(format) + " is not supported (A8R8G8B8, X8R8G8B8, R5G6B5, A1R5G5B5 are)");
+                             format_name(format) + " is not supported (A8R8G8B8, X8R8G8B8, R5G6B5, A1R5G5B5 are)");
 
         apply_color_key(&src, ColorKey);
 
@@ -343,7 +343,8 @@ HRESULT WINAPI D3DXCreateTextureFromFileExA(LPDIRECT3DDEVICE8 pDevice, LPCSTR pS
         for (DWORD level = 0; level < count; ++level) {
             const D3DSURFACE_DESC &desc = descs[level];
             ImageRgba8 next;
-            if (level + 1 < count) next = resample(level_image, descs[level + 1].Width, descs[level + 1].Height, mip_filter);
+            if (level + 1 < count)
+                next = resample(level_image, descs[level + 1].Width, descs[level + 1].Height, mip_filter);
             ComRef<IDirect3DSurface8> surface;
             hr = tex->GetSurfaceLevel(level, surface.out());
             if (FAILED(hr)) return d3dx_fail(fn, hr, "GetSurfaceLevel failed");
@@ -368,9 +369,8 @@ HRESULT WINAPI D3DXCreateTextureFromFileExW(LPDIRECT3DDEVICE8, LPCWSTR, UINT, UI
 
 HRESULT WINAPI D3DXCreateTextureFromFileA(LPDIRECT3DDEVICE8 pDevice, LPCSTR pSrcFile, LPDIRECT3DTEXTURE8 *ppTexture)
 {
-    return D3DXCreateTextureFromFileExA(pDevice, pSrcFile, D3DX_DEFAULT, D3DX_DEFAULT, D3DX_DEFAULT, 0,
-                                        D3DFMT_UNKNOWN, D3DPOOL_MANAGED, D3DX_DEFAULT, D3DX_DEFAULT, 0, nullptr,
-                                        nullptr, ppTexture);
+    return D3DXCreateTextureFromFileExA(pDevice, pSrcFile, D3DX_DEFAULT, D3DX_DEFAULT, D3DX_DEFAULT, 0, D3DFMT_UNKNOWN,
+                                        D3DPOOL_MANAGED, D3DX_DEFAULT, D3DX_DEFAULT, 0, nullptr, nullptr, ppTexture);
 }
 
 HRESULT WINAPI D3DXCreateTextureFromFileW(LPDIRECT3DDEVICE8, LPCWSTR, LPDIRECT3DTEXTURE8 *)
@@ -378,11 +378,10 @@ HRESULT WINAPI D3DXCreateTextureFromFileW(LPDIRECT3DDEVICE8, LPCWSTR, LPDIRECT3D
     return not_wide("D3DXCreateTextureFromFileW");
 }
 
-HRESULT WINAPI D3DXSaveSurfaceToFileA(LPCSTR pDestFile, D3DXIMAGE_FILEFORMAT DestFormat,
-                                      LPDIRECT3DSURFACE8 pSrcSurface, CONST PALETTEENTRY *pSrcPalette,
-                                      CONST RECT *pSrcRect)
+HRESULT WINAPI D3DXSaveSurfaceToFileA(LPCSTR pDestFile, D3DXIMAGE_FILEFORMAT DestFormat, LPDIRECT3DSURFACE8 pSrcSurface,
+                                      CONST PALETTEENTRY *pSrcPalette, CONST RECT *pSrcRect)
 {
-    (void)pSrcPalette;  // ignored, never read: no supported format is palettized (see the top of the file)
+    (void)pSrcPalette; // ignored, never read: no supported format is palettized (see the top of the file)
     return save_surface("D3DXSaveSurfaceToFileA", pDestFile, DestFormat, pSrcSurface, pSrcRect);
 }
 
@@ -395,7 +394,7 @@ HRESULT WINAPI D3DXSaveSurfaceToFileW(LPCWSTR, D3DXIMAGE_FILEFORMAT, LPDIRECT3DS
 HRESULT WINAPI D3DXSaveTextureToFileA(LPCSTR pDestFile, D3DXIMAGE_FILEFORMAT DestFormat,
                                       LPDIRECT3DBASETEXTURE8 pSrcTexture, CONST PALETTEENTRY *pSrcPalette)
 {
-    (void)pSrcPalette;  // ignored, never read: no supported format is palettized
+    (void)pSrcPalette; // ignored, never read: no supported format is palettized
     const char *fn = "D3DXSaveTextureToFileA";
     if (!pSrcTexture) return d3dx_fail(fn, D3DERR_INVALIDCALL, "pSrcTexture is NULL");
     if (pSrcTexture->GetType() != D3DRTYPE_TEXTURE)
@@ -403,7 +402,7 @@ HRESULT WINAPI D3DXSaveTextureToFileA(LPCSTR pDestFile, D3DXIMAGE_FILEFORMAT Des
     ComRef<IDirect3DTexture8> tex;
     HRESULT hr = pSrcTexture->QueryInterface(IID_IDirect3DTexture8, reinterpret_cast<void **>(tex.out()));
     if (FAILED(hr)) return d3dx_fail(fn, D3DERR_INVALIDCALL, "pSrcTexture is not an IDirect3DTexture8");
-    ComRef<IDirect3DSurface8> level0;  // D3DX8 saves the top level only
+    ComRef<IDirect3DSurface8> level0; // D3DX8 saves the top level only
     hr = tex->GetSurfaceLevel(0, level0.out());
     if (FAILED(hr)) return d3dx_fail(fn, hr, "GetSurfaceLevel(0) failed");
     return save_surface(fn, pDestFile, DestFormat, level0.p, nullptr);

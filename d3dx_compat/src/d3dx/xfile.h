@@ -63,15 +63,15 @@ enum class Encoding { Text, Binary };
 enum class Prim : uint8_t { Word, Dword, Float, Double, Char, Uchar, Sword, Sdword, String, Struct };
 
 struct Dim {
-    uint32_t constant = 0;  // used when member < 0
-    int member = -1;        // index of an earlier scalar member of the same template
+    uint32_t constant = 0; // used when member < 0
+    int member = -1;       // index of an earlier scalar member of the same template
 };
 
 struct Member {
     Prim type = Prim::Dword;
-    int tmpl = -1;  // Prim::Struct: index into Document::templates
+    int tmpl = -1; // Prim::Struct: index into Document::templates
     std::string name;
-    std::vector<Dim> dims;  // empty: a single value
+    std::vector<Dim> dims; // empty: a single value
 };
 
 struct Template {
@@ -79,8 +79,8 @@ struct Template {
     Guid guid;
     std::vector<Member> members;
     enum Openness { Closed, Open, Restricted } openness = Closed;
-    std::vector<std::string> allowed;  // Restricted: the child template names
-    size_t min_words = 0;              // scalars one instance needs at least
+    std::vector<std::string> allowed; // Restricted: the child template names
+    size_t min_words = 0;             // scalars one instance needs at least
 };
 
 struct Object;
@@ -102,20 +102,20 @@ struct Object {
     std::vector<uint32_t> words;
     std::vector<std::string> strings;
     std::vector<Child> children;
-    uint64_t where = 0;  // line (text) or byte offset (binary) of its start
+    uint64_t where = 0; // line (text) or byte offset (binary) of its start
 };
 
 struct Document {
     Encoding encoding = Encoding::Text;
     bool compressed = false;
     unsigned float_bits = 32;
-    unsigned version = 302;       // 302 or 303
-    std::string source;           // shown in messages
+    unsigned version = 302; // 302 or 303
+    std::string source;     // shown in messages
     std::vector<Template> templates;
-    std::vector<Object> objects;  // every object; top-level ones in `top`
+    std::vector<Object> objects; // every object; top-level ones in `top`
     std::vector<int> top;
-    int find_template(const std::string &name) const;  // -1 when unknown
-    std::string where(uint64_t w) const;  // "line N" or "byte N"
+    int find_template(const std::string &name) const; // -1 when unknown
+    std::string where(uint64_t w) const;              // "line N" or "byte N"
 };
 
 // Parses `size` bytes. `source` names the input in messages (a path, or
@@ -128,8 +128,8 @@ Status parse_xfile(const void *data, size_t size, const std::string &source, Doc
 const std::vector<Template> &standard_templates();
 
 // The standard templates' GUIDs (rmxfguid.h).
-extern const Guid kTidMesh, kTidMeshNormals, kTidMeshTextureCoords, kTidMeshVertexColors,
-    kTidMeshMaterialList, kTidMaterial, kTidTextureFilename, kTidFrame, kTidFrameTransformMatrix;
+extern const Guid kTidMesh, kTidMeshNormals, kTidMeshTextureCoords, kTidMeshVertexColors, kTidMeshMaterialList,
+    kTidMaterial, kTidTextureFilename, kTidFrame, kTidFrameTransformMatrix;
 
 // ---- Layer 2: the merged mesh ----------------------------------------------
 
@@ -153,14 +153,14 @@ struct Material {
 Material default_material();
 
 struct MeshData {
-    uint32_t fvf = kFvfXyz;          // XYZ | NORMAL? | DIFFUSE? | TEX1?
-    std::vector<float> positions;    // 3 per vertex
-    std::vector<float> normals;      // 3 per vertex when fvf & NORMAL
-    std::vector<uint32_t> colors;    // D3DCOLOR per vertex when fvf & DIFFUSE
-    std::vector<float> texcoords;    // 2 per vertex when fvf & TEX1
-    std::vector<uint32_t> indices;   // 3 per triangle
-    std::vector<uint32_t> attributes;  // per triangle
-    std::vector<Material> materials;   // at least one (default_material())
+    uint32_t fvf = kFvfXyz;           // XYZ | NORMAL? | DIFFUSE? | TEX1?
+    std::vector<float> positions;     // 3 per vertex
+    std::vector<float> normals;       // 3 per vertex when fvf & NORMAL
+    std::vector<uint32_t> colors;     // D3DCOLOR per vertex when fvf & DIFFUSE
+    std::vector<float> texcoords;     // 2 per vertex when fvf & TEX1
+    std::vector<uint32_t> indices;    // 3 per triangle
+    std::vector<uint32_t> attributes; // per triangle
+    std::vector<Material> materials;  // at least one (default_material())
     // Per source mesh, in merge order: its first triangle and first vertex.
     std::vector<uint32_t> part_first_face, part_first_vertex;
     // Per part, for callers that need the hierarchy D3DXLoadMeshFromX flattens
@@ -200,7 +200,7 @@ Status write_mesh(const MeshData &mesh, SaveFormat format, std::vector<uint8_t> 
 // each "CK" + raw deflate with the previous block as dictionary.
 Status mszip_compress(const uint8_t *payload, size_t size, std::vector<uint8_t> *out);
 
-}  // namespace xfile
-}  // namespace d3dx_compat
+} // namespace xfile
+} // namespace d3dx_compat
 
 #endif

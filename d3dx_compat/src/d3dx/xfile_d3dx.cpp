@@ -15,8 +15,8 @@
 //   a failed write leaves an existing file as it was (E_FAIL), a directory or
 //   device node as the target is D3DERR_INVALIDCALL.
 // On failure no output pointer is written.
-#include "d3dx_call.h"
 #include "d3dx8mesh.h"
+#include "d3dx_call.h"
 
 #include "d3dx/mesh.h"
 #include "device/diagnostics.h"
@@ -58,14 +58,14 @@ void part_adjacency(const xfile::MeshData &md, DWORD *out)
 }
 
 HRESULT create_d3dx_mesh(const char *fn, const xfile::MeshData &md, DWORD options, IDirect3DDevice8 *device,
-                         LPD3DXBUFFER *ppAdjacency, LPD3DXBUFFER *ppMaterials, DWORD *pNumMaterials,
-                         LPD3DXMESH *ppMesh, const std::string &source)
+                         LPD3DXBUFFER *ppAdjacency, LPD3DXBUFFER *ppMaterials, DWORD *pNumMaterials, LPD3DXMESH *ppMesh,
+                         const std::string &source)
 {
     const DWORD nv = static_cast<DWORD>(md.num_vertices()), nf = static_cast<DWORD>(md.num_faces());
     if (nf == 0) return d3dx_fail(fn, D3DXERR_INVALIDDATA, source + ": the mesh has vertices but no faces");
     if (!(options & D3DXMESH_32BIT) && nv > 0x10000)
         return d3dx_fail(fn, D3DERR_INVALIDCALL,
-                    source + ": " + std::to_string(nv) + " vertices need 32-bit indices (D3DXMESH_32BIT)");
+                         source + ": " + std::to_string(nv) + " vertices need 32-bit indices (D3DXMESH_32BIT)");
     ComRef<ID3DXMesh> mesh;
     HRESULT hr = D3DXCreateMeshFVF(nf, nv, options, md.fvf, device, &mesh.p);
     if (FAILED(hr)) return hr;
@@ -163,16 +163,16 @@ HRESULT load(const char *fn, const void *data, size_t size, const std::string &s
     return create_d3dx_mesh(fn, md, options, device, ppAdjacency, ppMaterials, pNumMaterials, ppMesh, source);
 }
 
-}  // namespace
-}  // namespace d3dx_compat
+} // namespace
+} // namespace d3dx_compat
 
 using namespace d3dx_compat;
 
 extern "C" {
 
 HRESULT WINAPI D3DXLoadMeshFromXInMemory(PBYTE Memory, DWORD SizeOfMemory, DWORD Options, LPDIRECT3DDEVICE8 pD3D,
-                                         LPD3DXBUFFER *ppAdjacency, LPD3DXBUFFER *ppMaterials,
-                                         DWORD *pNumMaterials, LPD3DXMESH *ppMesh)
+                                         LPD3DXBUFFER *ppAdjacency, LPD3DXBUFFER *ppMaterials, DWORD *pNumMaterials,
+                                         LPD3DXMESH *ppMesh)
 {
     static const char *const fn = "D3DXLoadMeshFromXInMemory";
     if (!Memory) return report_invalid_call(fn, "NULL Memory");
@@ -200,12 +200,13 @@ HRESULT WINAPI D3DXSaveMeshToX(LPSTR pFilename, LPD3DXMESH pMesh, CONST DWORD *p
                                CONST LPD3DXMATERIAL pMaterials, DWORD NumMaterials, DWORD Format)
 {
     static const char *const fn = "D3DXSaveMeshToX";
-    (void)pAdjacency;  // the .x Mesh has no adjacency: read never (native writes none either)
+    (void)pAdjacency; // the .x Mesh has no adjacency: read never (native writes none either)
     if (!pFilename) return report_invalid_call(fn, "NULL pFilename");
     if (!pMesh) return report_invalid_call(fn, "NULL pMesh");
     if (Format & ~DWORD(DXFILEFORMAT_TEXT | DXFILEFORMAT_COMPRESSED))
-        return report_invalid_call(fn, ("unknown Format " + std::to_string(Format) +
-                                        " (DXFILEFORMAT_BINARY, _TEXT, optionally | _COMPRESSED)").c_str());
+        return report_invalid_call(
+            fn, ("unknown Format " + std::to_string(Format) + " (DXFILEFORMAT_BINARY, _TEXT, optionally | _COMPRESSED)")
+                    .c_str());
     if (NumMaterials && !pMaterials) return report_invalid_call(fn, "NULL pMaterials with NumMaterials > 0");
     const DWORD fvf = pMesh->GetFVF();
     const DWORD allowed = D3DFVF_XYZ | D3DFVF_NORMAL | D3DFVF_DIFFUSE | D3DFVF_TEX1;
@@ -262,7 +263,7 @@ HRESULT WINAPI D3DXSaveMeshToX(LPSTR pFilename, LPD3DXMESH pMesh, CONST DWORD *p
         }
         md.materials.push_back(std::move(x));
     }
-    if (md.materials.empty()) md.attributes.clear();  // no MeshMaterialList is written
+    if (md.materials.empty()) md.attributes.clear(); // no MeshMaterialList is written
     xfile::SaveFormat sf;
     const bool text = (Format & DXFILEFORMAT_TEXT) != 0, zip = (Format & DXFILEFORMAT_COMPRESSED) != 0;
     sf = text ? (zip ? xfile::SaveFormat::CompressedText : xfile::SaveFormat::Text)
@@ -276,4 +277,4 @@ HRESULT WINAPI D3DXSaveMeshToX(LPSTR pFilename, LPD3DXMESH pMesh, CONST DWORD *p
     return D3D_OK;
 }
 
-}  // extern "C"
+} // extern "C"

@@ -64,7 +64,7 @@ bool is_identity(const D3DXMATRIX &m)
 
 struct Part {
     uint32_t first_vertex = 0, first_face = 0;
-    uint32_t num_materials = 0;  // from its MeshMaterialList
+    uint32_t num_materials = 0; // from its MeshMaterialList
     uint32_t fvf = kFvfXyz;
 };
 
@@ -95,8 +95,8 @@ public:
     }
 
     std::vector<Part> parts;
-    std::vector<Material> part_materials;  // concatenated, per part in order
-    std::vector<uint32_t> local_attr;       // per face, before offsetting
+    std::vector<Material> part_materials; // concatenated, per part in order
+    std::vector<uint32_t> local_attr;     // per face, before offsetting
 
 private:
     const Guid &tmpl_guid(int obj) const { return doc_.templates[doc_.objects[obj].tmpl].guid; }
@@ -143,33 +143,37 @@ private:
         const Object &mo = doc_.objects[obj];
         Cursor cur(doc_, mo);
         const uint32_t nv = cur.u32("nVertices");
-        if (static_cast<uint64_t>(nv) * 3 > cur.left()) cur.fail("nVertices " + std::to_string(nv) + " exceeds the data");
+        if (static_cast<uint64_t>(nv) * 3 > cur.left())
+            cur.fail("nVertices " + std::to_string(nv) + " exceeds the data");
         std::vector<float> pos(static_cast<size_t>(nv) * 3);
         for (float &v : pos) v = cur.f32("the vertices");
         const uint32_t nf = cur.u32("nFaces");
         if (nf > cur.left()) cur.fail("nFaces " + std::to_string(nf) + " exceeds the data");
-        std::vector<uint32_t> corners;     // polygon corners, file order
-        std::vector<uint32_t> face_sizes;  // corners per polygon
+        std::vector<uint32_t> corners;    // polygon corners, file order
+        std::vector<uint32_t> face_sizes; // corners per polygon
         face_sizes.reserve(nf);
         for (uint32_t f = 0; f < nf; ++f) {
             const uint32_t n = cur.u32("a face");
-            if (n < 3) cur.fail("face " + std::to_string(f) + " has " + std::to_string(n) + " vertices (at least 3 needed)");
-            if (n > cur.left()) cur.fail("face " + std::to_string(f) + " claims " + std::to_string(n) + " indices, more than the data");
+            if (n < 3)
+                cur.fail("face " + std::to_string(f) + " has " + std::to_string(n) + " vertices (at least 3 needed)");
+            if (n > cur.left())
+                cur.fail("face " + std::to_string(f) + " claims " + std::to_string(n) + " indices, more than the data");
             for (uint32_t k = 0; k < n; ++k) {
                 const uint32_t idx = cur.u32("a face index");
                 if (idx >= nv)
-                    cur.fail("face " + std::to_string(f) + " uses vertex " + std::to_string(idx) + " of " + std::to_string(nv));
+                    cur.fail("face " + std::to_string(f) + " uses vertex " + std::to_string(idx) + " of " +
+                             std::to_string(nv));
                 corners.push_back(idx);
             }
             face_sizes.push_back(n);
         }
-        if (nv == 0) return;  // native: a mesh without vertices is skipped
+        if (nv == 0) return; // native: a mesh without vertices is skipped
         spend(static_cast<uint64_t>(corners.size()) * 4 + nv, mo);
 
         Part part;
         part.fvf = kFvfXyz;
-        std::vector<float> normals;             // per normal index
-        std::vector<uint32_t> normal_corner;    // per corner: normal index
+        std::vector<float> normals;          // per normal index
+        std::vector<uint32_t> normal_corner; // per corner: normal index
         std::vector<float> uv;
         std::vector<uint32_t> colors;
         std::vector<uint32_t> face_material;
@@ -182,7 +186,8 @@ private:
             Cursor cc(doc_, co);
             if (g == kTidMeshNormals) {
                 const uint32_t nn = cc.u32("nNormals");
-                if (static_cast<uint64_t>(nn) * 3 > cc.left()) cc.fail("nNormals " + std::to_string(nn) + " exceeds the data");
+                if (static_cast<uint64_t>(nn) * 3 > cc.left())
+                    cc.fail("nNormals " + std::to_string(nn) + " exceeds the data");
                 normals.assign(static_cast<size_t>(nn) * 3, 0.0f);
                 for (uint32_t i = 0; i < nn; ++i) {
                     D3DXVECTOR3 v;
@@ -196,7 +201,8 @@ private:
                 }
                 const uint32_t nfn = cc.u32("nFaceNormals");
                 if (nfn != nf)
-                    cc.fail("nFaceNormals " + std::to_string(nfn) + " differs from the mesh's " + std::to_string(nf) + " faces");
+                    cc.fail("nFaceNormals " + std::to_string(nfn) + " differs from the mesh's " + std::to_string(nf) +
+                            " faces");
                 normal_corner.clear();
                 normal_corner.reserve(corners.size());
                 for (uint32_t f = 0; f < nf; ++f) {
@@ -207,7 +213,8 @@ private:
                     for (uint32_t k = 0; k < n; ++k) {
                         const uint32_t ni = cc.u32("a normal index");
                         if (ni >= nn)
-                            cc.fail("face " + std::to_string(f) + " uses normal " + std::to_string(ni) + " of " + std::to_string(nn));
+                            cc.fail("face " + std::to_string(f) + " uses normal " + std::to_string(ni) + " of " +
+                                    std::to_string(nn));
                         normal_corner.push_back(ni);
                     }
                 }
@@ -215,19 +222,22 @@ private:
             } else if (g == kTidMeshTextureCoords) {
                 const uint32_t n = cc.u32("nTextureCoords");
                 if (n != nv)
-                    cc.fail("nTextureCoords " + std::to_string(n) + " differs from the mesh's " + std::to_string(nv) + " vertices");
+                    cc.fail("nTextureCoords " + std::to_string(n) + " differs from the mesh's " + std::to_string(nv) +
+                            " vertices");
                 if (static_cast<uint64_t>(n) * 2 > cc.left()) cc.fail("nTextureCoords exceeds the data");
                 uv.assign(static_cast<size_t>(n) * 2, 0.0f);
                 for (float &v : uv) v = cc.f32("the texture coordinates");
                 part.fvf |= kFvfTex1;
             } else if (g == kTidMeshVertexColors) {
                 const uint32_t n = cc.u32("nVertexColors");
-                if (static_cast<uint64_t>(n) * 5 > cc.left()) cc.fail("nVertexColors " + std::to_string(n) + " exceeds the data");
-                colors.assign(nv, 0x00FFFFFFu);  // native: unlisted vertices are white with alpha 0
+                if (static_cast<uint64_t>(n) * 5 > cc.left())
+                    cc.fail("nVertexColors " + std::to_string(n) + " exceeds the data");
+                colors.assign(nv, 0x00FFFFFFu); // native: unlisted vertices are white with alpha 0
                 for (uint32_t i = 0; i < n; ++i) {
                     const uint32_t vi = cc.u32("a vertex color index");
                     if (vi >= nv)
-                        cc.fail("vertex color " + std::to_string(i) + " is for vertex " + std::to_string(vi) + " of " + std::to_string(nv));
+                        cc.fail("vertex color " + std::to_string(i) + " is for vertex " + std::to_string(vi) + " of " +
+                                std::to_string(nv));
                     float rgba[4];
                     uint32_t b[4];
                     for (int k = 0; k < 4; ++k) {
@@ -244,17 +254,20 @@ private:
                 if (nm == 0) continue;
                 const uint32_t nfi = cc.u32("nFaceIndexes");
                 if (nfi != nf)
-                    cc.fail("nFaceIndexes " + std::to_string(nfi) + " differs from the mesh's " + std::to_string(nf) + " faces");
+                    cc.fail("nFaceIndexes " + std::to_string(nfi) + " differs from the mesh's " + std::to_string(nf) +
+                            " faces");
                 face_material.resize(nf);
                 for (uint32_t f = 0; f < nf; ++f) {
                     const uint32_t m = cc.u32("a face material");
                     if (m >= nm)
-                        cc.fail("face " + std::to_string(f) + " uses material " + std::to_string(m) + " of " + std::to_string(nm));
+                        cc.fail("face " + std::to_string(f) + " uses material " + std::to_string(m) + " of " +
+                                std::to_string(nm));
                     face_material[f] = m;
                 }
                 for (const Child &mc : co.children) {
                     if (mc.object < 0 || tmpl_guid(mc.object) != kTidMaterial) continue;
-                    if (mats.size() >= nm) cc.fail("more Material objects than its " + std::to_string(nm) + " materials");
+                    if (mats.size() >= nm)
+                        cc.fail("more Material objects than its " + std::to_string(nm) + " materials");
                     mats.push_back(read_material(mc.object));
                 }
                 if (mats.size() != nm)
@@ -265,14 +278,14 @@ private:
         // One vertex per position/normal pair (normals compared by value), in
         // order of first use; the original vertex keeps the first normal.
         const uint32_t base = static_cast<uint32_t>(out_.positions.size() / 3);
-        std::vector<uint32_t> src;  // per output vertex: its position index
+        std::vector<uint32_t> src; // per output vertex: its position index
         src.resize(nv);
         std::iota(src.begin(), src.end(), 0u);
         std::vector<float> vnormal;
         if (part.fvf & kFvfNormal) {
             const uint32_t kNone = 0xFFFFFFFFu;
-            std::vector<uint32_t> normal_of(nv, kNone);  // per output vertex: normal index
-            std::vector<uint32_t> next_dup(nv, kNone);   // chain of duplicates per position
+            std::vector<uint32_t> normal_of(nv, kNone); // per output vertex: normal index
+            std::vector<uint32_t> next_dup(nv, kNone);  // chain of duplicates per position
             for (size_t i = 0; i < corners.size(); ++i) {
                 const uint32_t vi = corners[i], ni = normal_corner[i];
                 if (normal_of[vi] == kNone) {
@@ -299,13 +312,14 @@ private:
                     d = next_dup[d];
                 }
             }
-            vnormal.assign(src.size() * 3, 0.0f);  // unused positions: zero normal
+            vnormal.assign(src.size() * 3, 0.0f); // unused positions: zero normal
             for (size_t v = 0; v < src.size(); ++v)
                 if (normal_of[v] != kNone)
                     std::memcpy(&vnormal[v * 3], &normals[static_cast<size_t>(normal_of[v]) * 3], 12);
         }
         const size_t out_nv = src.size();
-        if (static_cast<uint64_t>(base) + out_nv > 0xFFFFFFF0ull) Cursor(doc_, mo).fail("more than 2^32 vertices in all");
+        if (static_cast<uint64_t>(base) + out_nv > 0xFFFFFFF0ull)
+            Cursor(doc_, mo).fail("more than 2^32 vertices in all");
 
         // Vertices (transformed).
         const bool ident = is_identity(xf);
@@ -388,7 +402,7 @@ private:
         m.specular[3] = 1.0f;
         for (int k = 0; k < 3; ++k) m.emissive[k] = c.f32("emissiveColor");
         m.emissive[3] = 1.0f;
-        m.ambient[3] = 1.0f;  // native: Ambient (0, 0, 0, 1); the format has none
+        m.ambient[3] = 1.0f; // native: Ambient (0, 0, 0, 1); the format has none
         for (const Child &ch : o.children) {
             if (ch.object < 0 || tmpl_guid(ch.object) != kTidTextureFilename) continue;
             const Object &t = doc_.objects[ch.object];
@@ -416,7 +430,7 @@ private:
             const Part &p = parts[i];
             out_.part_first_face.push_back(p.first_face);
             out_.part_first_vertex.push_back(p.first_vertex);
-            if (!any) continue;  // no mesh has materials: one default material, attribute 0
+            if (!any) continue; // no mesh has materials: one default material, attribute 0
             // Attribute ids continue across meshes; a mesh without materials
             // gets a default material of its own.
             const uint32_t base = static_cast<uint32_t>(out_.materials.size());
@@ -426,18 +440,19 @@ private:
                 out_.materials.push_back(default_material());
             }
             const size_t end_face = i + 1 < parts.size() ? parts[i + 1].first_face : local_attr.size();
-            for (size_t f = p.first_face; f < end_face; ++f) out_.attributes[f] = base + (p.num_materials ? local_attr[f] : 0u);
+            for (size_t f = p.first_face; f < end_face; ++f)
+                out_.attributes[f] = base + (p.num_materials ? local_attr[f] : 0u);
         }
         if (out_.materials.empty()) out_.materials.push_back(default_material());
     }
 
     const Document &doc_;
     MeshData &out_;
-    std::vector<std::string> frames_;  // the frames being visited, outermost first
+    std::vector<std::string> frames_; // the frames being visited, outermost first
     uint64_t out_budget_ = 0, visit_budget_ = 0;
 };
 
-}  // namespace
+} // namespace
 
 Status build_mesh(const Document &doc, MeshData *out)
 {
@@ -470,5 +485,5 @@ Status load_mesh(const void *data, size_t size, const std::string &source, MeshD
     return build_mesh(doc, out);
 }
 
-}  // namespace xfile
-}  // namespace d3dx_compat
+} // namespace xfile
+} // namespace d3dx_compat

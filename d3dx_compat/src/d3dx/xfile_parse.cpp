@@ -44,16 +44,14 @@ constexpr Guid make_guid(uint32_t a, uint16_t b, uint16_t c, uint8_t d0, uint8_t
     return g;
 }
 
-}  // namespace
+} // namespace
 
 const Guid kTidMesh = make_guid(0x3D82AB44, 0x62DA, 0x11CF, 0xAB, 0x39, 0x00, 0x20, 0xAF, 0x71, 0xE4, 0x33);
 const Guid kTidMeshNormals = make_guid(0xF6F23F43, 0x7686, 0x11CF, 0x8F, 0x52, 0x00, 0x40, 0x33, 0x35, 0x94, 0xA3);
 const Guid kTidMeshTextureCoords =
     make_guid(0xF6F23F40, 0x7686, 0x11CF, 0x8F, 0x52, 0x00, 0x40, 0x33, 0x35, 0x94, 0xA3);
-const Guid kTidMeshVertexColors =
-    make_guid(0x1630B821, 0x7842, 0x11CF, 0x8F, 0x52, 0x00, 0x40, 0x33, 0x35, 0x94, 0xA3);
-const Guid kTidMeshMaterialList =
-    make_guid(0xF6F23F42, 0x7686, 0x11CF, 0x8F, 0x52, 0x00, 0x40, 0x33, 0x35, 0x94, 0xA3);
+const Guid kTidMeshVertexColors = make_guid(0x1630B821, 0x7842, 0x11CF, 0x8F, 0x52, 0x00, 0x40, 0x33, 0x35, 0x94, 0xA3);
+const Guid kTidMeshMaterialList = make_guid(0xF6F23F42, 0x7686, 0x11CF, 0x8F, 0x52, 0x00, 0x40, 0x33, 0x35, 0x94, 0xA3);
 const Guid kTidMaterial = make_guid(0x3D82AB4D, 0x62DA, 0x11CF, 0xAB, 0x39, 0x00, 0x20, 0xAF, 0x71, 0xE4, 0x33);
 const Guid kTidTextureFilename = make_guid(0xA42790E1, 0x7810, 0x11CF, 0x8F, 0x52, 0x00, 0x40, 0x33, 0x35, 0x94, 0xA3);
 const Guid kTidFrame = make_guid(0x3D82AB46, 0x62DA, 0x11CF, 0xAB, 0x39, 0x00, 0x20, 0xAF, 0x71, 0xE4, 0x33);
@@ -125,17 +123,60 @@ template SkinWeights { <6F0D123B-BAD2-4167-A0D0-80224F25FABB> STRING transformNo
 
 // Binary token ids (the .x format's binary encoding).
 enum : uint16_t {
-    kTokName = 1, kTokString = 2, kTokInteger = 3, kTokGuid = 5, kTokIntegerList = 6, kTokFloatList = 7,
-    kTokOBrace = 10, kTokCBrace = 11, kTokOParen = 12, kTokCParen = 13, kTokOBracket = 14, kTokCBracket = 15,
-    kTokOAngle = 16, kTokCAngle = 17, kTokDot = 18, kTokComma = 19, kTokSemicolon = 20, kTokTemplate = 31,
-    kTokWord = 40, kTokDword = 41, kTokFloat = 42, kTokDouble = 43, kTokChar = 44, kTokUchar = 45,
-    kTokSword = 46, kTokSdword = 47, kTokVoid = 48, kTokLpstr = 49, kTokUnicode = 50, kTokCstring = 51,
+    kTokName = 1,
+    kTokString = 2,
+    kTokInteger = 3,
+    kTokGuid = 5,
+    kTokIntegerList = 6,
+    kTokFloatList = 7,
+    kTokOBrace = 10,
+    kTokCBrace = 11,
+    kTokOParen = 12,
+    kTokCParen = 13,
+    kTokOBracket = 14,
+    kTokCBracket = 15,
+    kTokOAngle = 16,
+    kTokCAngle = 17,
+    kTokDot = 18,
+    kTokComma = 19,
+    kTokSemicolon = 20,
+    kTokTemplate = 31,
+    kTokWord = 40,
+    kTokDword = 41,
+    kTokFloat = 42,
+    kTokDouble = 43,
+    kTokChar = 44,
+    kTokUchar = 45,
+    kTokSword = 46,
+    kTokSdword = 47,
+    kTokVoid = 48,
+    kTokLpstr = 49,
+    kTokUnicode = 50,
+    kTokCstring = 51,
     kTokArray = 52,
 };
 
 enum class Tok {
-    End, Name, String, Integer, Float, GuidTok, LBrace, RBrace, LBracket, RBracket, LParen, RParen,
-    LAngle, RAngle, Dot, Comma, Semicolon, Template, Array, PrimType,
+    End,
+    Name,
+    String,
+    Integer,
+    Float,
+    GuidTok,
+    LBrace,
+    RBrace,
+    LBracket,
+    RBracket,
+    LParen,
+    RParen,
+    LAngle,
+    RAngle,
+    Dot,
+    Comma,
+    Semicolon,
+    Template,
+    Array,
+    PrimType,
 };
 
 const char *tok_name(Tok t)
@@ -170,7 +211,7 @@ struct Token {
     std::string text;  // Name, String
     uint64_t uval = 0; // Integer: magnitude
     bool negative = false;
-    double fval = 0.0;  // Float (and Integer, converted)
+    double fval = 0.0; // Float (and Integer, converted)
     Guid guid;
     Prim prim = Prim::Dword;
     uint64_t where = 0;
@@ -223,7 +264,10 @@ bool parse_guid_text(const char *s, size_t n, Guid *g)
     return true;
 }
 
-uint32_t rd32(const uint8_t *p) { return uint32_t(p[0]) | (uint32_t(p[1]) << 8) | (uint32_t(p[2]) << 16) | (uint32_t(p[3]) << 24); }
+uint32_t rd32(const uint8_t *p)
+{
+    return uint32_t(p[0]) | (uint32_t(p[1]) << 8) | (uint32_t(p[2]) << 16) | (uint32_t(p[3]) << 24);
+}
 uint16_t rd16(const uint8_t *p) { return static_cast<uint16_t>(p[0] | (p[1] << 8)); }
 
 // One-token-lookahead lexer over the bytes after the header, text or binary.
@@ -231,8 +275,7 @@ class Lexer {
 public:
     Lexer(const uint8_t *data, size_t size, Encoding enc, unsigned float_bits, uint64_t first_line)
         : p_(data), begin_(data), end_(data + size), enc_(enc), float_bytes_(float_bits / 8), line_(first_line)
-    {
-    }
+    {}
 
     const Token &peek()
     {
@@ -253,10 +296,7 @@ public:
     }
     // Bytes not yet read (a bound on how many more values the input can hold).
     size_t remaining() const { return static_cast<size_t>(end_ - p_); }
-    uint64_t here()
-    {
-        return peek().where;
-    }
+    uint64_t here() { return peek().where; }
     Encoding encoding() const { return enc_; }
 
 private:
@@ -292,15 +332,42 @@ private:
         }
         const char c = static_cast<char>(*p_);
         switch (c) {
-        case '{': ++p_; t->kind = Tok::LBrace; return;
-        case '}': ++p_; t->kind = Tok::RBrace; return;
-        case '[': ++p_; t->kind = Tok::LBracket; return;
-        case ']': ++p_; t->kind = Tok::RBracket; return;
-        case '(': ++p_; t->kind = Tok::LParen; return;
-        case ')': ++p_; t->kind = Tok::RParen; return;
-        case ',': ++p_; t->kind = Tok::Comma; return;
-        case ';': ++p_; t->kind = Tok::Semicolon; return;
-        case '>': ++p_; t->kind = Tok::RAngle; return;
+        case '{':
+            ++p_;
+            t->kind = Tok::LBrace;
+            return;
+        case '}':
+            ++p_;
+            t->kind = Tok::RBrace;
+            return;
+        case '[':
+            ++p_;
+            t->kind = Tok::LBracket;
+            return;
+        case ']':
+            ++p_;
+            t->kind = Tok::RBracket;
+            return;
+        case '(':
+            ++p_;
+            t->kind = Tok::LParen;
+            return;
+        case ')':
+            ++p_;
+            t->kind = Tok::RParen;
+            return;
+        case ',':
+            ++p_;
+            t->kind = Tok::Comma;
+            return;
+        case ';':
+            ++p_;
+            t->kind = Tok::Semicolon;
+            return;
+        case '>':
+            ++p_;
+            t->kind = Tok::RAngle;
+            return;
         default: break;
         }
         if (c == '<') {
@@ -347,13 +414,22 @@ private:
             const char *s = reinterpret_cast<const char *>(p_);
             const size_t n = static_cast<size_t>(q - p_);
             p_ = q;
-            if (iequals(s, n, "TEMPLATE")) { t->kind = Tok::Template; return; }
-            if (iequals(s, n, "ARRAY")) { t->kind = Tok::Array; return; }
-            static const struct { const char *kw; Prim prim; } kPrims[] = {
-                {"WORD", Prim::Word}, {"DWORD", Prim::Dword}, {"FLOAT", Prim::Float}, {"DOUBLE", Prim::Double},
-                {"CHAR", Prim::Char}, {"UCHAR", Prim::Uchar}, {"BYTE", Prim::Uchar}, {"SWORD", Prim::Sword},
-                {"SDWORD", Prim::Sdword}, {"STRING", Prim::String}, {"LPSTR", Prim::String},
-                {"CSTRING", Prim::String}, {"UNICODE", Prim::String},
+            if (iequals(s, n, "TEMPLATE")) {
+                t->kind = Tok::Template;
+                return;
+            }
+            if (iequals(s, n, "ARRAY")) {
+                t->kind = Tok::Array;
+                return;
+            }
+            static const struct {
+                const char *kw;
+                Prim prim;
+            } kPrims[] = {
+                {"WORD", Prim::Word},      {"DWORD", Prim::Dword},   {"FLOAT", Prim::Float},  {"DOUBLE", Prim::Double},
+                {"CHAR", Prim::Char},      {"UCHAR", Prim::Uchar},   {"BYTE", Prim::Uchar},   {"SWORD", Prim::Sword},
+                {"SDWORD", Prim::Sdword},  {"STRING", Prim::String}, {"LPSTR", Prim::String}, {"CSTRING", Prim::String},
+                {"UNICODE", Prim::String},
             };
             for (const auto &k : kPrims)
                 if (iequals(s, n, k.kw)) {
@@ -365,9 +441,9 @@ private:
             t->text.assign(s, n);
             return;
         }
-        fail(line_, std::string("unexpected character ") +
-                        (std::isprint(static_cast<unsigned char>(c)) ? std::string("'") + c + "'"
-                                                                     : "0x" + to_hex(static_cast<unsigned char>(c))));
+        fail(line_, std::string("unexpected character ") + (std::isprint(static_cast<unsigned char>(c))
+                                                                ? std::string("'") + c + "'"
+                                                                : "0x" + to_hex(static_cast<unsigned char>(c))));
     }
 
     static std::string to_hex(unsigned v)
@@ -524,7 +600,7 @@ private:
                 fail(t->where, "list of " + std::to_string(n) + " values runs past the end of the file");
             list_left_ = n;
             list_is_float_ = id == kTokFloatList;
-            lex_binary(t);  // first element, or the next token for an empty list
+            lex_binary(t); // first element, or the next token for an empty list
             return;
         }
         case kTokOBrace: t->kind = Tok::LBrace; return;
@@ -540,17 +616,44 @@ private:
         case kTokSemicolon: t->kind = Tok::Semicolon; return;
         case kTokTemplate: t->kind = Tok::Template; return;
         case kTokArray: t->kind = Tok::Array; return;
-        case kTokWord: t->kind = Tok::PrimType; t->prim = Prim::Word; return;
-        case kTokDword: t->kind = Tok::PrimType; t->prim = Prim::Dword; return;
-        case kTokFloat: t->kind = Tok::PrimType; t->prim = Prim::Float; return;
-        case kTokDouble: t->kind = Tok::PrimType; t->prim = Prim::Double; return;
-        case kTokChar: t->kind = Tok::PrimType; t->prim = Prim::Char; return;
-        case kTokUchar: t->kind = Tok::PrimType; t->prim = Prim::Uchar; return;
-        case kTokSword: t->kind = Tok::PrimType; t->prim = Prim::Sword; return;
-        case kTokSdword: t->kind = Tok::PrimType; t->prim = Prim::Sdword; return;
+        case kTokWord:
+            t->kind = Tok::PrimType;
+            t->prim = Prim::Word;
+            return;
+        case kTokDword:
+            t->kind = Tok::PrimType;
+            t->prim = Prim::Dword;
+            return;
+        case kTokFloat:
+            t->kind = Tok::PrimType;
+            t->prim = Prim::Float;
+            return;
+        case kTokDouble:
+            t->kind = Tok::PrimType;
+            t->prim = Prim::Double;
+            return;
+        case kTokChar:
+            t->kind = Tok::PrimType;
+            t->prim = Prim::Char;
+            return;
+        case kTokUchar:
+            t->kind = Tok::PrimType;
+            t->prim = Prim::Uchar;
+            return;
+        case kTokSword:
+            t->kind = Tok::PrimType;
+            t->prim = Prim::Sword;
+            return;
+        case kTokSdword:
+            t->kind = Tok::PrimType;
+            t->prim = Prim::Sdword;
+            return;
         case kTokLpstr:
         case kTokUnicode:
-        case kTokCstring: t->kind = Tok::PrimType; t->prim = Prim::String; return;
+        case kTokCstring:
+            t->kind = Tok::PrimType;
+            t->prim = Prim::String;
+            return;
         case kTokVoid: fail(t->where, "VOID members are not supported");
         default: fail(t->where, "unknown binary token " + std::to_string(id));
         }
@@ -576,10 +679,7 @@ struct PendingRef {
 
 class Parser {
 public:
-    Parser(Lexer *lex, Document *doc, size_t input_size)
-        : lex_(*lex), doc_(*doc), budget_(input_size * 4 + 65536)
-    {
-    }
+    Parser(Lexer *lex, Document *doc, size_t input_size) : lex_(*lex), doc_(*doc), budget_(input_size * 4 + 65536) {}
 
     void parse_all()
     {
@@ -613,7 +713,7 @@ private:
 
     void parse_template()
     {
-        const uint64_t start = lex_.take().where;  // 'template'
+        const uint64_t start = lex_.take().where; // 'template'
         Template tp;
         tp.name = expect(Tok::Name, "after 'template'").text;
         expect(Tok::LBrace, ("after template " + tp.name).c_str());
@@ -653,10 +753,11 @@ private:
                         for (size_t i = 0; i < tp.members.size(); ++i)
                             if (tp.members[i].name == d.text) dim.member = static_cast<int>(i);
                         if (dim.member < 0 || !tp.members[dim.member].dims.empty() ||
-                            tp.members[dim.member].type == Prim::Struct || tp.members[dim.member].type == Prim::String ||
-                            tp.members[dim.member].type == Prim::Float || tp.members[dim.member].type == Prim::Double)
-                            fail(d.where, "array dimension '" + d.text + "' is not an earlier integer member of template " +
-                                              tp.name);
+                            tp.members[dim.member].type == Prim::Struct ||
+                            tp.members[dim.member].type == Prim::String || tp.members[dim.member].type == Prim::Float ||
+                            tp.members[dim.member].type == Prim::Double)
+                            fail(d.where, "array dimension '" + d.text +
+                                              "' is not an earlier integer member of template " + tp.name);
                     } else {
                         fail(d.where, "malformed array dimension in template " + tp.name);
                     }
@@ -730,10 +831,19 @@ private:
         switch (prim) {
         case Prim::Word: hi = 0xFFFF; break;
         case Prim::Dword: hi = 0xFFFFFFFFll; break;
-        case Prim::Char: lo = -128; hi = 127; break;
+        case Prim::Char:
+            lo = -128;
+            hi = 127;
+            break;
         case Prim::Uchar: hi = 255; break;
-        case Prim::Sword: lo = -32768; hi = 32767; break;
-        case Prim::Sdword: lo = -2147483648ll; hi = 2147483647ll; break;
+        case Prim::Sword:
+            lo = -32768;
+            hi = 32767;
+            break;
+        case Prim::Sdword:
+            lo = -2147483648ll;
+            hi = 2147483647ll;
+            break;
         default: break;
         }
         if (t.uval > 0xFFFFFFFFull) fail(t.where, "integer out of range in " + tn);
@@ -792,7 +902,7 @@ private:
 
     int parse_object(int depth)
     {
-        Token head = lex_.take();  // template name
+        Token head = lex_.take(); // template name
         if (depth > kMaxDepth) fail(head.where, "data objects nested deeper than " + std::to_string(kMaxDepth));
         const int tmpl = doc_.find_template(head.text);
         if (tmpl < 0) fail(head.where, "unknown template '" + head.text + "'");
@@ -839,7 +949,8 @@ private:
                 doc_.objects[index].children.push_back(Child{child, false});
                 continue;
             }
-            if (t.kind == Tok::End) fail(doc_.objects[index].where, "unbalanced braces: " + ptp.name + " is not closed");
+            if (t.kind == Tok::End)
+                fail(doc_.objects[index].where, "unbalanced braces: " + ptp.name + " is not closed");
             fail(t.where, std::string("unexpected ") + tok_name(t.kind) + " in " + ptp.name +
                               " (more data than its template declares?)");
         }
@@ -858,12 +969,13 @@ private:
                     if (doc_.objects[i].guid == r.guid) target = static_cast<int>(i);
             }
             if (target < 0)
-                fail(r.where, "reference to an unknown object" + (r.name.empty() ? std::string() : " '" + r.name + "'"));
+                fail(r.where,
+                     "reference to an unknown object" + (r.name.empty() ? std::string() : " '" + r.name + "'"));
             const Object &parent = doc_.objects[r.parent];
             const Template &ptp = doc_.templates[parent.tmpl];
             if (!child_allowed(ptp, doc_.templates[doc_.objects[target].tmpl]))
-                fail(r.where, "template " + ptp.name + " does not allow a " + doc_.templates[doc_.objects[target].tmpl].name +
-                                  " child");
+                fail(r.where, "template " + ptp.name + " does not allow a " +
+                                  doc_.templates[doc_.objects[target].tmpl].name + " child");
             doc_.objects[r.parent].children[r.child].object = target;
         }
     }
@@ -893,11 +1005,14 @@ Status mszip_decompress(const uint8_t *p, size_t n, const std::string &source, s
     while (pos < n) {
         if (n - pos < 4) return bad(pos, "truncated compressed block header");
         const uint16_t usize = rd16(p + pos), csize = rd16(p + pos + 2);
-        if (usize == 0 || usize > 32768) return bad(pos, "compressed block of " + std::to_string(usize) + " bytes (MSZIP allows 1..32768)");
+        if (usize == 0 || usize > 32768)
+            return bad(pos, "compressed block of " + std::to_string(usize) + " bytes (MSZIP allows 1..32768)");
         if (csize < 3 || csize > n - pos - 4) return bad(pos, "compressed block runs past the end of the file");
-        if (p[pos + 4] != 'C' || p[pos + 5] != 'K') return bad(pos + 4, "compressed block without the MSZIP 'CK' signature");
+        if (p[pos + 4] != 'C' || p[pos + 5] != 'K')
+            return bad(pos + 4, "compressed block without the MSZIP 'CK' signature");
         if (out->size() + usize > static_cast<uint64_t>(total) - 16)
-            return bad(pos, "compressed blocks hold more than the " + std::to_string(total) + " bytes the header gives");
+            return bad(pos,
+                       "compressed blocks hold more than the " + std::to_string(total) + " bytes the header gives");
         z_stream zs{};
         if (inflateInit2(&zs, -15) != Z_OK) return bad(pos, "zlib inflateInit2 failed");
         int rc = Z_OK;
@@ -919,7 +1034,8 @@ Status mszip_decompress(const uint8_t *p, size_t n, const std::string &source, s
         const bool full = zs.avail_out == 0;
         inflateEnd(&zs);
         if (!full || !(rc == Z_STREAM_END || rc == Z_OK || rc == Z_BUF_ERROR))
-            return bad(pos, "corrupt compressed block (zlib: " + std::string(rc == Z_DATA_ERROR ? "invalid deflate data" : "short data") + ")");
+            return bad(pos, "corrupt compressed block (zlib: " +
+                                std::string(rc == Z_DATA_ERROR ? "invalid deflate data" : "short data") + ")");
         pos += 4 + csize;
     }
     if (out->size() != static_cast<size_t>(total - 16))
@@ -984,10 +1100,9 @@ Status parse_impl(const uint8_t *bytes, size_t size, const std::string &source, 
         Parser parser(&lex, doc, body_size);
         parser.parse_all();
     } catch (const ParseError &e) {
-        const std::string where = enc == Encoding::Text
-                                      ? "line " + std::to_string(e.where)
-                                      : "byte " + std::to_string(e.where + (compressed ? 0 : 16)) +
-                                            (compressed ? " of the decompressed data" : "");
+        const std::string where = enc == Encoding::Text ? "line " + std::to_string(e.where)
+                                                        : "byte " + std::to_string(e.where + (compressed ? 0 : 16)) +
+                                                              (compressed ? " of the decompressed data" : "");
         *doc = Document();
         return bad(where + ": " + e.message);
     } catch (const std::bad_alloc &) {
@@ -1000,14 +1115,14 @@ Status parse_impl(const uint8_t *bytes, size_t size, const std::string &source, 
     return Status{};
 }
 
-}  // namespace
+} // namespace
 
 const std::vector<Template> &standard_templates()
 {
     static const std::vector<Template> kTemplates = [] {
         Document d;
-        const Status st = parse_impl(reinterpret_cast<const uint8_t *>(kStandardTemplates), sizeof kStandardTemplates - 1,
-                                     "<standard templates>", nullptr, &d);
+        const Status st = parse_impl(reinterpret_cast<const uint8_t *>(kStandardTemplates),
+                                     sizeof kStandardTemplates - 1, "<standard templates>", nullptr, &d);
         if (!st.ok()) {
             std::fprintf(stderr, "d3dx_compat: internal error: %s\n", st.message.c_str());
             std::abort();
@@ -1022,5 +1137,5 @@ Status parse_xfile(const void *data, size_t size, const std::string &source, Doc
     return parse_impl(static_cast<const uint8_t *>(data), size, source, &standard_templates(), doc);
 }
 
-}  // namespace xfile
-}  // namespace d3dx_compat
+} // namespace xfile
+} // namespace d3dx_compat

@@ -15,10 +15,30 @@ namespace {
 
 // Binary token ids (as in xfile_parse.cpp).
 enum : uint16_t {
-    kTokName = 1, kTokString = 2, kTokInteger = 3, kTokGuid = 5, kTokIntegerList = 6, kTokFloatList = 7,
-    kTokOBrace = 10, kTokCBrace = 11, kTokOBracket = 14, kTokCBracket = 15, kTokDot = 18, kTokComma = 19,
-    kTokSemicolon = 20, kTokTemplate = 31, kTokWord = 40, kTokDword = 41, kTokFloat = 42, kTokDouble = 43,
-    kTokChar = 44, kTokUchar = 45, kTokSword = 46, kTokSdword = 47, kTokLpstr = 49, kTokArray = 52,
+    kTokName = 1,
+    kTokString = 2,
+    kTokInteger = 3,
+    kTokGuid = 5,
+    kTokIntegerList = 6,
+    kTokFloatList = 7,
+    kTokOBrace = 10,
+    kTokCBrace = 11,
+    kTokOBracket = 14,
+    kTokCBracket = 15,
+    kTokDot = 18,
+    kTokComma = 19,
+    kTokSemicolon = 20,
+    kTokTemplate = 31,
+    kTokWord = 40,
+    kTokDword = 41,
+    kTokFloat = 42,
+    kTokDouble = 43,
+    kTokChar = 44,
+    kTokUchar = 45,
+    kTokSword = 46,
+    kTokSdword = 47,
+    kTokLpstr = 49,
+    kTokArray = 52,
 };
 
 const char *prim_keyword(Prim p)
@@ -135,7 +155,7 @@ const Template &find_std(const char *name)
     const std::vector<Template> &t = standard_templates();
     for (const Template &x : t)
         if (x.name == name) return x;
-    std::abort();  // the names below are all standard
+    std::abort(); // the names below are all standard
 }
 
 void text_template(std::string *s, const Template &t)
@@ -147,7 +167,8 @@ void text_template(std::string *s, const Template &t)
         if (!m.dims.empty()) *s += "array ";
         *s += m.type == Prim::Struct ? all[m.tmpl].name : prim_keyword(m.type);
         if (!m.name.empty()) *s += " " + m.name;
-        for (const Dim &d : m.dims) *s += "[" + (d.member >= 0 ? t.members[d.member].name : std::to_string(d.constant)) + "]";
+        for (const Dim &d : m.dims)
+            *s += "[" + (d.member >= 0 ? t.members[d.member].name : std::to_string(d.constant)) + "]";
         *s += ";\n";
     }
     if (t.openness == Template::Open) *s += " [...]\n";
@@ -204,7 +225,8 @@ Status check(const MeshData &m)
 {
     auto bad = [](const std::string &s) { return Status{Status::BadData, s}; };
     const size_t nv = m.num_vertices(), nf = m.num_faces();
-    if (m.positions.size() != nv * 3 || m.indices.size() != nf * 3) return bad("position or index array of the wrong size");
+    if (m.positions.size() != nv * 3 || m.indices.size() != nf * 3)
+        return bad("position or index array of the wrong size");
     if ((m.fvf & kFvfNormal) && m.normals.size() != nv * 3) return bad("normal array of the wrong size");
     if ((m.fvf & kFvfDiffuse) && m.colors.size() != nv) return bad("color array of the wrong size");
     if ((m.fvf & kFvfTex1) && m.texcoords.size() != nv * 2) return bad("texture coordinate array of the wrong size");
@@ -214,7 +236,8 @@ Status check(const MeshData &m)
         if (i >= nv) return bad("index " + std::to_string(i) + " out of range (" + std::to_string(nv) + " vertices)");
     for (uint32_t a : m.attributes)
         if (!m.materials.empty() && a >= m.materials.size())
-            return bad("attribute " + std::to_string(a) + " has no material (" + std::to_string(m.materials.size()) + " given)");
+            return bad("attribute " + std::to_string(a) + " has no material (" + std::to_string(m.materials.size()) +
+                       " given)");
     return Status{};
 }
 
@@ -238,15 +261,16 @@ void color_floats(uint32_t c, float out[4])
     out[3] = static_cast<float>(c >> 24) / 255.0f;
 }
 
-const char *const kUsedTemplates[] = {"Header", "Vector", "MeshFace", "Mesh", "MeshNormals", "Coords2d",
-                                      "MeshTextureCoords", "ColorRGBA", "IndexedColor", "MeshVertexColors",
-                                      "ColorRGB", "TextureFilename", "Material", "MeshMaterialList"};
+const char *const kUsedTemplates[] = {
+    "Header",    "Vector",       "MeshFace",         "Mesh",     "MeshNormals",     "Coords2d", "MeshTextureCoords",
+    "ColorRGBA", "IndexedColor", "MeshVertexColors", "ColorRGB", "TextureFilename", "Material", "MeshMaterialList"};
 
 Status write_text(const MeshData &m, std::string *s)
 {
     for (const Material &mat : m.materials)
         if (mat.has_texture && mat.texture.find('"') != std::string::npos)
-            return Status{Status::BadData, "texture name '" + mat.texture + "' contains '\"', which text .x files cannot hold"};
+            return Status{Status::BadData,
+                          "texture name '" + mat.texture + "' contains '\"', which text .x files cannot hold"};
     for (const char *t : kUsedTemplates) text_template(s, find_std(t));
     *s += "Header {\n 1;\n 0;\n 1;\n}\n\n";
     const size_t nv = m.num_vertices(), nf = m.num_faces();
@@ -423,7 +447,7 @@ void write_binary(const MeshData &m, Bin *b)
     b->tok(kTokCBrace);
 }
 
-}  // namespace
+} // namespace
 
 Status mszip_compress(const uint8_t *payload, size_t size, std::vector<uint8_t> *out)
 {
@@ -481,7 +505,8 @@ Status write_mesh(const MeshData &mesh, SaveFormat format, std::vector<uint8_t> 
         write_binary(mesh, &b);
         body = std::move(b.bytes);
     }
-    const char *header = text ? (zip ? "xof 0302tzip0032" : "xof 0302txt 0032") : (zip ? "xof 0302bzip0032" : "xof 0302bin 0032");
+    const char *header =
+        text ? (zip ? "xof 0302tzip0032" : "xof 0302txt 0032") : (zip ? "xof 0302bzip0032" : "xof 0302bin 0032");
     out->assign(header, header + 16);
     if (text && !zip) out->push_back('\n');
     if (!zip) {
@@ -495,5 +520,5 @@ Status write_mesh(const MeshData &mesh, SaveFormat format, std::vector<uint8_t> 
     return Status{};
 }
 
-}  // namespace xfile
-}  // namespace d3dx_compat
+} // namespace xfile
+} // namespace d3dx_compat

@@ -35,13 +35,13 @@ D3DSURFACE_DESC surface_desc(UINT w, UINT h, D3DFORMAT format, DWORD usage, D3DP
 // "a 640x480 A8R8G8B8 surface" for size refusals.
 std::string describe(UINT w, UINT h, D3DFORMAT format, const char *kind)
 {
-    const char *name = format == D3DFMT_A8R8G8B8   ? "A8R8G8B8"
-                       : format == D3DFMT_X8R8G8B8 ? "X8R8G8B8"
-                       : format == D3DFMT_R5G6B5   ? "R5G6B5"
-                       : format == D3DFMT_A1R5G5B5 ? "A1R5G5B5"
-                       : format == D3DFMT_D16      ? "D16"
-                       : format == D3DFMT_D24S8    ? "D24S8"
-                       : format == D3DFMT_D24X8    ? "D24X8"
+    const char *name = format == D3DFMT_A8R8G8B8        ? "A8R8G8B8"
+                       : format == D3DFMT_X8R8G8B8      ? "X8R8G8B8"
+                       : format == D3DFMT_R5G6B5        ? "R5G6B5"
+                       : format == D3DFMT_A1R5G5B5      ? "A1R5G5B5"
+                       : format == D3DFMT_D16           ? "D16"
+                       : format == D3DFMT_D24S8         ? "D24S8"
+                       : format == D3DFMT_D24X8         ? "D24X8"
                        : format == D3DFMT_D32F_LOCKABLE ? "D32F_LOCKABLE"
                                                         : "format";
     return "a " + std::to_string(w) + "x" + std::to_string(h) + " " + name + " " + kind;
@@ -102,8 +102,7 @@ HRESULT Device8::check_present_parameters(const char *fn, const D3DPRESENT_PARAM
     if (p.BackBufferFormat != D3DFMT_X8R8G8B8 && p.BackBufferFormat != D3DFMT_A8R8G8B8)
         return report_unsupported(fn, "a BackBufferFormat other than X8R8G8B8/A8R8G8B8", D3DERR_INVALIDCALL);
     if (p.BackBufferCount > 3) return report_invalid_call(fn, "BackBufferCount > 3");
-    if (p.BackBufferCount > 1)
-        return report_unsupported(fn, "more than one back buffer", D3DERR_NOTAVAILABLE);
+    if (p.BackBufferCount > 1) return report_unsupported(fn, "more than one back buffer", D3DERR_NOTAVAILABLE);
     if (p.BackBufferCount == 0) p.BackBufferCount = 1;
     if (p.MultiSampleType != D3DMULTISAMPLE_NONE)
         return report_unsupported(fn, "a multisampled back buffer", D3DERR_NOTAVAILABLE);
@@ -119,12 +118,12 @@ HRESULT Device8::check_present_parameters(const char *fn, const D3DPRESENT_PARAM
         d3d_surface_bytes(p.BackBufferFormat, p.BackBufferWidth, p.BackBufferHeight), D3DERR_OUTOFVIDEOMEMORY);
     if (FAILED(hr)) return hr;
     if (p.EnableAutoDepthStencil) {
-        hr = check_resource_bytes(fn,
-                                  describe(p.BackBufferWidth, p.BackBufferHeight, p.AutoDepthStencilFormat,
-                                           "auto depth-stencil surface")
-                                      .c_str(),
-                                  d3d_surface_bytes(p.AutoDepthStencilFormat, p.BackBufferWidth, p.BackBufferHeight),
-                                  D3DERR_OUTOFVIDEOMEMORY);
+        hr = check_resource_bytes(
+            fn,
+            describe(p.BackBufferWidth, p.BackBufferHeight, p.AutoDepthStencilFormat, "auto depth-stencil surface")
+                .c_str(),
+            d3d_surface_bytes(p.AutoDepthStencilFormat, p.BackBufferWidth, p.BackBufferHeight),
+            D3DERR_OUTOFVIDEOMEMORY);
         if (FAILED(hr)) return hr;
     }
     *out = p;
@@ -152,20 +151,22 @@ HRESULT Device8::initialise(Direct3D8 *d3d, UINT adapter, D3DDEVTYPE type, HWND 
 HRESULT Device8::create_swap_chain(const char *fn, const D3DPRESENT_PARAMETERS &pp)
 {
     const bool lockable = (pp.Flags & D3DPRESENTFLAG_LOCKABLE_BACKBUFFER) != 0;
-    Surface8 *back_buffer = Surface8::create_implicit(
-        this, surface_desc(pp.BackBufferWidth, pp.BackBufferHeight, pp.BackBufferFormat, D3DUSAGE_RENDERTARGET,
-                           D3DPOOL_DEFAULT),
-        lockable);
+    Surface8 *back_buffer =
+        Surface8::create_implicit(this,
+                                  surface_desc(pp.BackBufferWidth, pp.BackBufferHeight, pp.BackBufferFormat,
+                                               D3DUSAGE_RENDERTARGET, D3DPOOL_DEFAULT),
+                                  lockable);
     Surface8 *auto_depth_stencil = nullptr;
     if (pp.EnableAutoDepthStencil)
-        auto_depth_stencil = Surface8::create_implicit(
-            this, surface_desc(pp.BackBufferWidth, pp.BackBufferHeight, pp.AutoDepthStencilFormat,
-                               D3DUSAGE_DEPTHSTENCIL, D3DPOOL_DEFAULT),
-            false);
+        auto_depth_stencil =
+            Surface8::create_implicit(this,
+                                      surface_desc(pp.BackBufferWidth, pp.BackBufferHeight, pp.AutoDepthStencilFormat,
+                                                   D3DUSAGE_DEPTHSTENCIL, D3DPOOL_DEFAULT),
+                                      false);
     GlPixelFormat f;
     gl_pixel_format_from_d3d(pp.BackBufferFormat, &f);
-    const GLuint front_buffer = renderer_->create_texture(1, f.internal_format, static_cast<GLsizei>(pp.BackBufferWidth),
-                                                         static_cast<GLsizei>(pp.BackBufferHeight));
+    const GLuint front_buffer = renderer_->create_texture(
+        1, f.internal_format, static_cast<GLsizei>(pp.BackBufferWidth), static_cast<GLsizei>(pp.BackBufferHeight));
     if (!back_buffer || (pp.EnableAutoDepthStencil && !auto_depth_stencil) || !front_buffer) {
         if (back_buffer) back_buffer->destroy_owned();
         if (auto_depth_stencil) auto_depth_stencil->destroy_owned();
@@ -234,8 +235,12 @@ void Device8::bind_surfaces(Surface8 *render_target, Surface8 *depth_stencil)
 
 void Device8::full_viewport()
 {
-    state_.viewport = {0, 0, state_.render_target ? state_.render_target->desc().Width : 0,
-                       state_.render_target ? state_.render_target->desc().Height : 0, 0.0f, 1.0f};
+    state_.viewport = {0,
+                       0,
+                       state_.render_target ? state_.render_target->desc().Width : 0,
+                       state_.render_target ? state_.render_target->desc().Height : 0,
+                       0.0f,
+                       1.0f};
     dirty_ |= dirty_viewport | dirty_viewport_uniforms;
 }
 
@@ -305,8 +310,8 @@ HRESULT STDMETHODCALLTYPE Device8::Reset(D3DPRESENT_PARAMETERS *pPresentationPar
     if (!pPresentationParameters) return report_invalid_call(fn, "NULL pPresentationParameters");
     // CreateDevice's checks and error codes; nothing changes when they fail.
     D3DPRESENT_PARAMETERS p;
-    const HRESULT checked =
-        check_present_parameters(fn, *pPresentationParameters, static_cast<UINT>(renderer_->backend().max_texture_size()), &p);
+    const HRESULT checked = check_present_parameters(fn, *pPresentationParameters,
+                                                     static_cast<UINT>(renderer_->backend().max_texture_size()), &p);
     if (FAILED(checked)) return checked;
     // D3D8: every D3DPOOL_DEFAULT resource must be released first (bindings
     // alone do not count: Reset drops them), and the implicit surfaces may
@@ -345,7 +350,7 @@ HRESULT STDMETHODCALLTYPE Device8::Reset(D3DPRESENT_PARAMETERS *pPresentationPar
         reset_draw_state();
         return hr;
     }
-    in_scene_ = false; // the reset device is outside any scene, as after CreateDevice
+    in_scene_ = false;            // the reset device is outside any scene, as after CreateDevice
     *pPresentationParameters = p; // written back like CreateDevice's (count 1, format)
     return D3D_OK;
 }
@@ -392,8 +397,9 @@ HRESULT STDMETHODCALLTYPE Device8::GetFrontBuffer(IDirect3DSurface8 *pDestSurfac
     if (dst->is_locked()) return report_invalid_call(fn, "pDestSurface is locked");
     make_current();
     std::vector<unsigned char> rows(static_cast<size_t>(dst->pitch()) * bb.Height);
-    renderer_->texture_read_back(front_buffer_, 0, 0, 0, static_cast<GLsizei>(bb.Width), static_cast<GLsizei>(bb.Height),
-                                 GL_BGRA, GL_UNSIGNED_BYTE, 0, rows.size(), rows.data());
+    renderer_->texture_read_back(front_buffer_, 0, 0, 0, static_cast<GLsizei>(bb.Width),
+                                 static_cast<GLsizei>(bb.Height), GL_BGRA, GL_UNSIGNED_BYTE, 0, rows.size(),
+                                 rows.data());
     dst->write_pixels(0, 0, static_cast<LONG>(bb.Width), static_cast<LONG>(bb.Height), rows.data(), dst->pitch());
     return D3D_OK;
 }
@@ -445,7 +451,8 @@ HRESULT STDMETHODCALLTYPE Device8::CreateRenderTarget(UINT Width, UINT Height, D
     if (Format == D3DFMT_UNKNOWN) return report_invalid_call(fn, "Format is D3DFMT_UNKNOWN");
     *ppSurface = nullptr;
     if (!Width || !Height) return report_invalid_call(fn, "zero Width or Height");
-    if (MultiSample != D3DMULTISAMPLE_NONE) return report_unsupported(fn, "multisampled render targets", D3DERR_NOTAVAILABLE);
+    if (MultiSample != D3DMULTISAMPLE_NONE)
+        return report_unsupported(fn, "multisampled render targets", D3DERR_NOTAVAILABLE);
     if (!d3d_format_is_supported_color(Format))
         return report_unsupported(fn, "this render-target format (supported: A8R8G8B8, X8R8G8B8, R5G6B5, A1R5G5B5)");
     const UINT max_size = static_cast<UINT>(renderer_->backend().max_texture_size());
@@ -483,9 +490,9 @@ HRESULT STDMETHODCALLTYPE Device8::CreateDepthStencilSurface(UINT Width, UINT He
                                                d3d_surface_bytes(Format, Width, Height), D3DERR_OUTOFVIDEOMEMORY);
     if (FAILED(sized)) return sized;
     make_current();
-    Surface8 *s = Surface8::create_standalone(this, Surface8::Role::depth_stencil,
-                                              surface_desc(Width, Height, Format, D3DUSAGE_DEPTHSTENCIL, D3DPOOL_DEFAULT),
-                                              false);
+    Surface8 *s =
+        Surface8::create_standalone(this, Surface8::Role::depth_stencil,
+                                    surface_desc(Width, Height, Format, D3DUSAGE_DEPTHSTENCIL, D3DPOOL_DEFAULT), false);
     if (!s) return D3DERR_OUTOFVIDEOMEMORY;
     *ppSurface = s;
     return D3D_OK;

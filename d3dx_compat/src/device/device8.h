@@ -35,22 +35,22 @@ class IndexBuffer8;
 // Each bit has one consumer: bind_render_targets() (framebuffer, viewport) or
 // flush_draw_state() (the rest), both in device8_draw.cpp.
 enum DirtyBits : uint32_t {
-    dirty_framebuffer = 1u << 0,        // render target, depth-stencil, the FBO they attach to
-    dirty_viewport = 1u << 1,           // SetViewport: the GL viewport and depth range
-    dirty_viewport_uniforms = 1u << 2,  // SetViewport: the shaders' viewport and pixel-centre offset
-    dirty_depth = 1u << 3,              // ZENABLE, ZFUNC, the FVF's position type (depth clamp)
-    dirty_stencil = 1u << 4,            // STENCILENABLE/FUNC/REF/MASK/FAIL/ZFAIL/PASS
-    dirty_blend = 1u << 5,              // ALPHABLENDENABLE, SRCBLEND, DESTBLEND, BLENDOP
-    dirty_raster = 1u << 6,             // CULLMODE, FILLMODE
-    dirty_write_masks = 1u << 7,        // ZWRITEENABLE, COLORWRITEENABLE, STENCILWRITEMASK
-    dirty_ffp_key = 1u << 8,            // anything build_key() reads: program choice, clip planes on
+    dirty_framebuffer = 1u << 0,           // render target, depth-stencil, the FBO they attach to
+    dirty_viewport = 1u << 1,              // SetViewport: the GL viewport and depth range
+    dirty_viewport_uniforms = 1u << 2,     // SetViewport: the shaders' viewport and pixel-centre offset
+    dirty_depth = 1u << 3,                 // ZENABLE, ZFUNC, the FVF's position type (depth clamp)
+    dirty_stencil = 1u << 4,               // STENCILENABLE/FUNC/REF/MASK/FAIL/ZFAIL/PASS
+    dirty_blend = 1u << 5,                 // ALPHABLENDENABLE, SRCBLEND, DESTBLEND, BLENDOP
+    dirty_raster = 1u << 6,                // CULLMODE, FILLMODE
+    dirty_write_masks = 1u << 7,           // ZWRITEENABLE, COLORWRITEENABLE, STENCILWRITEMASK
+    dirty_ffp_key = 1u << 8,               // anything build_key() reads: program choice, clip planes on
     dirty_render_state_uniforms = 1u << 9, // ALPHAREF, AMBIENT, TEXTUREFACTOR, FOGCOLOR/START/END
-    dirty_transforms = 1u << 10,        // SetTransform (WORLD, VIEW, PROJECTION, TEXTURE0..1)
-    dirty_lights = 1u << 11,            // SetLight / LightEnable: repack the enabled lights
-    dirty_textures = 1u << 12,          // SetTexture or the render target changed
-    dirty_samplers = 1u << 13,          // ADDRESS*, *FILTER, BORDERCOLOR, MAXANISOTROPY ...
-    dirty_material = 1u << 14,          // SetMaterial
-    dirty_clip_planes = 1u << 15,       // SetClipPlane
+    dirty_transforms = 1u << 10,           // SetTransform (WORLD, VIEW, PROJECTION, TEXTURE0..1)
+    dirty_lights = 1u << 11,               // SetLight / LightEnable: repack the enabled lights
+    dirty_textures = 1u << 12,             // SetTexture or the render target changed
+    dirty_samplers = 1u << 13,             // ADDRESS*, *FILTER, BORDERCOLOR, MAXANISOTROPY ...
+    dirty_material = 1u << 14,             // SetMaterial
+    dirty_clip_planes = 1u << 15,          // SetClipPlane
     dirty_all = 0xffffffffu,
 };
 
@@ -101,8 +101,7 @@ public:
     HRESULT STDMETHODCALLTYPE CreateImageSurface(UINT Width, UINT Height, D3DFORMAT Format,
                                                  IDirect3DSurface8 **ppSurface) override;
     HRESULT STDMETHODCALLTYPE CopyRects(IDirect3DSurface8 *pSourceSurface, CONST RECT *pSourceRectsArray, UINT cRects,
-                                        IDirect3DSurface8 *pDestinationSurface,
-                                        CONST POINT *pDestPointsArray) override;
+                                        IDirect3DSurface8 *pDestinationSurface, CONST POINT *pDestPointsArray) override;
     HRESULT STDMETHODCALLTYPE UpdateTexture(IDirect3DBaseTexture8 *pSourceTexture,
                                             IDirect3DBaseTexture8 *pDestinationTexture) override;
     HRESULT STDMETHODCALLTYPE GetFrontBuffer(IDirect3DSurface8 *pDestSurface) override;
@@ -139,8 +138,7 @@ public:
     HRESULT STDMETHODCALLTYPE GetClipStatus(D3DCLIPSTATUS8 *pClipStatus) override;
     HRESULT STDMETHODCALLTYPE GetTexture(DWORD Stage, IDirect3DBaseTexture8 **ppTexture) override;
     HRESULT STDMETHODCALLTYPE SetTexture(DWORD Stage, IDirect3DBaseTexture8 *pTexture) override;
-    HRESULT STDMETHODCALLTYPE GetTextureStageState(DWORD Stage, D3DTEXTURESTAGESTATETYPE Type,
-                                                   DWORD *pValue) override;
+    HRESULT STDMETHODCALLTYPE GetTextureStageState(DWORD Stage, D3DTEXTURESTAGESTATETYPE Type, DWORD *pValue) override;
     HRESULT STDMETHODCALLTYPE SetTextureStageState(DWORD Stage, D3DTEXTURESTAGESTATETYPE Type, DWORD Value) override;
     HRESULT STDMETHODCALLTYPE ValidateDevice(DWORD *pNumPasses) override;
     HRESULT STDMETHODCALLTYPE GetInfo(DWORD DevInfoID, void *pDevInfoStruct, DWORD DevInfoStructSize) override;
@@ -155,9 +153,8 @@ public:
     HRESULT STDMETHODCALLTYPE DrawPrimitiveUP(D3DPRIMITIVETYPE PrimitiveType, UINT PrimitiveCount,
                                               CONST void *pVertexStreamZeroData, UINT VertexStreamZeroStride) override;
     HRESULT STDMETHODCALLTYPE DrawIndexedPrimitiveUP(D3DPRIMITIVETYPE PrimitiveType, UINT MinVertexIndex,
-                                                     UINT NumVertexIndices, UINT PrimitiveCount,
-                                                     CONST void *pIndexData, D3DFORMAT IndexDataFormat,
-                                                     CONST void *pVertexStreamZeroData,
+                                                     UINT NumVertexIndices, UINT PrimitiveCount, CONST void *pIndexData,
+                                                     D3DFORMAT IndexDataFormat, CONST void *pVertexStreamZeroData,
                                                      UINT VertexStreamZeroStride) override;
     HRESULT STDMETHODCALLTYPE ProcessVertices(UINT SrcStartIndex, UINT DestIndex, UINT VertexCount,
                                               IDirect3DVertexBuffer8 *pDestBuffer, DWORD Flags) override;
@@ -184,8 +181,7 @@ public:
     HRESULT STDMETHODCALLTYPE DeletePixelShader(DWORD Handle) override;
     HRESULT STDMETHODCALLTYPE SetPixelShaderConstant(DWORD Register, CONST void *pConstantData,
                                                      DWORD ConstantCount) override;
-    HRESULT STDMETHODCALLTYPE GetPixelShaderConstant(DWORD Register, void *pConstantData,
-                                                     DWORD ConstantCount) override;
+    HRESULT STDMETHODCALLTYPE GetPixelShaderConstant(DWORD Register, void *pConstantData, DWORD ConstantCount) override;
     HRESULT STDMETHODCALLTYPE GetPixelShaderFunction(DWORD Handle, void *pData, DWORD *pSizeOfData) override;
     HRESULT STDMETHODCALLTYPE DrawRectPatch(UINT Handle, CONST float *pNumSegs,
                                             CONST D3DRECTPATCH_INFO *pRectPatchInfo) override;
@@ -232,9 +228,9 @@ public:
     void untrack_default_pool(const void *resource) { default_pool_.erase(resource); }
 
     // D3D8 limits of the fixed-function subset.
-    static constexpr int kRenderStateCount = 256;  // D3DRENDERSTATETYPE < 256
-    static constexpr int kStageCount = 8;          // D3D8 texture stages (0..1 may be enabled)
-    static constexpr int kStageStateCount = 32;    // D3DTEXTURESTAGESTATETYPE < 32
+    static constexpr int kRenderStateCount = 256; // D3DRENDERSTATETYPE < 256
+    static constexpr int kStageCount = 8;         // D3D8 texture stages (0..1 may be enabled)
+    static constexpr int kStageStateCount = 32;   // D3DTEXTURESTAGESTATETYPE < 32
     static constexpr int kTextureStages = ffp::kMaxStages;
     static constexpr int kClipPlanes = ffp::kMaxClipPlanes;
 

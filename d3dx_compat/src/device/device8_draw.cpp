@@ -125,8 +125,9 @@ void Device8::flush_textures(const char *fn)
         if (t && rt_texture_unbound_[s]) {
             // Sampling the texture being rendered into gives garbage on GL;
             // D3D8 calls it undefined. Draw as if the stage had no texture.
-            report_unsupported(fn, "drawing with the current render target's texture bound to a stage "
-                                   "(the stage is drawn as if no texture were set)",
+            report_unsupported(fn,
+                               "drawing with the current render target's texture bound to a stage "
+                               "(the stage is drawn as if no texture were set)",
                                D3D_OK);
             t = nullptr;
         }
@@ -250,8 +251,7 @@ HRESULT Device8::begin_draw(const char *fn, DWORD primitive_type, UINT primitive
     return D3D_OK;
 }
 
-HRESULT STDMETHODCALLTYPE Device8::DrawPrimitive(D3DPRIMITIVETYPE PrimitiveType, UINT StartVertex,
-                                                 UINT PrimitiveCount)
+HRESULT STDMETHODCALLTYPE Device8::DrawPrimitive(D3DPRIMITIVETYPE PrimitiveType, UINT StartVertex, UINT PrimitiveCount)
 {
     static const char *const fn = "IDirect3DDevice8::DrawPrimitive";
     GLenum mode;
@@ -276,8 +276,8 @@ HRESULT STDMETHODCALLTYPE Device8::DrawPrimitive(D3DPRIMITIVETYPE PrimitiveType,
     return D3D_OK;
 }
 
-HRESULT STDMETHODCALLTYPE Device8::DrawIndexedPrimitive(D3DPRIMITIVETYPE PrimitiveType, UINT minIndex,
-                                                        UINT NumVertices, UINT startIndex, UINT primCount)
+HRESULT STDMETHODCALLTYPE Device8::DrawIndexedPrimitive(D3DPRIMITIVETYPE PrimitiveType, UINT minIndex, UINT NumVertices,
+                                                        UINT startIndex, UINT primCount)
 {
     static const char *const fn = "IDirect3DDevice8::DrawIndexedPrimitive";
     (void)minIndex; // hints only: GL reads exactly the indexed vertices
@@ -292,8 +292,7 @@ HRESULT STDMETHODCALLTYPE Device8::DrawIndexedPrimitive(D3DPRIMITIVETYPE Primiti
     // returns D3D_OK (nothing is read).
     if (!vb || !ib) return D3D_OK;
     const UINT stride = draw_.stream0_stride;
-    if (stride < fvf_stride())
-        return report_invalid_call(fn, "the stream 0 stride is smaller than the FVF's vertex");
+    if (stride < fvf_stride()) return report_invalid_call(fn, "the stream 0 stride is smaller than the FVF's vertex");
     GLenum type;
     UINT isize;
     gl_index_type_from_d3d(ib->format(), &type, &isize);
@@ -350,7 +349,8 @@ HRESULT STDMETHODCALLTYPE Device8::DrawIndexedPrimitiveUP(D3DPRIMITIVETYPE Primi
     if (FAILED(hr)) return hr;
     // D3D8 (wined3d): nothing to draw is D3D_OK and leaves the streams alone.
     if (PrimitiveCount == 0 || VertexStreamZeroStride == 0 || NumVertexIndices == 0) return D3D_OK;
-    if (!pIndexData || !pVertexStreamZeroData) return report_invalid_call(fn, "NULL pIndexData or pVertexStreamZeroData");
+    if (!pIndexData || !pVertexStreamZeroData)
+        return report_invalid_call(fn, "NULL pIndexData or pVertexStreamZeroData");
     GLenum type;
     UINT isize;
     if (!gl_index_type_from_d3d(IndexDataFormat, &type, &isize))
@@ -367,8 +367,8 @@ HRESULT STDMETHODCALLTYPE Device8::DrawIndexedPrimitiveUP(D3DPRIMITIVETYPE Primi
     if (FAILED(hr)) return hr;
     // Upload only the vertices MinVertexIndex .. +NumVertexIndices; the base
     // vertex shifts the indices back onto them.
-    const unsigned char *first =
-        static_cast<const unsigned char *>(pVertexStreamZeroData) + static_cast<size_t>(MinVertexIndex) * VertexStreamZeroStride;
+    const unsigned char *first = static_cast<const unsigned char *>(pVertexStreamZeroData) +
+                                 static_cast<size_t>(MinVertexIndex) * VertexStreamZeroStride;
     const size_t vbytes = static_cast<size_t>(NumVertexIndices - 1) * VertexStreamZeroStride + layout.stride;
     renderer_->draw_elements_from_memory(draw_.fvf, mode, first, vbytes, static_cast<GLsizei>(VertexStreamZeroStride),
                                          pIndexData, static_cast<size_t>(count) * isize, type,

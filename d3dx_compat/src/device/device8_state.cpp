@@ -50,82 +50,82 @@ enum class Rs {
 // their bit patterns. ZENABLE's default follows the auto depth-stencil
 // (default_render_states). docs/conventions.md: adding a render state.
 constexpr DWORD kF0 = 0x00000000u, kF1 = 0x3f800000u; // 0.0f, 1.0f
-#define D3DX_COMPAT_RENDER_STATES(X)                                                      \
-    X(D3DRS_ZENABLE, zenable, dirty_depth, D3DZB_FALSE)                                   \
-    X(D3DRS_FILLMODE, fill, dirty_raster, D3DFILL_SOLID)                                  \
-    X(D3DRS_SHADEMODE, shade, dirty_ffp_key, D3DSHADE_GOURAUD)                            \
-    X(D3DRS_LINEPATTERN, only_default, 0, 0)                                              \
-    X(D3DRS_ZWRITEENABLE, boolean, dirty_write_masks, TRUE)                               \
-    X(D3DRS_ALPHATESTENABLE, boolean, dirty_ffp_key, FALSE)                               \
-    X(D3DRS_LASTPIXEL, any, 0, TRUE)                                                      \
-    X(D3DRS_SRCBLEND, blend, dirty_blend, D3DBLEND_ONE)                                   \
-    X(D3DRS_DESTBLEND, blend, dirty_blend, D3DBLEND_ZERO)                                 \
-    X(D3DRS_CULLMODE, cull, dirty_raster, D3DCULL_CCW)                                    \
-    X(D3DRS_ZFUNC, cmp, dirty_depth, D3DCMP_LESSEQUAL)                                    \
-    X(D3DRS_ALPHAREF, any, dirty_render_state_uniforms, 0)                                \
-    X(D3DRS_ALPHAFUNC, cmp, dirty_ffp_key, D3DCMP_ALWAYS)                                 \
-    X(D3DRS_DITHERENABLE, boolean, 0, FALSE)                                              \
-    X(D3DRS_ALPHABLENDENABLE, boolean, dirty_blend, FALSE)                                \
-    X(D3DRS_FOGENABLE, boolean, dirty_ffp_key, FALSE)                                     \
-    X(D3DRS_SPECULARENABLE, boolean, dirty_ffp_key, FALSE)                                \
-    X(D3DRS_ZVISIBLE, only_default, 0, 0)                                                 \
-    X(D3DRS_FOGCOLOR, any, dirty_render_state_uniforms, 0)                                \
-    X(D3DRS_FOGTABLEMODE, only_default, dirty_ffp_key, D3DFOG_NONE)                       \
-    X(D3DRS_FOGSTART, any, dirty_render_state_uniforms, kF0)                              \
-    X(D3DRS_FOGEND, any, dirty_render_state_uniforms, kF1)                                \
-    X(D3DRS_FOGDENSITY, any, 0, kF1)                                                      \
-    X(D3DRS_EDGEANTIALIAS, only_default, 0, FALSE)                                        \
-    X(D3DRS_ZBIAS, only_default, 0, 0)                                                    \
-    X(D3DRS_RANGEFOGENABLE, only_default, dirty_ffp_key, FALSE)                           \
-    X(D3DRS_STENCILENABLE, boolean, dirty_stencil, FALSE)                                 \
-    X(D3DRS_STENCILFAIL, stencil_op, dirty_stencil, D3DSTENCILOP_KEEP)                    \
-    X(D3DRS_STENCILZFAIL, stencil_op, dirty_stencil, D3DSTENCILOP_KEEP)                   \
-    X(D3DRS_STENCILPASS, stencil_op, dirty_stencil, D3DSTENCILOP_KEEP)                    \
-    X(D3DRS_STENCILFUNC, cmp, dirty_stencil, D3DCMP_ALWAYS)                               \
-    X(D3DRS_STENCILREF, any, dirty_stencil, 0)                                            \
-    X(D3DRS_STENCILMASK, any, dirty_stencil, 0xffffffffu)                                 \
-    X(D3DRS_STENCILWRITEMASK, any, dirty_write_masks, 0xffffffffu)                        \
-    X(D3DRS_TEXTUREFACTOR, any, dirty_render_state_uniforms, 0xffffffffu)                 \
-    X(D3DRS_WRAP0, only_default, 0, 0)                                                    \
-    X(D3DRS_WRAP1, only_default, 0, 0)                                                    \
-    X(D3DRS_WRAP2, only_default, 0, 0)                                                    \
-    X(D3DRS_WRAP3, only_default, 0, 0)                                                    \
-    X(D3DRS_WRAP4, only_default, 0, 0)                                                    \
-    X(D3DRS_WRAP5, only_default, 0, 0)                                                    \
-    X(D3DRS_WRAP6, only_default, 0, 0)                                                    \
-    X(D3DRS_WRAP7, only_default, 0, 0)                                                    \
-    X(D3DRS_CLIPPING, boolean, dirty_ffp_key, TRUE)                                       \
-    X(D3DRS_LIGHTING, boolean, dirty_ffp_key, TRUE)                                       \
-    X(D3DRS_AMBIENT, any, dirty_render_state_uniforms, 0)                                 \
-    X(D3DRS_FOGVERTEXMODE, fog_vertex, dirty_ffp_key, D3DFOG_NONE)                        \
-    X(D3DRS_COLORVERTEX, boolean, dirty_ffp_key, TRUE)                                    \
-    X(D3DRS_LOCALVIEWER, boolean, dirty_ffp_key, TRUE)                                    \
-    X(D3DRS_NORMALIZENORMALS, boolean, dirty_ffp_key, FALSE)                              \
-    X(D3DRS_DIFFUSEMATERIALSOURCE, mcs, dirty_ffp_key, D3DMCS_COLOR1)                     \
-    X(D3DRS_SPECULARMATERIALSOURCE, mcs, dirty_ffp_key, D3DMCS_COLOR2)                    \
-    X(D3DRS_AMBIENTMATERIALSOURCE, mcs, dirty_ffp_key, D3DMCS_MATERIAL)                   \
-    X(D3DRS_EMISSIVEMATERIALSOURCE, mcs, dirty_ffp_key, D3DMCS_MATERIAL)                  \
-    X(D3DRS_VERTEXBLEND, only_default, dirty_ffp_key, D3DVBF_DISABLE)                     \
-    X(D3DRS_CLIPPLANEENABLE, clip_planes, dirty_ffp_key, 0)                               \
-    X(D3DRS_SOFTWAREVERTEXPROCESSING, boolean, 0, FALSE)                                  \
-    X(D3DRS_POINTSIZE, only_default, 0, kF1)                                              \
-    X(D3DRS_POINTSIZE_MIN, any, 0, kF0)                                                   \
-    X(D3DRS_POINTSPRITEENABLE, only_default, 0, FALSE)                                    \
-    X(D3DRS_POINTSCALEENABLE, only_default, 0, FALSE)                                     \
-    X(D3DRS_POINTSCALE_A, any, 0, kF1)                                                    \
-    X(D3DRS_POINTSCALE_B, any, 0, kF0)                                                    \
-    X(D3DRS_POINTSCALE_C, any, 0, kF0)                                                    \
-    X(D3DRS_MULTISAMPLEANTIALIAS, boolean, 0, TRUE)                                       \
-    X(D3DRS_MULTISAMPLEMASK, any, 0, 0xffffffffu)                                         \
-    X(D3DRS_PATCHEDGESTYLE, only_default, 0, D3DPATCHEDGE_DISCRETE)                       \
-    X(D3DRS_PATCHSEGMENTS, any, 0, kF1)                                                   \
-    X(D3DRS_DEBUGMONITORTOKEN, any, 0, 0xbaadcafeu) /* as Wine's state init */            \
-    X(D3DRS_POINTSIZE_MAX, any, 0, kF1) /* = D3DCAPS8::MaxPointSize (Wine stateblock) */  \
-    X(D3DRS_INDEXEDVERTEXBLENDENABLE, only_default, 0, FALSE)                             \
-    X(D3DRS_COLORWRITEENABLE, color_write, dirty_write_masks, 0xfu)                       \
-    X(D3DRS_TWEENFACTOR, any, 0, kF0)                                                     \
-    X(D3DRS_BLENDOP, blend_op, dirty_blend, D3DBLENDOP_ADD)                               \
-    X(D3DRS_POSITIONORDER, any, 0, D3DORDER_CUBIC)                                        \
+#define D3DX_COMPAT_RENDER_STATES(X)                                                                                   \
+    X(D3DRS_ZENABLE, zenable, dirty_depth, D3DZB_FALSE)                                                                \
+    X(D3DRS_FILLMODE, fill, dirty_raster, D3DFILL_SOLID)                                                               \
+    X(D3DRS_SHADEMODE, shade, dirty_ffp_key, D3DSHADE_GOURAUD)                                                         \
+    X(D3DRS_LINEPATTERN, only_default, 0, 0)                                                                           \
+    X(D3DRS_ZWRITEENABLE, boolean, dirty_write_masks, TRUE)                                                            \
+    X(D3DRS_ALPHATESTENABLE, boolean, dirty_ffp_key, FALSE)                                                            \
+    X(D3DRS_LASTPIXEL, any, 0, TRUE)                                                                                   \
+    X(D3DRS_SRCBLEND, blend, dirty_blend, D3DBLEND_ONE)                                                                \
+    X(D3DRS_DESTBLEND, blend, dirty_blend, D3DBLEND_ZERO)                                                              \
+    X(D3DRS_CULLMODE, cull, dirty_raster, D3DCULL_CCW)                                                                 \
+    X(D3DRS_ZFUNC, cmp, dirty_depth, D3DCMP_LESSEQUAL)                                                                 \
+    X(D3DRS_ALPHAREF, any, dirty_render_state_uniforms, 0)                                                             \
+    X(D3DRS_ALPHAFUNC, cmp, dirty_ffp_key, D3DCMP_ALWAYS)                                                              \
+    X(D3DRS_DITHERENABLE, boolean, 0, FALSE)                                                                           \
+    X(D3DRS_ALPHABLENDENABLE, boolean, dirty_blend, FALSE)                                                             \
+    X(D3DRS_FOGENABLE, boolean, dirty_ffp_key, FALSE)                                                                  \
+    X(D3DRS_SPECULARENABLE, boolean, dirty_ffp_key, FALSE)                                                             \
+    X(D3DRS_ZVISIBLE, only_default, 0, 0)                                                                              \
+    X(D3DRS_FOGCOLOR, any, dirty_render_state_uniforms, 0)                                                             \
+    X(D3DRS_FOGTABLEMODE, only_default, dirty_ffp_key, D3DFOG_NONE)                                                    \
+    X(D3DRS_FOGSTART, any, dirty_render_state_uniforms, kF0)                                                           \
+    X(D3DRS_FOGEND, any, dirty_render_state_uniforms, kF1)                                                             \
+    X(D3DRS_FOGDENSITY, any, 0, kF1)                                                                                   \
+    X(D3DRS_EDGEANTIALIAS, only_default, 0, FALSE)                                                                     \
+    X(D3DRS_ZBIAS, only_default, 0, 0)                                                                                 \
+    X(D3DRS_RANGEFOGENABLE, only_default, dirty_ffp_key, FALSE)                                                        \
+    X(D3DRS_STENCILENABLE, boolean, dirty_stencil, FALSE)                                                              \
+    X(D3DRS_STENCILFAIL, stencil_op, dirty_stencil, D3DSTENCILOP_KEEP)                                                 \
+    X(D3DRS_STENCILZFAIL, stencil_op, dirty_stencil, D3DSTENCILOP_KEEP)                                                \
+    X(D3DRS_STENCILPASS, stencil_op, dirty_stencil, D3DSTENCILOP_KEEP)                                                 \
+    X(D3DRS_STENCILFUNC, cmp, dirty_stencil, D3DCMP_ALWAYS)                                                            \
+    X(D3DRS_STENCILREF, any, dirty_stencil, 0)                                                                         \
+    X(D3DRS_STENCILMASK, any, dirty_stencil, 0xffffffffu)                                                              \
+    X(D3DRS_STENCILWRITEMASK, any, dirty_write_masks, 0xffffffffu)                                                     \
+    X(D3DRS_TEXTUREFACTOR, any, dirty_render_state_uniforms, 0xffffffffu)                                              \
+    X(D3DRS_WRAP0, only_default, 0, 0)                                                                                 \
+    X(D3DRS_WRAP1, only_default, 0, 0)                                                                                 \
+    X(D3DRS_WRAP2, only_default, 0, 0)                                                                                 \
+    X(D3DRS_WRAP3, only_default, 0, 0)                                                                                 \
+    X(D3DRS_WRAP4, only_default, 0, 0)                                                                                 \
+    X(D3DRS_WRAP5, only_default, 0, 0)                                                                                 \
+    X(D3DRS_WRAP6, only_default, 0, 0)                                                                                 \
+    X(D3DRS_WRAP7, only_default, 0, 0)                                                                                 \
+    X(D3DRS_CLIPPING, boolean, dirty_ffp_key, TRUE)                                                                    \
+    X(D3DRS_LIGHTING, boolean, dirty_ffp_key, TRUE)                                                                    \
+    X(D3DRS_AMBIENT, any, dirty_render_state_uniforms, 0)                                                              \
+    X(D3DRS_FOGVERTEXMODE, fog_vertex, dirty_ffp_key, D3DFOG_NONE)                                                     \
+    X(D3DRS_COLORVERTEX, boolean, dirty_ffp_key, TRUE)                                                                 \
+    X(D3DRS_LOCALVIEWER, boolean, dirty_ffp_key, TRUE)                                                                 \
+    X(D3DRS_NORMALIZENORMALS, boolean, dirty_ffp_key, FALSE)                                                           \
+    X(D3DRS_DIFFUSEMATERIALSOURCE, mcs, dirty_ffp_key, D3DMCS_COLOR1)                                                  \
+    X(D3DRS_SPECULARMATERIALSOURCE, mcs, dirty_ffp_key, D3DMCS_COLOR2)                                                 \
+    X(D3DRS_AMBIENTMATERIALSOURCE, mcs, dirty_ffp_key, D3DMCS_MATERIAL)                                                \
+    X(D3DRS_EMISSIVEMATERIALSOURCE, mcs, dirty_ffp_key, D3DMCS_MATERIAL)                                               \
+    X(D3DRS_VERTEXBLEND, only_default, dirty_ffp_key, D3DVBF_DISABLE)                                                  \
+    X(D3DRS_CLIPPLANEENABLE, clip_planes, dirty_ffp_key, 0)                                                            \
+    X(D3DRS_SOFTWAREVERTEXPROCESSING, boolean, 0, FALSE)                                                               \
+    X(D3DRS_POINTSIZE, only_default, 0, kF1)                                                                           \
+    X(D3DRS_POINTSIZE_MIN, any, 0, kF0)                                                                                \
+    X(D3DRS_POINTSPRITEENABLE, only_default, 0, FALSE)                                                                 \
+    X(D3DRS_POINTSCALEENABLE, only_default, 0, FALSE)                                                                  \
+    X(D3DRS_POINTSCALE_A, any, 0, kF1)                                                                                 \
+    X(D3DRS_POINTSCALE_B, any, 0, kF0)                                                                                 \
+    X(D3DRS_POINTSCALE_C, any, 0, kF0)                                                                                 \
+    X(D3DRS_MULTISAMPLEANTIALIAS, boolean, 0, TRUE)                                                                    \
+    X(D3DRS_MULTISAMPLEMASK, any, 0, 0xffffffffu)                                                                      \
+    X(D3DRS_PATCHEDGESTYLE, only_default, 0, D3DPATCHEDGE_DISCRETE)                                                    \
+    X(D3DRS_PATCHSEGMENTS, any, 0, kF1)                                                                                \
+    X(D3DRS_DEBUGMONITORTOKEN, any, 0, 0xbaadcafeu) /* as Wine's state init */                                         \
+    X(D3DRS_POINTSIZE_MAX, any, 0, kF1)             /* = D3DCAPS8::MaxPointSize (Wine stateblock) */                   \
+    X(D3DRS_INDEXEDVERTEXBLENDENABLE, only_default, 0, FALSE)                                                          \
+    X(D3DRS_COLORWRITEENABLE, color_write, dirty_write_masks, 0xfu)                                                    \
+    X(D3DRS_TWEENFACTOR, any, 0, kF0)                                                                                  \
+    X(D3DRS_BLENDOP, blend_op, dirty_blend, D3DBLENDOP_ADD)                                                            \
+    X(D3DRS_POSITIONORDER, any, 0, D3DORDER_CUBIC)                                                                     \
     X(D3DRS_NORMALORDER, any, 0, D3DORDER_LINEAR)
 
 struct RsInfo {
@@ -137,7 +137,7 @@ struct RsInfo {
 RsInfo rs_info(DWORD state)
 {
     switch (state) {
-#define D3DX_COMPAT_RS_INFO(name, kind, dirty, value) \
+#define D3DX_COMPAT_RS_INFO(name, kind, dirty, value)                                                                  \
     case name: return {#name, Rs::kind, static_cast<DWORD>(dirty)};
         D3DX_COMPAT_RENDER_STATES(D3DX_COMPAT_RS_INFO)
 #undef D3DX_COMPAT_RS_INFO
@@ -206,9 +206,10 @@ bool valid_texture_op(DWORD op) { return op >= D3DTOP_DISABLE && op <= D3DTOP_AD
 
 const char *stage_state_name(DWORD type)
 {
+    // A macro list: clang-format 14 would indent it as one statement.
+    // clang-format off
     switch (type) {
-#define TSS(n) \
-    case n: return #n;
+#define TSS(n) case n: return #n;
         TSS(D3DTSS_COLOROP) TSS(D3DTSS_COLORARG1) TSS(D3DTSS_COLORARG2) TSS(D3DTSS_ALPHAOP)
         TSS(D3DTSS_ALPHAARG1) TSS(D3DTSS_ALPHAARG2) TSS(D3DTSS_BUMPENVMAT00) TSS(D3DTSS_BUMPENVMAT01)
         TSS(D3DTSS_BUMPENVMAT10) TSS(D3DTSS_BUMPENVMAT11) TSS(D3DTSS_TEXCOORDINDEX) TSS(D3DTSS_ADDRESSU)
@@ -219,6 +220,7 @@ const char *stage_state_name(DWORD type)
 #undef TSS
     default: return nullptr;
     }
+    // clang-format on
 }
 
 // Index into draw_.texture for D3DTS_TEXTURE0..1, -1 otherwise.
@@ -243,7 +245,10 @@ void multiply(const D3DMATRIX &a, const D3DMATRIX &b, D3DMATRIX *out)
 
 } // namespace
 
-bool is_d3d8_render_state(DWORD state) { return state < Device8::kRenderStateCount && rs_info(state).kind != Rs::unknown; }
+bool is_d3d8_render_state(DWORD state)
+{
+    return state < Device8::kRenderStateCount && rs_info(state).kind != Rs::unknown;
+}
 
 bool is_d3d8_stage_state(DWORD type) { return type < Device8::kStageStateCount && stage_state_name(type) != nullptr; }
 
@@ -318,11 +323,16 @@ HRESULT STDMETHODCALLTYPE Device8::GetTransform(D3DTRANSFORMSTATETYPE State, D3D
     static const char *const fn = "IDirect3DDevice8::GetTransform";
     if (!pMatrix) return report_invalid_call(fn, "NULL pMatrix");
     const int t = texture_transform_index(State);
-    if (State == D3DTS_WORLD) *pMatrix = draw_.world;
-    else if (State == D3DTS_VIEW) *pMatrix = draw_.view;
-    else if (State == D3DTS_PROJECTION) *pMatrix = draw_.projection;
-    else if (t >= 0) *pMatrix = draw_.texture[t];
-    else return report_unsupported(fn, "this transform state (supported: WORLD, VIEW, PROJECTION, TEXTURE0..1)");
+    if (State == D3DTS_WORLD)
+        *pMatrix = draw_.world;
+    else if (State == D3DTS_VIEW)
+        *pMatrix = draw_.view;
+    else if (State == D3DTS_PROJECTION)
+        *pMatrix = draw_.projection;
+    else if (t >= 0)
+        *pMatrix = draw_.texture[t];
+    else
+        return report_unsupported(fn, "this transform state (supported: WORLD, VIEW, PROJECTION, TEXTURE0..1)");
     return D3D_OK;
 }
 
@@ -364,16 +374,31 @@ HRESULT Device8::set_render_state_checked(const char *fn, D3DRENDERSTATETYPE Sta
     case Rs::unknown:
     case Rs::any:
     case Rs::boolean: break;
-    case Rs::cmp: ok = gl_compare_func_from_d3d(Value, &e); allowed = "not a D3DCMPFUNC"; break;
+    case Rs::cmp:
+        ok = gl_compare_func_from_d3d(Value, &e);
+        allowed = "not a D3DCMPFUNC";
+        break;
     case Rs::blend:
         ok = gl_blend_factor_from_d3d(Value, &e) || Value == D3DBLEND_BOTHSRCALPHA || Value == D3DBLEND_BOTHINVSRCALPHA;
         if (ok && State == D3DRS_DESTBLEND && Value == D3DBLEND_SRCALPHASAT) ok = false;
         allowed = "not a supported D3DBLEND";
         break;
-    case Rs::blend_op: ok = gl_blend_equation_from_d3d(Value, &e); allowed = "not a D3DBLENDOP"; break;
-    case Rs::stencil_op: ok = gl_stencil_op_from_d3d(Value, &e); allowed = "not a D3DSTENCILOP"; break;
-    case Rs::cull: ok = Value >= D3DCULL_NONE && Value <= D3DCULL_CCW; allowed = "not a D3DCULL"; break;
-    case Rs::fill: ok = gl_polygon_mode_from_d3d_fill(Value, &e); allowed = "not a D3DFILLMODE"; break;
+    case Rs::blend_op:
+        ok = gl_blend_equation_from_d3d(Value, &e);
+        allowed = "not a D3DBLENDOP";
+        break;
+    case Rs::stencil_op:
+        ok = gl_stencil_op_from_d3d(Value, &e);
+        allowed = "not a D3DSTENCILOP";
+        break;
+    case Rs::cull:
+        ok = Value >= D3DCULL_NONE && Value <= D3DCULL_CCW;
+        allowed = "not a D3DCULL";
+        break;
+    case Rs::fill:
+        ok = gl_polygon_mode_from_d3d_fill(Value, &e);
+        allowed = "not a D3DFILLMODE";
+        break;
     case Rs::shade:
         ok = Value == D3DSHADE_FLAT || Value == D3DSHADE_GOURAUD;
         allowed = "is not supported (FLAT, GOURAUD)";
@@ -382,7 +407,10 @@ HRESULT Device8::set_render_state_checked(const char *fn, D3DRENDERSTATETYPE Sta
         ok = Value == D3DZB_FALSE || Value == D3DZB_TRUE;
         allowed = "is not supported (FALSE, TRUE; no w-buffer)";
         break;
-    case Rs::mcs: ok = Value <= D3DMCS_COLOR2; allowed = "not a D3DMATERIALCOLORSOURCE"; break;
+    case Rs::mcs:
+        ok = Value <= D3DMCS_COLOR2;
+        allowed = "not a D3DMATERIALCOLORSOURCE";
+        break;
     case Rs::fog_vertex:
         ok = Value == D3DFOG_NONE || Value == D3DFOG_LINEAR;
         allowed = "is not supported (NONE, LINEAR)";
@@ -392,8 +420,14 @@ HRESULT Device8::set_render_state_checked(const char *fn, D3DRENDERSTATETYPE Sta
         // above plane 5 (MaxUserClipPlanes 6) are ignored when drawing.
         ok = true;
         break;
-    case Rs::color_write: ok = (Value & ~0xfu) == 0; allowed = "has bits other than RED|GREEN|BLUE|ALPHA"; break;
-    case Rs::only_default: ok = is_default_value(index, Value); allowed = "is not supported (only the default)"; break;
+    case Rs::color_write:
+        ok = (Value & ~0xfu) == 0;
+        allowed = "has bits other than RED|GREEN|BLUE|ALPHA";
+        break;
+    case Rs::only_default:
+        ok = is_default_value(index, Value);
+        allowed = "is not supported (only the default)";
+        break;
     }
     if (!ok) return report_unsupported(fn, state_message(info.name, Value, allowed).c_str());
     if (recording_) {
@@ -455,11 +489,11 @@ HRESULT STDMETHODCALLTYPE Device8::SetLight(DWORD Index, CONST D3DLIGHT8 *pLight
     // checks below (NaN compares false) and light every vertex with NaN.
     {
         const D3DLIGHT8 &l = *pLight;
-        const float members[] = {l.Diffuse.r,   l.Diffuse.g,   l.Diffuse.b,   l.Diffuse.a,    l.Specular.r,
-                                 l.Specular.g,  l.Specular.b,  l.Specular.a,  l.Ambient.r,    l.Ambient.g,
-                                 l.Ambient.b,   l.Ambient.a,   l.Position.x,  l.Position.y,   l.Position.z,
-                                 l.Direction.x, l.Direction.y, l.Direction.z, l.Range,        l.Falloff,
-                                 l.Attenuation0, l.Attenuation1, l.Attenuation2, l.Theta,     l.Phi};
+        const float members[] = {l.Diffuse.r,    l.Diffuse.g,    l.Diffuse.b,    l.Diffuse.a,  l.Specular.r,
+                                 l.Specular.g,   l.Specular.b,   l.Specular.a,   l.Ambient.r,  l.Ambient.g,
+                                 l.Ambient.b,    l.Ambient.a,    l.Position.x,   l.Position.y, l.Position.z,
+                                 l.Direction.x,  l.Direction.y,  l.Direction.z,  l.Range,      l.Falloff,
+                                 l.Attenuation0, l.Attenuation1, l.Attenuation2, l.Theta,      l.Phi};
         for (float f : members)
             if (!std::isfinite(f)) return report_invalid_call(fn, "a non-finite (NaN or infinite) member");
     }
@@ -470,9 +504,8 @@ HRESULT STDMETHODCALLTYPE Device8::SetLight(DWORD Index, CONST D3DLIGHT8 *pLight
     if (pLight->Type != D3DLIGHT_DIRECTIONAL &&
         (pLight->Attenuation0 < 0.0f || pLight->Attenuation1 < 0.0f || pLight->Attenuation2 < 0.0f))
         return report_invalid_call(fn, "negative Attenuation0/1/2 for a point or spot light");
-    if (pLight->Type == D3DLIGHT_SPOT &&
-        (pLight->Theta < 0.0f || pLight->Phi < 0.0f || pLight->Theta > pLight->Phi ||
-         pLight->Phi > 3.14159265358979f + 1e-6f))
+    if (pLight->Type == D3DLIGHT_SPOT && (pLight->Theta < 0.0f || pLight->Phi < 0.0f || pLight->Theta > pLight->Phi ||
+                                          pLight->Phi > 3.14159265358979f + 1e-6f))
         return report_invalid_call(fn, "spot light needs 0 <= Theta <= Phi <= pi");
     if (recording_) {
         StateBlock::Light &e = recording_->lights[Index];
@@ -709,8 +742,7 @@ HRESULT STDMETHODCALLTYPE Device8::SetVertexShader(DWORD Handle)
 {
     static const char *const fn = "IDirect3DDevice8::SetVertexShader";
     // D3D8: values above 0xF0000000... are CreateVertexShader handles; none exist here.
-    if (Handle > 0xffffu)
-        return report_invalid_call(fn, "not an FVF (programmable vertex shaders are not supported)");
+    if (Handle > 0xffffu) return report_invalid_call(fn, "not an FVF (programmable vertex shaders are not supported)");
     // 0 (the default: no vertex shader) is accepted, as D3D8 (Wine's d3d8
     // stateblock test sets it back); a draw with it is refused (no FVF).
     const std::string err = Handle == 0 ? std::string() : ffp::validate_fvf(Handle);

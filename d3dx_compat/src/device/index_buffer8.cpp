@@ -16,8 +16,7 @@ IndexBuffer8 *IndexBuffer8::create(Device8 *device, UINT length, DWORD usage, D3
 
 IndexBuffer8::IndexBuffer8(Device8 *device, UINT length, DWORD usage, D3DFORMAT format, D3DPOOL pool)
     : BufferResource(device, length, usage, pool), format_(format)
-{
-}
+{}
 
 HRESULT STDMETHODCALLTYPE IndexBuffer8::GetDesc(D3DINDEXBUFFER_DESC *pDesc)
 {

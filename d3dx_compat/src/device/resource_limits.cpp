@@ -10,13 +10,13 @@ namespace d3dx_compat {
 HRESULT check_resource_bytes(const char *fn, const char *what, uint64_t bytes, HRESULT over_budget)
 {
     if (bytes > 0xFFFFFFFFull) {
-        const std::string why = std::string(what) + " needs " + std::to_string(bytes) +
-                                " bytes, more than a DWORD can describe";
+        const std::string why =
+            std::string(what) + " needs " + std::to_string(bytes) + " bytes, more than a DWORD can describe";
         return report_invalid_call(fn, why.c_str());
     }
     if (bytes > kResourceBudgetBytes) {
-        const std::string why = std::string(what) + " needs " + std::to_string(bytes) +
-                                " bytes, above the " + std::to_string(kResourceBudgetBytes >> 20) +
+        const std::string why = std::string(what) + " needs " + std::to_string(bytes) + " bytes, above the " +
+                                std::to_string(kResourceBudgetBytes >> 20) +
                                 " MiB a single resource may have (GetAvailableTextureMem)";
         return report_invalid_call(fn, why.c_str(), over_budget);
     }

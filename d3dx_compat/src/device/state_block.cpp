@@ -118,10 +118,7 @@ bool is_vertex_render_state(DWORD state)
 // TEXCOORDINDEX and TEXTURETRANSFORMFLAGS are vertex states as well.
 bool is_pixel_stage_state(DWORD type) { return is_d3d8_stage_state(type); }
 
-bool is_vertex_stage_state(DWORD type)
-{
-    return type == D3DTSS_TEXCOORDINDEX || type == D3DTSS_TEXTURETRANSFORMFLAGS;
-}
+bool is_vertex_stage_state(DWORD type) { return type == D3DTSS_TEXCOORDINDEX || type == D3DTSS_TEXTURETRANSFORMFLAGS; }
 
 // ---------------------------------------------------------------- StateBlock
 
@@ -163,7 +160,7 @@ void StateBlock::set_indices(IndexBuffer8 *ib, UINT base)
 D3DTRANSFORMSTATETYPE Device8::state_block_transform(int i)
 {
     static const D3DTRANSFORMSTATETYPE kinds[StateBlock::kTransforms] = {D3DTS_WORLD, D3DTS_VIEW, D3DTS_PROJECTION,
-                                                                          D3DTS_TEXTURE0, D3DTS_TEXTURE1};
+                                                                         D3DTS_TEXTURE0, D3DTS_TEXTURE1};
     return kinds[i];
 }
 

@@ -204,12 +204,11 @@ HRESULT STDMETHODCALLTYPE Surface8::LockRect(D3DLOCKED_RECT *pLockedRect, CONST 
         pLockedRect->Pitch = 0;
     }
     // D3D8's surface lock flags; anything else is refused (0xFFFFFFFF used to pass).
-    const DWORD known = D3DLOCK_READONLY | D3DLOCK_DISCARD | D3DLOCK_NOOVERWRITE | D3DLOCK_NOSYSLOCK |
-                        D3DLOCK_NO_DIRTY_UPDATE;
+    const DWORD known =
+        D3DLOCK_READONLY | D3DLOCK_DISCARD | D3DLOCK_NOOVERWRITE | D3DLOCK_NOSYSLOCK | D3DLOCK_NO_DIRTY_UPDATE;
     if (Flags & ~known) return report_invalid_call(fn, "unknown Flags");
     if (locked_) return report_invalid_call(fn, "the surface is already locked");
-    if (storage_ == Storage::gl_renderbuffer)
-        return report_unsupported(fn, "locking a depth-stencil surface");
+    if (storage_ == Storage::gl_renderbuffer) return report_unsupported(fn, "locking a depth-stencil surface");
     if (!lockable_)
         return report_invalid_call(fn, "the surface is not lockable (render-target texture, or a render target / "
                                        "back buffer created without Lockable)");

@@ -19,9 +19,8 @@ Texture8::Texture8(Device8 *device, DWORD usage, D3DFORMAT format, D3DPOOL pool)
 {
     device_->AddRef();
     if (pool_ == D3DPOOL_DEFAULT)
-        device_->track_default_pool(this, "a texture", [](const void *t) {
-            return static_cast<const Texture8 *>(t)->public_refcount();
-        });
+        device_->track_default_pool(this, "a texture",
+                                    [](const void *t) { return static_cast<const Texture8 *>(t)->public_refcount(); });
 }
 
 Texture8::~Texture8()

@@ -16,8 +16,7 @@ VertexBuffer8 *VertexBuffer8::create(Device8 *device, UINT length, DWORD usage, 
 
 VertexBuffer8::VertexBuffer8(Device8 *device, UINT length, DWORD usage, DWORD fvf, D3DPOOL pool)
     : BufferResource(device, length, usage, pool), fvf_(fvf)
-{
-}
+{}
 
 HRESULT STDMETHODCALLTYPE VertexBuffer8::GetDesc(D3DVERTEXBUFFER_DESC *pDesc)
 {

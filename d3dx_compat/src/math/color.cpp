@@ -37,4 +37,4 @@ FLOAT WINAPI D3DXFresnelTerm(FLOAT CosTheta, FLOAT RefractionIndex)
     return result;
 }
 
-}  // extern "C"
+} // extern "C"

@@ -31,7 +31,7 @@ inline void cross3(float ax, float ay, float az, float bx, float by, float bz, f
     oz = ax * by - ay * bx;
 }
 
-}  // namespace math_detail
-}  // namespace d3dx_compat
+} // namespace math_detail
+} // namespace d3dx_compat
 
 #endif

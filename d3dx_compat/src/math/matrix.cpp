@@ -10,16 +10,32 @@ namespace {
 // to the scalar formula; it only lets the compiler use packed SSE instructions.
 #if defined(__GNUC__)
 typedef float lanes4 __attribute__((vector_size(16)));
-#define D3DX_COMPAT_LANES(a, b, c, d) lanes4{a, b, c, d}
+#define D3DX_COMPAT_LANES(a, b, c, d)                                                                                  \
+    lanes4 { a, b, c, d }
 #else
 struct lanes4 {
     float v[4];
     float operator[](int i) const { return v[i]; }
 };
-inline lanes4 operator*(lanes4 a, lanes4 b) { return {{a.v[0] * b.v[0], a.v[1] * b.v[1], a.v[2] * b.v[2], a.v[3] * b.v[3]}}; }
-inline lanes4 operator-(lanes4 a, lanes4 b) { return {{a.v[0] - b.v[0], a.v[1] - b.v[1], a.v[2] - b.v[2], a.v[3] - b.v[3]}}; }
-inline lanes4 operator+(lanes4 a, lanes4 b) { return {{a.v[0] + b.v[0], a.v[1] + b.v[1], a.v[2] + b.v[2], a.v[3] + b.v[3]}}; }
-#define D3DX_COMPAT_LANES(a, b, c, d) lanes4{{a, b, c, d}}
+inline lanes4 operator*(lanes4 a, lanes4 b)
+{
+    return {{a.v[0] * b.v[0], a.v[1] * b.v[1], a.v[2] * b.v[2], a.v[3] * b.v[3]}};
+}
+inline lanes4 operator-(lanes4 a, lanes4 b)
+{
+    return {{a.v[0] - b.v[0], a.v[1] - b.v[1], a.v[2] - b.v[2], a.v[3] - b.v[3]}};
+}
+inline lanes4 operator+(lanes4 a, lanes4 b)
+{
+    return {{a.v[0] + b.v[0], a.v[1] + b.v[1], a.v[2] + b.v[2], a.v[3] + b.v[3]}};
+}
+#define D3DX_COMPAT_LANES(a, b, c, d)                                                                                  \
+    lanes4                                                                                                             \
+    {                                                                                                                  \
+        {                                                                                                              \
+            a, b, c, d                                                                                                 \
+        }                                                                                                              \
+    }
 #endif
 
 // The adjugate (transposed cofactor matrix) of a, row by row, and the
@@ -64,8 +80,8 @@ void compute_adjugate(const D3DMATRIX &m, Adjugate *out)
     out->row[2] = (g0 * m13 - g1 * m03 + g3 * m01) * plus_minus;
     out->row[3] = (g0 * m12 - g1 * m02 + g2 * m01) * minus_plus;
     // det = a00 C00 + a01 C01 + a02 C02 + a03 C03; C0j is lane 0 of adjugate row j.
-    out->det = a[0][0] * out->row[0][0] + a[0][1] * out->row[1][0] + a[0][2] * out->row[2][0] +
-               a[0][3] * out->row[3][0];
+    out->det =
+        a[0][0] * out->row[0][0] + a[0][1] * out->row[1][0] + a[0][2] * out->row[2][0] + a[0][3] * out->row[3][0];
 }
 
 void set_identity(D3DMATRIX *m)
@@ -74,7 +90,7 @@ void set_identity(D3DMATRIX *m)
         for (int j = 0; j < 4; ++j) m->m[i][j] = i == j ? 1.0f : 0.0f;
 }
 
-}  // namespace
+} // namespace
 
 extern "C" {
 
@@ -112,7 +128,7 @@ D3DXMATRIX *WINAPI D3DXMatrixMultiply(D3DXMATRIX *pOut, CONST D3DXMATRIX *pM1, C
         const lanes4 ai3 = D3DX_COMPAT_LANES(a[i][3], a[i][3], a[i][3], a[i][3]);
         r[i] = ai0 * b0 + ai1 * b1 + ai2 * b2 + ai3 * b3;
     }
-    for (int i = 0; i < 4; ++i)  // all inputs are read: pOut may alias pM1 or pM2
+    for (int i = 0; i < 4; ++i) // all inputs are read: pOut may alias pM1 or pM2
         for (int j = 0; j < 4; ++j) pOut->m[i][j] = r[i][j];
     return pOut;
 }
@@ -128,9 +144,9 @@ D3DXMATRIX *WINAPI D3DXMatrixInverse(D3DXMATRIX *pOut, FLOAT *pDeterminant, CONS
 {
     Adjugate adj;
     compute_adjugate(*pM, &adj);
-    if (adj.det == 0.0f) return NULL;  // D3DX8: singular, nothing written
+    if (adj.det == 0.0f) return NULL; // D3DX8: singular, nothing written
     if (pDeterminant) *pDeterminant = adj.det;
-    const FLOAT inv = 1.0f / adj.det;  // D3DX8: adjugate times the reciprocal
+    const FLOAT inv = 1.0f / adj.det; // D3DX8: adjugate times the reciprocal
     const lanes4 k = D3DX_COMPAT_LANES(inv, inv, inv, inv);
     for (int i = 0; i < 4; ++i) {
         const lanes4 r = adj.row[i] * k;
@@ -218,7 +234,7 @@ D3DXMATRIX *WINAPI D3DXMatrixRotationAxis(D3DXMATRIX *pOut, CONST D3DXVECTOR3 *p
 D3DXMATRIX *WINAPI D3DXMatrixReflect(D3DXMATRIX *pOut, CONST D3DXPLANE *pPlane)
 {
     D3DXPLANE p;
-    D3DXPlaneNormalize(&p, pPlane);  // zero normal -> zero plane -> identity below
+    D3DXPlaneNormalize(&p, pPlane); // zero normal -> zero plane -> identity below
     D3DMATRIX r;
     r.m[0][0] = 1.0f - 2.0f * p.a * p.a;
     r.m[0][1] = -2.0f * p.a * p.b;
@@ -238,4 +254,4 @@ D3DXMATRIX *WINAPI D3DXMatrixReflect(D3DXMATRIX *pOut, CONST D3DXPLANE *pPlane)
     return pOut;
 }
 
-}  // extern "C"
+} // extern "C"

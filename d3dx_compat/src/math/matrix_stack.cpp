@@ -12,10 +12,7 @@ constexpr HRESULT kInvalidCall = MAKE_HRESULT(1, 0x876, 2156);
 
 class MatrixStack final : public ID3DXMatrixStack {
 public:
-    MatrixStack() : stack_(1)
-    {
-        D3DXMatrixIdentity(&stack_[0]);
-    }
+    MatrixStack() : stack_(1) { D3DXMatrixIdentity(&stack_[0]); }
 
     HRESULT STDMETHODCALLTYPE QueryInterface(REFIID riid, void **ppvObj) override
     {
@@ -48,7 +45,7 @@ public:
             const D3DXMATRIX top = stack_.back();
             stack_.push_back(top);
         } catch (const std::bad_alloc &) {
-            return E_OUTOFMEMORY;  // the stack is unchanged (strong guarantee of push_back)
+            return E_OUTOFMEMORY; // the stack is unchanged (strong guarantee of push_back)
         }
         return S_OK;
     }
@@ -120,12 +117,12 @@ public:
 private:
     ~MatrixStack() = default;
 
-    HRESULT right(const D3DXMATRIX &m)  // top = top * m
+    HRESULT right(const D3DXMATRIX &m) // top = top * m
     {
         D3DXMatrixMultiply(&stack_.back(), &stack_.back(), &m);
         return S_OK;
     }
-    HRESULT left(const D3DXMATRIX &m)  // top = m * top
+    HRESULT left(const D3DXMATRIX &m) // top = m * top
     {
         D3DXMatrixMultiply(&stack_.back(), &m, &stack_.back());
         return S_OK;
@@ -135,11 +132,11 @@ private:
     std::vector<D3DXMATRIX> stack_;
 };
 
-}  // namespace
+} // namespace
 
 extern "C" HRESULT WINAPI D3DXCreateMatrixStack(DWORD Flags, LPD3DXMATRIXSTACK *ppStack)
 {
-    (void)Flags;  // unused, as native ("set to 0")
+    (void)Flags; // unused, as native ("set to 0")
     if (!ppStack) return kInvalidCall;
     *ppStack = NULL;
     try {

@@ -52,7 +52,7 @@ void write(D3DXMATRIX *pOut, const Affine &a)
     }
 }
 
-}  // namespace
+} // namespace
 
 extern "C" {
 
@@ -87,7 +87,7 @@ D3DXMATRIX *WINAPI D3DXMatrixRotationYawPitchRoll(D3DXMATRIX *pOut, FLOAT Yaw, F
     const FLOAT sr = sinf(Roll), cr = cosf(Roll);
     const FLOAT sp = sinf(Pitch), cp = cosf(Pitch);
     const FLOAT sy = sinf(Yaw), cy = cosf(Yaw);
-    const FLOAT srsp = sr * sp, crsp = cr * sp;  // the left-to-right partial products, formed once
+    const FLOAT srsp = sr * sp, crsp = cr * sp; // the left-to-right partial products, formed once
     D3DMATRIX r;
     r.m[0][0] = srsp * sy + cr * cy;
     r.m[0][1] = sr * cp;
@@ -127,7 +127,7 @@ D3DXMATRIX *WINAPI D3DXMatrixTransformation(D3DXMATRIX *pOut, CONST D3DXVECTOR3 
         a.m[3][2] = -cz;
         if (pScalingRotation) {
             const D3DXQUATERNION q = *pScalingRotation;
-            mul_rot(a, rotation_of(-q.x, -q.y, -q.z, q.w));  // Msr^-1: the conjugate's rotation
+            mul_rot(a, rotation_of(-q.x, -q.y, -q.z, q.w)); // Msr^-1: the conjugate's rotation
             for (int i = 0; i < 4; ++i) a.m[i][0] *= sx, a.m[i][1] *= sy, a.m[i][2] *= sz;
             mul_rot(a, rotation_of(q.x, q.y, q.z, q.w));
         } else {
@@ -198,4 +198,4 @@ D3DXMATRIX *WINAPI D3DXMatrixShadow(D3DXMATRIX *pOut, CONST D3DXVECTOR4 *pLight,
     return pOut;
 }
 
-}  // extern "C"
+} // extern "C"

@@ -35,7 +35,7 @@ D3DXPLANE *WINAPI D3DXPlaneFromPoints(D3DXPLANE *pOut, CONST D3DXVECTOR3 *pV1, C
     const float e2x = pV3->x - x1, e2y = pV3->y - y1, e2z = pV3->z - z1;
     float nx, ny, nz;
     cross3(e1x, e1y, e1z, e2x, e2y, e2z, nx, ny, nz);
-    normalize3(nx, ny, nz);  // collinear points: zero normal, zero plane
+    normalize3(nx, ny, nz); // collinear points: zero normal, zero plane
     const float d = -(x1 * nx + y1 * ny + z1 * nz);
     pOut->a = nx;
     pOut->b = ny;
@@ -48,7 +48,7 @@ D3DXPLANE *WINAPI D3DXPlaneNormalize(D3DXPLANE *pOut, CONST D3DXPLANE *pP)
 {
     const FLOAT a = pP->a, b = pP->b, c = pP->c, d = pP->d;
     const FLOAT len = sqrtf(a * a + b * b + c * c);
-    if (len == 0.0f) {  // D3DX8: zero normal gives the all-zero plane
+    if (len == 0.0f) { // D3DX8: zero normal gives the all-zero plane
         pOut->a = pOut->b = pOut->c = pOut->d = 0.0f;
         return pOut;
     }
@@ -66,7 +66,7 @@ D3DXVECTOR3 *WINAPI D3DXPlaneIntersectLine(D3DXVECTOR3 *pOut, CONST D3DXPLANE *p
     const FLOAT x1 = pV1->x, y1 = pV1->y, z1 = pV1->z;
     const FLOAT dx = pV2->x - x1, dy = pV2->y - y1, dz = pV2->z - z1;
     const FLOAT dot = a * dx + b * dy + c * dz;
-    if (dot == 0.0f) return NULL;  // D3DX8: line parallel to the plane, pOut untouched
+    if (dot == 0.0f) return NULL; // D3DX8: line parallel to the plane, pOut untouched
     const FLOAT t = (d + (a * x1 + b * y1 + c * z1)) / dot;
     pOut->x = x1 - t * dx;
     pOut->y = y1 - t * dy;
@@ -87,4 +87,4 @@ D3DXPLANE *WINAPI D3DXPlaneTransform(D3DXPLANE *pOut, CONST D3DXPLANE *pP, CONST
     return pOut;
 }
 
-}  // extern "C"
+} // extern "C"

@@ -52,11 +52,11 @@ D3DXQUATERNION slerp(const D3DXQUATERNION &a, const D3DXQUATERNION &b, FLOAT t)
 {
     FLOAT k0 = 1.0f - t, k1 = t;
     FLOAT d = dot(a, b);
-    if (d < 0.0f) {  // the shorter arc: interpolate towards -b
+    if (d < 0.0f) { // the shorter arc: interpolate towards -b
         k1 = -k1;
         d = -d;
     }
-    if (1.0f - d > 0.001f) {  // otherwise nearly parallel: the linear weights
+    if (1.0f - d > 0.001f) { // otherwise nearly parallel: the linear weights
         const FLOAT theta = acosf(d), st = sinf(theta);
         k0 = sinf(theta * k0) / st;
         k1 = sinf(theta * k1) / st;
@@ -68,11 +68,11 @@ D3DXQUATERNION slerp(const D3DXQUATERNION &a, const D3DXQUATERNION &b, FLOAT t)
 D3DXQUATERNION squad_tangent(const D3DXQUATERNION &inv, const D3DXQUATERNION &p, const D3DXQUATERNION &n)
 {
     const D3DXQUATERNION lp = qln(mul(inv, p)), ln_ = qln(mul(inv, n));
-    return qexp(make((lp.x + ln_.x) * -0.25f, (lp.y + ln_.y) * -0.25f, (lp.z + ln_.z) * -0.25f,
-                    (lp.w + ln_.w) * -0.25f));
+    return qexp(
+        make((lp.x + ln_.x) * -0.25f, (lp.y + ln_.y) * -0.25f, (lp.z + ln_.z) * -0.25f, (lp.w + ln_.w) * -0.25f));
 }
 
-}  // namespace
+} // namespace
 
 extern "C" {
 
@@ -167,24 +167,23 @@ D3DXQUATERNION *WINAPI D3DXQuaternionExp(D3DXQUATERNION *pOut, CONST D3DXQUATERN
     return pOut;
 }
 
-D3DXQUATERNION *WINAPI D3DXQuaternionSlerp(D3DXQUATERNION *pOut, CONST D3DXQUATERNION *pQ1,
-                                           CONST D3DXQUATERNION *pQ2, FLOAT t)
+D3DXQUATERNION *WINAPI D3DXQuaternionSlerp(D3DXQUATERNION *pOut, CONST D3DXQUATERNION *pQ1, CONST D3DXQUATERNION *pQ2,
+                                           FLOAT t)
 {
     *pOut = slerp(*pQ1, *pQ2, t);
     return pOut;
 }
 
-D3DXQUATERNION *WINAPI D3DXQuaternionSquad(D3DXQUATERNION *pOut, CONST D3DXQUATERNION *pQ1,
-                                           CONST D3DXQUATERNION *pA, CONST D3DXQUATERNION *pB,
-                                           CONST D3DXQUATERNION *pC, FLOAT t)
+D3DXQUATERNION *WINAPI D3DXQuaternionSquad(D3DXQUATERNION *pOut, CONST D3DXQUATERNION *pQ1, CONST D3DXQUATERNION *pA,
+                                           CONST D3DXQUATERNION *pB, CONST D3DXQUATERNION *pC, FLOAT t)
 {
     *pOut = slerp(slerp(*pQ1, *pC, t), slerp(*pA, *pB, t), 2.0f * t * (1.0f - t));
     return pOut;
 }
 
 void WINAPI D3DXQuaternionSquadSetup(D3DXQUATERNION *pAOut, D3DXQUATERNION *pBOut, D3DXQUATERNION *pCOut,
-                                     CONST D3DXQUATERNION *pQ0, CONST D3DXQUATERNION *pQ1,
-                                     CONST D3DXQUATERNION *pQ2, CONST D3DXQUATERNION *pQ3)
+                                     CONST D3DXQUATERNION *pQ0, CONST D3DXQUATERNION *pQ1, CONST D3DXQUATERNION *pQ2,
+                                     CONST D3DXQUATERNION *pQ3)
 {
     const D3DXQUATERNION q1 = *pQ1;
     // Each neighbour is flipped onto the hemisphere of the point before it.
@@ -199,12 +198,11 @@ void WINAPI D3DXQuaternionSquadSetup(D3DXQUATERNION *pAOut, D3DXQUATERNION *pBOu
 }
 
 D3DXQUATERNION *WINAPI D3DXQuaternionBaryCentric(D3DXQUATERNION *pOut, CONST D3DXQUATERNION *pQ1,
-                                                 CONST D3DXQUATERNION *pQ2, CONST D3DXQUATERNION *pQ3, FLOAT f,
-                                                 FLOAT g)
+                                                 CONST D3DXQUATERNION *pQ2, CONST D3DXQUATERNION *pQ3, FLOAT f, FLOAT g)
 {
     const FLOAT fg = f + g;
     *pOut = slerp(slerp(*pQ1, *pQ2, fg), slerp(*pQ1, *pQ3, fg), g / fg);
     return pOut;
 }
 
-}  // extern "C"
+} // extern "C"

@@ -9,7 +9,7 @@ D3DXVECTOR3 *WINAPI D3DXVec3Normalize(D3DXVECTOR3 *pOut, CONST D3DXVECTOR3 *pV)
 {
     const FLOAT x = pV->x, y = pV->y, z = pV->z;
     const FLOAT len = sqrtf(x * x + y * y + z * z);
-    if (len == 0.0f) {  // D3DX8: a zero vector normalizes to zero, not NaN
+    if (len == 0.0f) { // D3DX8: a zero vector normalizes to zero, not NaN
         pOut->x = pOut->y = pOut->z = 0.0f;
         return pOut;
     }
@@ -84,8 +84,7 @@ static void d3dx_compat_combine(D3DXMATRIX *m, CONST D3DXMATRIX *pProjection, CO
 }
 
 D3DXVECTOR3 *WINAPI D3DXVec3Project(D3DXVECTOR3 *pOut, CONST D3DXVECTOR3 *pV, CONST D3DVIEWPORT8 *pViewport,
-                                    CONST D3DXMATRIX *pProjection, CONST D3DXMATRIX *pView,
-                                    CONST D3DXMATRIX *pWorld)
+                                    CONST D3DXMATRIX *pProjection, CONST D3DXMATRIX *pView, CONST D3DXMATRIX *pWorld)
 {
     D3DXMATRIX m;
     d3dx_compat_combine(&m, pProjection, pView, pWorld);
@@ -102,8 +101,7 @@ D3DXVECTOR3 *WINAPI D3DXVec3Project(D3DXVECTOR3 *pOut, CONST D3DXVECTOR3 *pV, CO
 }
 
 D3DXVECTOR3 *WINAPI D3DXVec3Unproject(D3DXVECTOR3 *pOut, CONST D3DXVECTOR3 *pV, CONST D3DVIEWPORT8 *pViewport,
-                                      CONST D3DXMATRIX *pProjection, CONST D3DXMATRIX *pView,
-                                      CONST D3DXMATRIX *pWorld)
+                                      CONST D3DXMATRIX *pProjection, CONST D3DXMATRIX *pView, CONST D3DXMATRIX *pWorld)
 {
     D3DXMATRIX m;
     d3dx_compat_combine(&m, pProjection, pView, pWorld);
@@ -120,4 +118,4 @@ D3DXVECTOR3 *WINAPI D3DXVec3Unproject(D3DXVECTOR3 *pOut, CONST D3DXVECTOR3 *pV, 
     return pOut;
 }
 
-}  // extern "C"
+} // extern "C"

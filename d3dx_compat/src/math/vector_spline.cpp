@@ -83,7 +83,7 @@ V *normalize(V *pOut, const V *pV)
     return store<N>(pOut, r);
 }
 
-}  // namespace
+} // namespace
 
 extern "C" {
 
@@ -125,7 +125,7 @@ D3DXVECTOR2 *WINAPI D3DXVec2TransformCoord(D3DXVECTOR2 *pOut, CONST D3DXVECTOR2 
 {
     const FLOAT x = pV->x, y = pV->y;
     const D3DMATRIX &m = *pM;
-    const FLOAT w = m.m[0][3] * x + m.m[1][3] * y + m.m[3][3];  // no guard for w == 0, as native
+    const FLOAT w = m.m[0][3] * x + m.m[1][3] * y + m.m[3][3]; // no guard for w == 0, as native
     const FLOAT rx = (m.m[0][0] * x + m.m[1][0] * y + m.m[3][0]) / w;
     const FLOAT ry = (m.m[0][1] * x + m.m[1][1] * y + m.m[3][1]) / w;
     pOut->x = rx;
@@ -199,4 +199,4 @@ D3DXVECTOR4 *WINAPI D3DXVec4BaryCentric(D3DXVECTOR4 *pOut, CONST D3DXVECTOR4 *pV
     return bary_centric<4>(pOut, pV1, pV2, pV3, f, g);
 }
 
-}  // extern "C"
+} // extern "C"

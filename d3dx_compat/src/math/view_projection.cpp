@@ -34,11 +34,13 @@ void look_at(D3DXMATRIX *pOut, CONST D3DXVECTOR3 *pEye, CONST D3DXVECTOR3 *pAt, 
     // |x| and |y|, two divisions for x and y. Lane results are bit-identical.
     const float lz = sqrtf(zx * zx + zy * zy + zz * zz);
     if (lz == 0.0f) {
-        zx = zy = zz = 0.0f;  // D3DX8: normalize(0) = 0
+        zx = zy = zz = 0.0f; // D3DX8: normalize(0) = 0
     } else {
         float q[4];
         _mm_storeu_ps(q, _mm_div_ps(_mm_setr_ps(zx, zy, zz, 0.0f), _mm_setr_ps(lz, lz, lz, 1.0f)));
-        zx = q[0]; zy = q[1]; zz = q[2];
+        zx = q[0];
+        zy = q[1];
+        zz = q[2];
     }
     cross3(pUp->x, pUp->y, pUp->z, zx, zy, zz, xx, xy, xz);
     cross3(zx, zy, zz, xx, xy, xz, yx, yy, yz);
@@ -47,7 +49,12 @@ void look_at(D3DXMATRIX *pOut, CONST D3DXVECTOR3 *pEye, CONST D3DXVECTOR3 *pAt, 
     float q0[4], q1[4];
     _mm_storeu_ps(q0, _mm_div_ps(_mm_setr_ps(xx, xy, xz, yx), _mm_setr_ps(l[0], l[0], l[0], l[1])));
     _mm_storeu_ps(q1, _mm_div_ps(_mm_setr_ps(yy, yz, 0.0f, 0.0f), _mm_setr_ps(l[1], l[1], 1.0f, 1.0f)));
-    xx = q0[0]; xy = q0[1]; xz = q0[2]; yx = q0[3]; yy = q1[0]; yz = q1[1];
+    xx = q0[0];
+    xy = q0[1];
+    xz = q0[2];
+    yx = q0[3];
+    yy = q1[0];
+    yz = q1[1];
     if (l[0] == 0.0f) xx = xy = xz = 0.0f;
     if (l[1] == 0.0f) yx = yy = yz = 0.0f;
 #else
@@ -62,19 +69,43 @@ void look_at(D3DXMATRIX *pOut, CONST D3DXVECTOR3 *pEye, CONST D3DXVECTOR3 *pAt, 
     const float ze = zx * ex + zy * ey + zz * ez;
     FLOAT(&m)[4][4] = pOut->m;
     if (rh) {
-        m[0][0] = -xx; m[0][1] = yx; m[0][2] = -zx; m[0][3] = 0.0f;
-        m[1][0] = -xy; m[1][1] = yy; m[1][2] = -zy; m[1][3] = 0.0f;
-        m[2][0] = -xz; m[2][1] = yz; m[2][2] = -zz; m[2][3] = 0.0f;
-        m[3][0] = xe;  m[3][1] = -ye; m[3][2] = ze;  m[3][3] = 1.0f;
+        m[0][0] = -xx;
+        m[0][1] = yx;
+        m[0][2] = -zx;
+        m[0][3] = 0.0f;
+        m[1][0] = -xy;
+        m[1][1] = yy;
+        m[1][2] = -zy;
+        m[1][3] = 0.0f;
+        m[2][0] = -xz;
+        m[2][1] = yz;
+        m[2][2] = -zz;
+        m[2][3] = 0.0f;
+        m[3][0] = xe;
+        m[3][1] = -ye;
+        m[3][2] = ze;
+        m[3][3] = 1.0f;
     } else {
-        m[0][0] = xx;  m[0][1] = yx; m[0][2] = zx;  m[0][3] = 0.0f;
-        m[1][0] = xy;  m[1][1] = yy; m[1][2] = zy;  m[1][3] = 0.0f;
-        m[2][0] = xz;  m[2][1] = yz; m[2][2] = zz;  m[2][3] = 0.0f;
-        m[3][0] = -xe; m[3][1] = -ye; m[3][2] = -ze; m[3][3] = 1.0f;
+        m[0][0] = xx;
+        m[0][1] = yx;
+        m[0][2] = zx;
+        m[0][3] = 0.0f;
+        m[1][0] = xy;
+        m[1][1] = yy;
+        m[1][2] = zy;
+        m[1][3] = 0.0f;
+        m[2][0] = xz;
+        m[2][1] = yz;
+        m[2][2] = zz;
+        m[2][3] = 0.0f;
+        m[3][0] = -xe;
+        m[3][1] = -ye;
+        m[3][2] = -ze;
+        m[3][3] = 1.0f;
     }
 }
 
-}  // namespace
+} // namespace
 
 extern "C" {
 
@@ -138,8 +169,8 @@ D3DXMATRIX *WINAPI D3DXMatrixPerspectiveFovLH(D3DXMATRIX *pOut, FLOAT fovy, FLOA
     return pOut;
 }
 
-D3DXMATRIX *WINAPI D3DXMatrixPerspectiveOffCenterRH(D3DXMATRIX *pOut, FLOAT l, FLOAT r, FLOAT b, FLOAT t,
-                                                    FLOAT zn, FLOAT zf)
+D3DXMATRIX *WINAPI D3DXMatrixPerspectiveOffCenterRH(D3DXMATRIX *pOut, FLOAT l, FLOAT r, FLOAT b, FLOAT t, FLOAT zn,
+                                                    FLOAT zf)
 {
     zero(pOut);
     pOut->m[0][0] = 2.0f * zn / (r - l);
@@ -153,8 +184,8 @@ D3DXMATRIX *WINAPI D3DXMatrixPerspectiveOffCenterRH(D3DXMATRIX *pOut, FLOAT l, F
     return pOut;
 }
 
-D3DXMATRIX *WINAPI D3DXMatrixPerspectiveOffCenterLH(D3DXMATRIX *pOut, FLOAT l, FLOAT r, FLOAT b, FLOAT t,
-                                                    FLOAT zn, FLOAT zf)
+D3DXMATRIX *WINAPI D3DXMatrixPerspectiveOffCenterLH(D3DXMATRIX *pOut, FLOAT l, FLOAT r, FLOAT b, FLOAT t, FLOAT zn,
+                                                    FLOAT zf)
 {
     zero(pOut);
     pOut->m[0][0] = 2.0f * zn / (r - l);
@@ -190,8 +221,7 @@ D3DXMATRIX *WINAPI D3DXMatrixOrthoLH(D3DXMATRIX *pOut, FLOAT w, FLOAT h, FLOAT z
     return pOut;
 }
 
-D3DXMATRIX *WINAPI D3DXMatrixOrthoOffCenterRH(D3DXMATRIX *pOut, FLOAT l, FLOAT r, FLOAT b, FLOAT t, FLOAT zn,
-                                              FLOAT zf)
+D3DXMATRIX *WINAPI D3DXMatrixOrthoOffCenterRH(D3DXMATRIX *pOut, FLOAT l, FLOAT r, FLOAT b, FLOAT t, FLOAT zn, FLOAT zf)
 {
     zero(pOut);
     pOut->m[0][0] = 2.0f / (r - l);
@@ -205,8 +235,7 @@ D3DXMATRIX *WINAPI D3DXMatrixOrthoOffCenterRH(D3DXMATRIX *pOut, FLOAT l, FLOAT r
     return pOut;
 }
 
-D3DXMATRIX *WINAPI D3DXMatrixOrthoOffCenterLH(D3DXMATRIX *pOut, FLOAT l, FLOAT r, FLOAT b, FLOAT t, FLOAT zn,
-                                              FLOAT zf)
+D3DXMATRIX *WINAPI D3DXMatrixOrthoOffCenterLH(D3DXMATRIX *pOut, FLOAT l, FLOAT r, FLOAT b, FLOAT t, FLOAT zn, FLOAT zf)
 {
     zero(pOut);
     pOut->m[0][0] = 2.0f / (r - l);
@@ -219,4 +248,4 @@ D3DXMATRIX *WINAPI D3DXMatrixOrthoOffCenterLH(D3DXMATRIX *pOut, FLOAT l, FLOAT r
     return pOut;
 }
 
-}  // extern "C"
+} // extern "C"

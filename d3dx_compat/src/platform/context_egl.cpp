@@ -24,10 +24,7 @@ public:
         // reference-counted per display in Mesa only with EGL_KHR_display_reference),
         // so it is left initialised.
     }
-    bool do_make_current() override
-    {
-        return eglMakeCurrent(dpy_, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx_) == EGL_TRUE;
-    }
+    bool do_make_current() override { return eglMakeCurrent(dpy_, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx_) == EGL_TRUE; }
     void do_release_current() override { eglMakeCurrent(dpy_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT); }
     GlProc get_proc_address(const char *name) override { return reinterpret_cast<GlProc>(eglGetProcAddress(name)); }
     BackendKind kind() const override { return BackendKind::egl; }
@@ -49,8 +46,9 @@ bool has_extension(const char *list, const char *name)
 EGLContext create_core_context(EGLDisplay dpy)
 {
     if (!eglBindAPI(EGL_OPENGL_API)) return EGL_NO_CONTEXT;
-    const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 5,
-                              EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+    const EGLint attribs[] = {
+        EGL_CONTEXT_MAJOR_VERSION,           4,       EGL_CONTEXT_MINOR_VERSION, 5, EGL_CONTEXT_OPENGL_PROFILE_MASK,
+        EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
     return eglCreateContext(dpy, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attribs);
 }
 

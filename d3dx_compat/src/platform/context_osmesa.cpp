@@ -18,15 +18,9 @@ public:
         if (OSMesaGetCurrentContext() == ctx_) OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
         OSMesaDestroyContext(ctx_);
     }
-    bool do_make_current() override
-    {
-        return OSMesaMakeCurrent(ctx_, pixel_, GL_UNSIGNED_BYTE, 1, 1) == GL_TRUE;
-    }
+    bool do_make_current() override { return OSMesaMakeCurrent(ctx_, pixel_, GL_UNSIGNED_BYTE, 1, 1) == GL_TRUE; }
     void do_release_current() override { OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0); }
-    GlProc get_proc_address(const char *name) override
-    {
-        return reinterpret_cast<GlProc>(OSMesaGetProcAddress(name));
-    }
+    GlProc get_proc_address(const char *name) override { return reinterpret_cast<GlProc>(OSMesaGetProcAddress(name)); }
     BackendKind kind() const override { return BackendKind::osmesa; }
 
 private:
@@ -38,9 +32,19 @@ private:
 
 std::unique_ptr<GlContext> create_osmesa_context(std::string *error)
 {
-    const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_STENCIL_BITS, 0,
-                           OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 4,
-                           OSMESA_CONTEXT_MINOR_VERSION, 5, 0};
+    const int attribs[] = {OSMESA_FORMAT,
+                           OSMESA_RGBA,
+                           OSMESA_DEPTH_BITS,
+                           0,
+                           OSMESA_STENCIL_BITS,
+                           0,
+                           OSMESA_PROFILE,
+                           OSMESA_CORE_PROFILE,
+                           OSMESA_CONTEXT_MAJOR_VERSION,
+                           4,
+                           OSMESA_CONTEXT_MINOR_VERSION,
+                           5,
+                           0};
     OSMesaContext ctx = OSMesaCreateContextAttribs(attribs, nullptr);
     if (!ctx) {
         if (error) *error = "OSMesaCreateContextAttribs failed to create an OpenGL 4.5 core context";

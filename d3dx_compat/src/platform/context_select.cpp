@@ -16,7 +16,7 @@ namespace {
 thread_local GlContext *t_current = nullptr;
 std::atomic<bool> g_process_exiting{false};
 void mark_process_exiting() { g_process_exiting.store(true); }
-}
+} // namespace
 
 bool GlContext::process_exiting() { return g_process_exiting.load(); }
 
