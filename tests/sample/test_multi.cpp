@@ -100,6 +100,28 @@ TEST(MultiMirrorNames, AnObjSceneGetsItsNamedMirrorsFromTheLoadedMeshes)
     EXPECT_NEAR(vcp::polygon_plane(m[2].polygon).normal.x, -1.0, 1e-9);
 }
 
+// The same from a .x scene: a Frame "mirror.001" around an unnamed Mesh and a
+// Mesh "mirror_side" arrive as meshes with those names (the .x loader names a
+// mesh after itself or its nearest frame). Mutation caught: the .x loader
+// naming meshes "meshN" instead (no extra mirror found).
+TEST(MultiMirrorNames, AnXSceneGetsItsNamedMirrorsFromFramesAndMeshes)
+{
+    const std::string x = "xof 0302txt 0032\n"
+                          "Frame floor { Mesh { 3; -5;0;-5;, 5;0;-5;, 5;0;5;; 1; 3;0,2,1;; } }\n"
+                          "Frame mirror { Mesh { 4; 1;0;5;, -1;0;5;, -1;2;5;, 1;2;5;; 1; 4;0,1,2,3;; } }\n"
+                          "Frame mirror.001 { Mesh { 4; -1;0;-5;, 1;0;-5;, 1;2;-5;, -1;2;-5;; 1; 4;0,1,2,3;; } }\n"
+                          "Mesh mirror_side { 4; 5;0;-1;, 5;0;1;, 5;2;1;, 5;2;-1;; 1; 4;0,1,2,3;; }\n";
+    const vcp::SceneLoad r = vcp::load_x_scene_text("/scenes/three.x", x);
+    ASSERT_TRUE(r.ok) << r.error;
+    const std::vector<vcp::SceneMirror> m = vcp::scene_mirrors(r.scene);
+    ASSERT_EQ(m.size(), 3u);
+    EXPECT_EQ(m[1].name, "mirror.001");
+    EXPECT_EQ(m[2].name, "mirror_side");
+    EXPECT_TRUE(m[1].problem.empty() && m[2].problem.empty()) << m[1].problem << " / " << m[2].problem;
+    EXPECT_NEAR(vcp::polygon_plane(m[1].polygon).normal.z, 1.0, 1e-9);
+    EXPECT_NEAR(vcp::polygon_plane(m[2].polygon).normal.x, -1.0, 1e-9);
+}
+
 // ---- rendering ----
 
 enum class Kind { two_mirrors, periscope, room, marker };
