@@ -3,6 +3,7 @@
 // frame without a mirror, and their command-line flags. On the real device;
 // skipped with the reason when it cannot draw.
 #include "app.h"
+#include "app_cache.h"
 #include "drawing_available.h"
 #include "image.h"
 #include "options.h"
@@ -59,35 +60,9 @@ vcp::Scene make_scene(SceneKind k)
 }
 
 
-std::map<int, std::unique_ptr<MirrorApp>> &apps_cache()
-{
-    static std::map<int, std::unique_ptr<MirrorApp>> apps;
-    return apps;
-}
-// Devices are released before main returns (OSMesa's exit-time teardown runs
-// before static destructors).
-class ReleaseApps : public ::testing::Environment {
-public:
-    void TearDown() override { apps_cache().clear(); }
-};
-::testing::Environment *const release_apps = ::testing::AddGlobalTestEnvironment(new ReleaseApps);
-
 MirrorApp *app_for(SceneKind kind, std::string *why)
 {
-    *why = drawing_unavailable_reason();
-    if (!why->empty()) return nullptr;
-    auto &apps = apps_cache();
-    auto it = apps.find(int(kind));
-    if (it != apps.end()) return it->second.get();
-    std::unique_ptr<MirrorApp> app(new MirrorApp(make_scene(kind)));
-    if (!app->create("", kW, kH)) {
-        ADD_FAILURE() << "MirrorApp::create: " << app->error();
-        *why = app->error();
-        return nullptr;
-    }
-    MirrorApp *p = app.get();
-    apps[int(kind)] = std::move(app);
-    return p;
+    return vcp_test::cached_app("knobs", int(kind), kW, kH, [kind] { return make_scene(kind); }, why);
 }
 
 ViewSettings view(SceneKind kind, D3DXVECTOR3 eye, D3DXVECTOR3 at)

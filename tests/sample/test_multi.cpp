@@ -5,6 +5,7 @@
 // unchanged by the depth. GL parts skip with the reason when the device
 // cannot draw.
 #include "app.h"
+#include "app_cache.h"
 #include "drawing_available.h"
 #include "image.h"
 #include "multi_mirror.h"
@@ -174,34 +175,9 @@ vcp::Scene scene_of(Kind k)
     }
 }
 
-std::map<std::tuple<int, UINT, UINT>, std::unique_ptr<MirrorApp>> &apps_cache()
-{
-    static std::map<std::tuple<int, UINT, UINT>, std::unique_ptr<MirrorApp>> apps;
-    return apps;
-}
-class ReleaseApps : public ::testing::Environment {
-public:
-    void TearDown() override { apps_cache().clear(); }
-};
-::testing::Environment *const release_apps = ::testing::AddGlobalTestEnvironment(new ReleaseApps);
-
 MirrorApp *app_for(Kind kind, UINT w, UINT h, std::string *why)
 {
-    *why = drawing_unavailable_reason();
-    if (!why->empty()) return nullptr;
-    auto &apps = apps_cache();
-    const auto key = std::make_tuple(int(kind), w, h);
-    auto it = apps.find(key);
-    if (it != apps.end()) return it->second.get();
-    std::unique_ptr<MirrorApp> app(new MirrorApp(scene_of(kind)));
-    if (!app->create("", w, h)) {
-        ADD_FAILURE() << "MirrorApp::create: " << app->error();
-        *why = app->error();
-        return nullptr;
-    }
-    MirrorApp *p = app.get();
-    apps[key] = std::move(app);
-    return p;
+    return vcp_test::cached_app("multi", int(kind), w, h, [kind] { return scene_of(kind); }, why);
 }
 
 ViewSettings view_for(const vcp::Scene &s, UINT w, UINT h, int depth, vcp::Method method)

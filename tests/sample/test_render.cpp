@@ -4,6 +4,7 @@
 // bottom edge, golden images, and the edge cases. Skipped with the reason when
 // there is no GL device or the device cannot draw yet.
 #include "app.h"
+#include "app_cache.h"
 #include "drawing_available.h"
 #include "image.h"
 
@@ -48,36 +49,9 @@ vcp::Scene make_scene(SceneKind k)
 }
 
 
-std::map<std::tuple<int, UINT, UINT>, std::unique_ptr<MirrorApp>> &apps_cache()
-{
-    static std::map<std::tuple<int, UINT, UINT>, std::unique_ptr<MirrorApp>> apps;
-    return apps;
-}
-// Devices are released before main returns: OSMesa's own exit-time teardown
-// runs before static destructors, and releasing a device after it crashes.
-class ReleaseApps : public ::testing::Environment {
-public:
-    void TearDown() override { apps_cache().clear(); }
-};
-::testing::Environment *const release_apps = ::testing::AddGlobalTestEnvironment(new ReleaseApps);
-
 MirrorApp *app_for(SceneKind kind, std::string *why, UINT w = kW, UINT h = kH)
 {
-    auto &apps = apps_cache();
-    *why = drawing_unavailable_reason();
-    if (!why->empty()) return nullptr;
-    auto key = std::make_tuple(int(kind), w, h);
-    auto it = apps.find(key);
-    if (it != apps.end()) return it->second.get();
-    std::unique_ptr<MirrorApp> app(new MirrorApp(make_scene(kind)));
-    if (!app->create("", w, h)) {
-        ADD_FAILURE() << "MirrorApp::create: " << app->error();
-        *why = app->error();
-        return nullptr;
-    }
-    MirrorApp *p = app.get();
-    apps[key] = std::move(app);
-    return p;
+    return vcp_test::cached_app("render", int(kind), w, h, [kind] { return make_scene(kind); }, why);
 }
 
 #define APP_OR_SKIP(var, kind)                                                                                         \
