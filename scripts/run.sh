@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job: installs missing packages, builds, and renders the VCP mirror
 # sample's pictures into out/: the article's room (default view), a floor
-# mirror, and a --compare picture (vcp | reference | amplified difference).
+# mirror, a --compare picture (vcp | reference | amplified difference) and
+# the two-mirror corridor.
 # Extra arguments go to the default-view run (e.g. --eye 1,1.7,-2 --size 1024x768).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -17,9 +18,11 @@ fi
 "$exe" --out out/vcp_mirror.png "$@"
 "$exe" --scene :floor-mirror --out out/vcp_mirror_floor.png
 "$exe" --compare out/vcp_mirror_compare.png
+"$exe" --scene :two-mirrors --mirror-depth 4 --out out/vcp_mirror_corridor.png
 echo
 echo "Pictures in $(pwd)/out/:"
 echo "  out/vcp_mirror.png          the article's room, VCP mirror (default view)"
 echo "  out/vcp_mirror_floor.png    a floor mirror (horizontal: the world-up fallback)"
 echo "  out/vcp_mirror_compare.png  vcp | reference (reflected world + stencil) | |difference| x 8"
+echo "  out/vcp_mirror_corridor.png two facing mirrors, reflections of reflections to 4 levels"
 echo "More: $exe --help"
