@@ -76,7 +76,7 @@ std::vector<SceneMirror> scene_mirrors(const Scene &scene)
 {
     std::vector<SceneMirror> out;
     SceneMirror primary;
-    primary.name = "mirror";
+    primary.name = scene.mirror_name;
     primary.polygon = scene.mirror;
     if (scene.mirror.size() < 3) primary.problem = "no polygon";
     out.push_back(primary);

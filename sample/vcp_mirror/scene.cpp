@@ -739,10 +739,21 @@ SceneLoad load_obj_scene_impl(const std::string &path, const std::string &text, 
     auto face_where = [&scan](size_t k) {
         return k < scan.face_lines.size() ? "line " + std::to_string(scan.face_lines[k]) + ": " : std::string();
     };
+    // Scene::mirror: the objects/groups named 'mirror'; in a file without one,
+    // those of the first name that is_extra_mirror_name (mirror.NNN, mirror_*).
+    // The other named mirrors stay meshes, for scene_mirrors().
+    std::string promoted;
+    if (std::none_of(shapes.begin(), shapes.end(), [](const tinyobj::shape_t &sh) { return is_mirror_name(sh.name); }))
+        for (const tinyobj::shape_t &sh : shapes)
+            if (is_extra_mirror_name(sh.name)) {
+                promoted = sh.name;
+                break;
+            }
+    if (!promoted.empty()) scene.mirror_name = promoted;
     for (size_t si = 0; si < shapes.size(); ++si) {
         const tinyobj::shape_t &shape = shapes[si];
         const tinyobj::mesh_t &mesh = shape.mesh;
-        const bool is_mirror = is_mirror_name(shape.name);
+        const bool is_mirror = is_mirror_name(shape.name) || (!promoted.empty() && shape.name == promoted);
         if (is_mirror) ++mirror_shapes;
         size_t offset = 0;
         for (size_t f = 0; f < mesh.num_face_vertices.size(); ++f) {
@@ -822,7 +833,7 @@ SceneLoad load_obj_scene_impl(const std::string &path, const std::string &text, 
             for (uint32_t t : tris) m.indices.push_back(base + t);
         }
     }
-    if (mirror_shapes == 0 || mirror_faces.empty()) return fail(path, "no object or group named 'mirror'");
+    if (mirror_shapes == 0 || mirror_faces.empty()) return fail(path, "no object or group named 'mirror', 'mirror.NNN' or 'mirror_*'");
     D3DXVECTOR3 lo(1e30f, 1e30f, 1e30f), hi(-1e30f, -1e30f, -1e30f);
     for (size_t i = 0; i < nv; ++i) {
         D3DXVECTOR3 p = position(int(i));

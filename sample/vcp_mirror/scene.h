@@ -69,6 +69,7 @@ struct Light { // maps onto D3DLIGHT8
 struct Scene {
     std::vector<Mesh> meshes;          // everything but the mirror
     std::vector<D3DXVECTOR3> mirror;   // the mirror polygon (>= 3 vertices, planar)
+    std::string mirror_name = "mirror"; // its object/frame name (a scene without a 'mirror' promotes its first mirror.NNN / mirror_*)
     std::vector<Light> lights;
     std::vector<Texture> textures;     // procedural textures, looked up by Material::texture
     Color3 ambient{0.2f, 0.2f, 0.2f};  // D3DRS_AMBIENT

@@ -11,6 +11,7 @@
 // name, and scene loading stays device-free like the OBJ path.
 #include "scene.h"
 
+#include "multi_mirror.h"
 #include "scene_detail.h"
 
 #include "xfile.h"
@@ -121,6 +122,13 @@ SceneLoad load_x_scene_impl(const std::string &path, const std::string &bytes)
     std::vector<std::vector<D3DXVECTOR3>> mirror_faces;
     std::vector<std::string> mirror_face_lines;
     const size_t parts = md.part_first_face.size();
+    // Each part's name (its Mesh's, else its nearest named Frame's) and whether
+    // it is Scene::mirror: in a Frame or Mesh named 'mirror'; in a file without
+    // one, the parts of the first name that is_extra_mirror_name (mirror.NNN,
+    // mirror_*). The other named mirrors stay meshes, for scene_mirrors().
+    std::vector<std::string> part_name(parts);
+    std::vector<char> part_mirror(parts, 0);
+    bool any_mirror = false;
     for (size_t p = 0; p < parts; ++p) {
         const xf::Object &obj = doc.objects[size_t(md.part_object[p])];
         const std::vector<std::string> &frames = md.part_frames[p];
@@ -129,6 +137,21 @@ SceneLoad load_x_scene_impl(const std::string &path, const std::string &bytes)
         std::string name = obj.name;
         for (size_t k = frames.size(); name.empty() && k > 0; --k) name = frames[k - 1];
         if (name.empty()) name = "mesh" + std::to_string(p);
+        part_name[p] = name;
+        part_mirror[p] = mirror;
+        any_mirror = any_mirror || mirror;
+    }
+    if (!any_mirror)
+        for (size_t p = 0; p < parts; ++p)
+            if (is_extra_mirror_name(part_name[p])) {
+                scene.mirror_name = part_name[p];
+                for (size_t q = p; q < parts; ++q) part_mirror[q] = part_name[q] == part_name[p];
+                break;
+            }
+    for (size_t p = 0; p < parts; ++p) {
+        const xf::Object &obj = doc.objects[size_t(md.part_object[p])];
+        const bool mirror = part_mirror[p] != 0;
+        const std::string &name = part_name[p];
         const std::string where = doc.where(obj.where) + ": Mesh '" + name + "'";
         if (mirror) {
             std::vector<std::vector<D3DXVECTOR3>> polys = raw_polygons(obj, matrix_of(md.part_transform[p]));
@@ -204,7 +227,7 @@ SceneLoad load_x_scene_impl(const std::string &path, const std::string &bytes)
             }
         }
     }
-    if (mirror_faces.empty()) return fail(path, "no Frame or Mesh named 'mirror'");
+    if (mirror_faces.empty()) return fail(path, "no Frame or Mesh named 'mirror', 'mirror.NNN' or 'mirror_*'");
     SceneLoad r = detail::finish_mirror_scene(path, std::move(scene), mirror_faces, mirror_face_lines, lo, hi);
     const std::string obj_prefix = "load_obj_scene(): ";
     if (!r.ok && r.error.compare(0, obj_prefix.size(), obj_prefix) == 0)

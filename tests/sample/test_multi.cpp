@@ -123,6 +123,41 @@ TEST(MultiMirrorNames, AnXSceneGetsItsNamedMirrorsFromFramesAndMeshes)
     EXPECT_NEAR(vcp::polygon_plane(m[2].polygon).normal.x, -1.0, 1e-9);
 }
 
+// A scene without a plain 'mirror': its first mirror.NNN / mirror_* becomes
+// the primary mirror (named so in the statuses), the others stay extra
+// mirrors; OBJ and .x alike. Mutation caught: no promotion (the loaders
+// refuse the file: "no object or group named 'mirror'...").
+TEST(MultiMirrorNames, ASceneWithOnlyNumberedOrSuffixedMirrorsPromotesTheFirst)
+{
+    const std::string obj = "g floor\nv -5 0 -5\nv 5 0 -5\nv 5 0 5\nf 1 3 2\n"
+                            "g mirror_back\nv 1 0 5\nv -1 0 5\nv -1 2 5\nv 1 2 5\nf 4 5 6 7\n"
+                            "g mirror.001\nv -1 0 -5\nv 1 0 -5\nv 1 2 -5\nv -1 2 -5\nf 8 9 10 11\n";
+    const vcp::SceneLoad o = vcp::load_obj_scene_text("/scenes/two.obj", obj,
+                                                      [](const std::string &, std::string *, std::string *) { return false; });
+    const std::string x = "xof 0302txt 0032\n"
+                          "Frame floor { Mesh { 3; -5;0;-5;, 5;0;-5;, 5;0;5;; 1; 3;0,2,1;; } }\n"
+                          "Frame mirror_back { Mesh { 4; 1;0;5;, -1;0;5;, -1;2;5;, 1;2;5;; 1; 4;0,1,2,3;; } }\n"
+                          "Mesh mirror.001 { 4; -1;0;-5;, 1;0;-5;, 1;2;-5;, -1;2;-5;; 1; 4;0,1,2,3;; }\n";
+    const vcp::SceneLoad xs = vcp::load_x_scene_text("/scenes/two.x", x);
+    for (const vcp::SceneLoad *r : {&o, &xs}) {
+        ASSERT_TRUE(r->ok) << r->error;
+        EXPECT_EQ(r->scene.mirror_name, "mirror_back");
+        ASSERT_EQ(r->scene.mirror.size(), 4u);
+        for (const D3DXVECTOR3 &v : r->scene.mirror) EXPECT_FLOAT_EQ(v.z, 5.0f); // the back mirror's polygon
+        const std::vector<vcp::SceneMirror> m = vcp::scene_mirrors(r->scene);
+        ASSERT_EQ(m.size(), 2u);
+        EXPECT_EQ(m[0].name, "mirror_back");
+        EXPECT_EQ(m[1].name, "mirror.001");
+        EXPECT_TRUE(m[1].problem.empty()) << m[1].problem;
+    }
+    // Still nothing to promote: refused, naming the accepted names.
+    const vcp::SceneLoad none = vcp::load_obj_scene_text("/scenes/none.obj", "g floor\nv 0 0 0\nv 1 0 0\nv 0 0 1\nf 1 2 3\n",
+                                                         [](const std::string &, std::string *, std::string *) { return false; });
+    ASSERT_FALSE(none.ok);
+    EXPECT_NE(none.error.find("no object or group named 'mirror', 'mirror.NNN' or 'mirror_*'"), std::string::npos)
+        << none.error;
+}
+
 // ---- rendering ----
 
 enum class Kind { two_mirrors, periscope, room, marker };
