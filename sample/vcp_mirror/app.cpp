@@ -683,17 +683,7 @@ std::vector<bool> MirrorApp::CullReflection(const D3DXPLANE &plane, const D3DXMA
             const double z = double(c & 4 ? g.hi.z : g.lo.z) - origin_.z;
             const double distance = side * (plane.a * x + plane.b * y + plane.c * z + plane.d);
             if (distance > -tolerance) in_front = true;
-            const double cx = x * m._11 + y * m._21 + z * m._31 + m._41;
-            const double cy = x * m._12 + y * m._22 + z * m._32 + m._42;
-            const double cz = x * m._13 + y * m._23 + z * m._33 + m._43;
-            const double cw = x * m._14 + y * m._24 + z * m._34 + m._44;
-            const double margin = 1e-4 * std::fabs(cw) + 1e-9;
-            outside[0] += cx < -cw - margin;
-            outside[1] += cx > cw + margin;
-            outside[2] += cy < -cw - margin;
-            outside[3] += cy > cw + margin;
-            outside[4] += cz < -margin; // D3D clip depth [0, w] (either direction of reversed-Z)
-            outside[5] += cz > cw + margin;
+            count_outside_clip_planes(m, x, y, z, outside);
         }
         cull[i] = !in_front;
         for (int k = 0; k < 6; ++k) cull[i] = cull[i] || outside[k] == 8;

@@ -31,6 +31,7 @@
 
 #include <d3dx8math.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -354,6 +355,26 @@ struct TextureFit {
 TextureFit fit_texture_to_footprint(const std::vector<D3DXVECTOR3> &mirror, const D3DXVECTOR3 &unit_normal,
                                     const D3DXVECTOR3 &up, const D3DXMATRIX &view, const D3DXMATRIX &projection,
                                     UINT width, UINT height, double oversample, UINT max_size);
+
+// Frustum culling's outcodes: adds 1 to outside[k] for each of the six clip
+// planes (x < -w, x > w, y < -w, y > w, z < 0, z > w: D3D's clip depth [0, w],
+// either direction of reversed-Z) that point (x, y, z) through view x
+// projection `m` lies beyond, with a margin of 1e-4 |w|. A box or polygon is
+// off screen when all its points are beyond one plane.
+inline void count_outside_clip_planes(const D3DXMATRIX &m, double x, double y, double z, int outside[6])
+{
+    const double cx = x * m._11 + y * m._21 + z * m._31 + m._41;
+    const double cy = x * m._12 + y * m._22 + z * m._32 + m._42;
+    const double cz = x * m._13 + y * m._23 + z * m._33 + m._43;
+    const double cw = x * m._14 + y * m._24 + z * m._34 + m._44;
+    const double margin = 1e-4 * std::fabs(cw) + 1e-9;
+    outside[0] += cx < -cw - margin;
+    outside[1] += cx > cw + margin;
+    outside[2] += cy < -cw - margin;
+    outside[3] += cy > cw + margin;
+    outside[4] += cz < -margin;
+    outside[5] += cz > cw + margin;
+}
 
 } // namespace vcp
 

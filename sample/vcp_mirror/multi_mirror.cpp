@@ -281,17 +281,7 @@ bool polygon_in_pass(const std::vector<D3DXVECTOR3> &polygon, const D3DXPLANE &p
     for (const D3DXVECTOR3 &p : polygon) {
         const double x = p.x, y = p.y, z = p.z;
         if (plane.a * x + plane.b * y + plane.c * z + plane.d > -tolerance) in_front = true;
-        const double cx = x * m._11 + y * m._21 + z * m._31 + m._41;
-        const double cy = x * m._12 + y * m._22 + z * m._32 + m._42;
-        const double cz = x * m._13 + y * m._23 + z * m._33 + m._43;
-        const double cw = x * m._14 + y * m._24 + z * m._34 + m._44;
-        const double margin = 1e-4 * std::fabs(cw) + 1e-9;
-        outside[0] += cx < -cw - margin;
-        outside[1] += cx > cw + margin;
-        outside[2] += cy < -cw - margin;
-        outside[3] += cy > cw + margin;
-        outside[4] += cz < -margin;
-        outside[5] += cz > cw + margin;
+        count_outside_clip_planes(m, x, y, z, outside);
     }
     if (!in_front) return false;
     for (int k = 0; k < 6; ++k)
