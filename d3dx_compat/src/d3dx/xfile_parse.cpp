@@ -1,6 +1,7 @@
 // xfile_parse.cpp - the generic DirectX .x format (text, binary, MSZIP
 // compressed) into an xfile::Document. See xfile.h and docs/xfile.md.
 #include "xfile.h"
+#include "xfile_tokens.h"
 
 #include <zlib.h>
 
@@ -120,41 +121,6 @@ template VertexDuplicationIndices { <B8D65549-D7C9-4995-89CF-53A9A8B031E3> DWORD
 template SkinWeights { <6F0D123B-BAD2-4167-A0D0-80224F25FABB> STRING transformNodeName; DWORD nWeights;
   array DWORD vertexIndices[nWeights]; array FLOAT weights[nWeights]; Matrix4x4 matrixOffset; }
 )";
-
-// Binary token ids (the .x format's binary encoding).
-enum : uint16_t {
-    kTokName = 1,
-    kTokString = 2,
-    kTokInteger = 3,
-    kTokGuid = 5,
-    kTokIntegerList = 6,
-    kTokFloatList = 7,
-    kTokOBrace = 10,
-    kTokCBrace = 11,
-    kTokOParen = 12,
-    kTokCParen = 13,
-    kTokOBracket = 14,
-    kTokCBracket = 15,
-    kTokOAngle = 16,
-    kTokCAngle = 17,
-    kTokDot = 18,
-    kTokComma = 19,
-    kTokSemicolon = 20,
-    kTokTemplate = 31,
-    kTokWord = 40,
-    kTokDword = 41,
-    kTokFloat = 42,
-    kTokDouble = 43,
-    kTokChar = 44,
-    kTokUchar = 45,
-    kTokSword = 46,
-    kTokSdword = 47,
-    kTokVoid = 48,
-    kTokLpstr = 49,
-    kTokUnicode = 50,
-    kTokCstring = 51,
-    kTokArray = 52,
-};
 
 enum class Tok {
     End,

@@ -1,6 +1,7 @@
 // xfile_write.cpp - a MeshData as a .x file: text, binary, or either MSZIP
 // compressed (see xfile.h).
 #include "xfile.h"
+#include "xfile_tokens.h"
 
 #include <zlib.h>
 
@@ -12,34 +13,6 @@
 namespace d3dx_compat {
 namespace xfile {
 namespace {
-
-// Binary token ids (as in xfile_parse.cpp).
-enum : uint16_t {
-    kTokName = 1,
-    kTokString = 2,
-    kTokInteger = 3,
-    kTokGuid = 5,
-    kTokIntegerList = 6,
-    kTokFloatList = 7,
-    kTokOBrace = 10,
-    kTokCBrace = 11,
-    kTokOBracket = 14,
-    kTokCBracket = 15,
-    kTokDot = 18,
-    kTokComma = 19,
-    kTokSemicolon = 20,
-    kTokTemplate = 31,
-    kTokWord = 40,
-    kTokDword = 41,
-    kTokFloat = 42,
-    kTokDouble = 43,
-    kTokChar = 44,
-    kTokUchar = 45,
-    kTokSword = 46,
-    kTokSdword = 47,
-    kTokLpstr = 49,
-    kTokArray = 52,
-};
 
 const char *prim_keyword(Prim p)
 {
