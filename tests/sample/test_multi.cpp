@@ -79,6 +79,21 @@ TEST(MultiMirrorNames, MeshMirrorsBecomeOutlinesFacingTheirFront)
     EXPECT_FALSE(ml[1].problem.empty());
 }
 
+// The three-mirror scenes below: `mirror` plus `mirror.001` on the front wall
+// facing +z and `mirror_side` on the right wall facing -x, both extra mirrors
+// found with their polygons.
+void expect_mirror_001_and_side(const vcp::SceneLoad &r)
+{
+    ASSERT_TRUE(r.ok) << r.error;
+    const std::vector<vcp::SceneMirror> m = vcp::scene_mirrors(r.scene);
+    ASSERT_EQ(m.size(), 3u);
+    EXPECT_EQ(m[1].name, "mirror.001");
+    EXPECT_EQ(m[2].name, "mirror_side");
+    EXPECT_TRUE(m[1].problem.empty() && m[2].problem.empty()) << m[1].problem << " / " << m[2].problem;
+    EXPECT_NEAR(vcp::polygon_plane(m[1].polygon).normal.z, 1.0, 1e-9);
+    EXPECT_NEAR(vcp::polygon_plane(m[2].polygon).normal.x, -1.0, 1e-9);
+}
+
 TEST(MultiMirrorNames, AnObjSceneGetsItsNamedMirrorsFromTheLoadedMeshes)
 {
     // The OBJ loader knows only "mirror"; "mirror.001" and "mirror_side"
@@ -91,14 +106,7 @@ TEST(MultiMirrorNames, AnObjSceneGetsItsNamedMirrorsFromTheLoadedMeshes)
                             "g mirror_side\nv 5 0 -1\nv 5 0 1\nv 5 2 1\nv 5 2 -1\nf 12 13 14 15\n";
     const vcp::SceneLoad r = vcp::load_obj_scene_text("/scenes/three.obj", obj,
                                                       [](const std::string &, std::string *, std::string *) { return false; });
-    ASSERT_TRUE(r.ok) << r.error;
-    const std::vector<vcp::SceneMirror> m = vcp::scene_mirrors(r.scene);
-    ASSERT_EQ(m.size(), 3u);
-    EXPECT_EQ(m[1].name, "mirror.001");
-    EXPECT_EQ(m[2].name, "mirror_side");
-    EXPECT_TRUE(m[1].problem.empty() && m[2].problem.empty()) << m[1].problem << " / " << m[2].problem;
-    EXPECT_NEAR(vcp::polygon_plane(m[1].polygon).normal.z, 1.0, 1e-9);
-    EXPECT_NEAR(vcp::polygon_plane(m[2].polygon).normal.x, -1.0, 1e-9);
+    expect_mirror_001_and_side(r);
 }
 
 // The same from a .x scene: a Frame "mirror.001" around an unnamed Mesh and a
@@ -113,14 +121,7 @@ TEST(MultiMirrorNames, AnXSceneGetsItsNamedMirrorsFromFramesAndMeshes)
                           "Frame mirror.001 { Mesh { 4; -1;0;-5;, 1;0;-5;, 1;2;-5;, -1;2;-5;; 1; 4;0,1,2,3;; } }\n"
                           "Mesh mirror_side { 4; 5;0;-1;, 5;0;1;, 5;2;1;, 5;2;-1;; 1; 4;0,1,2,3;; }\n";
     const vcp::SceneLoad r = vcp::load_x_scene_text("/scenes/three.x", x);
-    ASSERT_TRUE(r.ok) << r.error;
-    const std::vector<vcp::SceneMirror> m = vcp::scene_mirrors(r.scene);
-    ASSERT_EQ(m.size(), 3u);
-    EXPECT_EQ(m[1].name, "mirror.001");
-    EXPECT_EQ(m[2].name, "mirror_side");
-    EXPECT_TRUE(m[1].problem.empty() && m[2].problem.empty()) << m[1].problem << " / " << m[2].problem;
-    EXPECT_NEAR(vcp::polygon_plane(m[1].polygon).normal.z, 1.0, 1e-9);
-    EXPECT_NEAR(vcp::polygon_plane(m[2].polygon).normal.x, -1.0, 1e-9);
+    expect_mirror_001_and_side(r);
 }
 
 // A scene without a plain 'mirror': its first mirror.NNN / mirror_* becomes
